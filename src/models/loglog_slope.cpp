@@ -3,22 +3,20 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstddef>
 #include <vector>
+
+#include "core/error.hpp"
 
 namespace conepen::models {
 
-SlopeFit loglog_slope(std::span<const double> z_p, std::span<const double> F_z,
-                      double keep_fraction) {
-    const FitWindow window = select_fit_window(z_p, F_z, keep_fraction);
-    SlopeFit s;
-    s.z_from = window.z_from;
-    s.z_to = window.z_to;
-    if (!window.usable()) {
-        s.reason = window.reason;
-        return s;
-    }
+namespace {
+
+// OLS of ln F on ln z over the samples `idx` with F_z > 0; z_from / z_to already set.
+SlopeFit fit_indices(std::span<const double> z_p, std::span<const double> F_z,
+                     const std::vector<std::size_t>& idx, SlopeFit s) {
     std::vector<double> lx, ly;
-    for (std::size_t i : window.indices) {
+    for (std::size_t i : idx) {
         if (F_z[i] > 0.0) {
             lx.push_back(std::log(z_p[i]));
             ly.push_back(std::log(F_z[i]));
@@ -29,7 +27,7 @@ SlopeFit loglog_slope(std::span<const double> z_p, std::span<const double> F_z,
         s.reason = fmt::format(
             "only {} of the {} samples in the fit window have F_z > 0; at "
             "least {} needed",
-            s.n, window.indices.size(), kMinFitSamples);
+            s.n, idx.size(), kMinFitSamples);
         return s;
     }
     const double m = static_cast<double>(s.n);
@@ -58,6 +56,52 @@ SlopeFit loglog_slope(std::span<const double> z_p, std::span<const double> F_z,
     }
     s.standard_error = std::sqrt(ss / (m - 2.0) / sxx);
     return s;
+}
+
+}  // namespace
+
+SlopeFit loglog_slope(std::span<const double> z_p, std::span<const double> F_z,
+                      double keep_fraction) {
+    const FitWindow window = select_fit_window(z_p, F_z, keep_fraction);
+    SlopeFit s;
+    s.z_from = window.z_from;
+    s.z_to = window.z_to;
+    if (!window.usable()) {
+        s.reason = window.reason;
+        return s;
+    }
+    return fit_indices(z_p, F_z, window.indices, s);
+}
+
+SlopeFit loglog_slope_between(std::span<const double> z_p, std::span<const double> F_z,
+                              double z_from, double z_to) {
+    check_force_series(z_p, F_z);
+    if (!(z_from > 0.0) || !(z_to > z_from))
+        throw InputError(InputLocation{"", 0, "z_from, z_to"},
+                         fmt::format("{:g} m, {:g} m", z_from, z_to), "not a depth range",
+                         "0 < z_from < z_to");
+    std::vector<std::size_t> idx;
+    for (std::size_t i = 0; i < z_p.size(); ++i)
+        if (z_p[i] >= z_from && z_p[i] <= z_to) idx.push_back(i);
+    SlopeFit s;
+    s.z_from = z_from;
+    s.z_to = z_to;
+    return fit_indices(z_p, F_z, idx, s);
+}
+
+ContinuumWindow continuum_window(double half_angle, double radius, double mean_diameter,
+                                 double diameters) {
+    if (!(half_angle > 0.0 && half_angle < 0.5 * M_PI) || !(radius > 0.0) ||
+        !(mean_diameter > 0.0) || !(diameters > 0.0))
+        throw InputError(InputLocation{"", 0, "half_angle, radius, mean_diameter, diameters"},
+                         fmt::format("{:g} rad, {:g} m, {:g} m, {:g}", half_angle, radius,
+                                     mean_diameter, diameters),
+                         "not a cone in grains", "0 < Theta < pi/2; R, d and the count > 0");
+    ContinuumWindow w;
+    w.z_from = diameters * mean_diameter / std::tan(half_angle);
+    w.z_to = radius / std::tan(half_angle);
+    w.usable = w.z_to > w.z_from;
+    return w;
 }
 
 }  // namespace conepen::models

@@ -32,4 +32,23 @@ struct SlopeFit {
 SlopeFit loglog_slope(std::span<const double> z_p, std::span<const double> F_z,
                       double keep_fraction = kPaperFitFraction);
 
+// The same fit over the samples with z_from <= z_p <= z_to [m] (0 < z_from < z_to, else
+// InputError).
+SlopeFit loglog_slope_between(std::span<const double> z_p, std::span<const double> F_z,
+                              double z_from, double z_to);
+
+// Where the continuum picture behind n = 3 can hold for a cone of half-angle Theta and base
+// radius R in grains of mean diameter d: from the depth at which the cone's cross-section at
+// the surface, of radius z_p tan Theta, spans `diameters` grains (z = k d / tan Theta), down
+// to the burial of the base (z = R / tan Theta). Shallower, a handful of grains carries the
+// cone and F_z follows them, not z_p^3. Even inside it a cone of R = 4 d is too small for a
+// stable n: two beds of tests/scenario gave 3.04 and 1.10 for the 30 deg cone. Not usable
+// when R < k d.
+struct ContinuumWindow {
+    double z_from = 0.0, z_to = 0.0;  // [m]
+    bool usable = false;
+};
+ContinuumWindow continuum_window(double half_angle, double radius, double mean_diameter,
+                                 double diameters = 2.0);
+
 }  // namespace conepen::models

@@ -1,0 +1,46 @@
+// loglog_slope_between and continuum_window (models/loglog_slope.hpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/error.hpp"
+#include "models/loglog_slope.hpp"
+
+namespace conepen::models {
+namespace {
+
+// F = 2 z^3 up to 10 mm, then F = const (burial): the window [2, 10] mm sees only the cube,
+// so the fit is exact to rounding (1e-12 allows for the sums' rounding of ~2000 logs).
+TEST(SlopeWindow, FitsOnlyTheSamplesBetweenTheDepths) {
+    std::vector<double> z, F;
+    for (int i = 1; i <= 2000; ++i) {
+        z.push_back(1e-5 * i);  // up to 20 mm
+        F.push_back(z.back() <= 0.01 ? 2.0 * std::pow(z.back(), 3) : 2e-6);
+    }
+    const SlopeFit all = loglog_slope(z, F);
+    const SlopeFit w = loglog_slope_between(z, F, 0.002, 0.010);
+    EXPECT_NEAR(w.slope, 3.0, 1e-12);
+    EXPECT_NEAR(std::exp(w.ln_prefactor), 2.0, 1e-9);
+    EXPECT_EQ(w.n, 801u);  // 2.00, 2.01, ..., 10.00 mm
+    EXPECT_LT(all.slope, 2.0);  // the plateau drags the whole-run fit far below 3
+    EXPECT_THROW(loglog_slope_between(z, F, 0.01, 0.002), InputError);
+    EXPECT_THROW(loglog_slope_between(z, F, 0.0, 0.002), InputError);
+    // A window without samples is a reason, not a throw.
+    EXPECT_FALSE(loglog_slope_between(z, F, 0.5, 0.6).ok());
+}
+
+// From the depth where 2 grains span the surface cross-section to the burial of the base.
+TEST(SlopeWindow, ContinuumWindowOfACone) {
+    const double theta = M_PI / 4, R = 0.008, d = 0.002;
+    const ContinuumWindow w = continuum_window(theta, R, d);
+    EXPECT_NEAR(w.z_from, 0.004, 1e-15);  // 2 d / tan 45
+    EXPECT_NEAR(w.z_to, 0.008, 1e-15);    // R / tan 45
+    EXPECT_TRUE(w.usable);
+    EXPECT_FALSE(continuum_window(theta, 0.003, d).usable);  // R < 2 d
+    EXPECT_THROW(continuum_window(M_PI / 2, R, d), InputError);
+    EXPECT_THROW(continuum_window(theta, R, 0.0), InputError);
+}
+
+}  // namespace
+}  // namespace conepen::models
