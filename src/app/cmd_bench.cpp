@@ -1,19 +1,25 @@
 // `conepen bench`: engine throughput on the fixed reference scene (data/scenes/
 // bench_reference.toml): particle-steps per second of the penetration phase for 1 and 2
-// threads, from one settled bed, plus the memory per grain. A benchmark prints figures; it
-// asserts nothing.
+// threads, from one settled bed, plus the memory per grain. `--scaling`: wall time per
+// particle-step at about 1e4, 1e5 and 1e6 grains and the fitted exponent of wall time against
+// N. A benchmark prints figures; it asserts nothing.
+//
+// The large beds are the settled reference bed tiled kx x ky times in x and y: the tile is
+// periodic, so the copies join without a seam and every grain has the contacts of a settled
+// bed from the first step (only the tangential springs start unloaded). The cone of the
+// reference scene stands at the centre of the large box and pushes at its speed.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <memory>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
-#include <memory>
-
-#include "app/commands.hpp"
 #include "app/bed_cache.hpp"
+#include "app/commands.hpp"
 #include "app/progress.hpp"
 #include "core/scene.hpp"
 #include "dem/integrator.hpp"
@@ -34,10 +40,155 @@ double bytes_per_grain(const dem::System& s) {
                     bytes(p.torque) + bytes(p.floor_history) + bytes(p.cone_history);
     const dem::NeighborList& nl = s.neighbors;
     b += bytes(nl.offset) + bytes(nl.partner) + bytes(nl.partner_id) + bytes(nl.owner_id) +
-         bytes(nl.history) + bytes(nl.reference_position);
-    for (const auto& v : s.scratch_force) b += bytes(v);
-    for (const auto& v : s.scratch_torque) b += bytes(v);
+         bytes(nl.history) + bytes(nl.reference_position) + bytes(nl.r_eff) +
+         bytes(nl.sqrt_m_eff) + bytes(nl.inv_r_min);
+    b += bytes(s.scratch);
+    for (const auto& t : s.scratch) b += bytes(t.cross);
     return static_cast<double>(b) / std::max<std::size_t>(1, p.size());
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// kx x ky copies of a settled periodic bed side by side, ids dense in copy order.
+dem::System tiled_bed(const dem::System& tile, int kx, int ky) {
+    dem::System s = tile;
+    s.particles = {};
+    s.neighbors = {};
+    s.scratch.clear();
+    s.box.lx = kx * tile.box.lx;
+    s.box.ly = ky * tile.box.ly;
+    s.cone.axis_x = 0.5 * s.box.lx;
+    s.cone.axis_y = 0.5 * s.box.ly;
+    const dem::Particles& t = tile.particles;
+    dem::Particles& p = s.particles;
+    const std::size_t n = t.size() * static_cast<std::size_t>(kx * ky);
+    auto reserve = [n](auto&... v) { (v.reserve(n), ...); };
+    reserve(p.id, p.radius, p.inv_mass, p.inv_inertia, p.position, p.velocity, p.omega, p.force,
+            p.torque, p.floor_history, p.cone_history);
+    for (int a = 0; a < kx; ++a) {
+        for (int b = 0; b < ky; ++b) {
+            const dem::Vec3 shift{a * tile.box.lx, b * tile.box.ly, 0};
+            for (std::size_t i = 0; i < t.size(); ++i) {
+                p.id.push_back(static_cast<std::int32_t>(p.id.size()));
+                p.radius.push_back(t.radius[i]);
+                p.inv_mass.push_back(t.inv_mass[i]);
+                p.inv_inertia.push_back(t.inv_inertia[i]);
+                p.position.push_back(t.position[i] + shift);
+                p.velocity.push_back(t.velocity[i]);
+                p.omega.push_back(t.omega[i]);
+                p.force.push_back({});
+                p.torque.push_back({});
+                p.floor_history.push_back(t.floor_history[i]);
+                p.cone_history.push_back(t.cone_history[i]);
+            }
+        }
+    }
+    dem::prepare_neighbors(s, tile.neighbors.skin);
+    return s;
+}
+
+// The lowest tip height above z_s at which the cone touches no grain (as the penetration
+// protocol starts), by bisection over the grains within its footprint.
+double free_tip_height(const dem::System& s, double surface_z) {
+    std::vector<std::size_t> near;
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+        const dem::Vec3 d =
+            s.box.delta(s.particles.position[i], {s.cone.axis_x, s.cone.axis_y, 0.0});
+        const double reach = s.cone.radius + s.particles.radius[i];
+        if (d.x * d.x + d.y * d.y < reach * reach) near.push_back(i);
+    }
+    auto touches = [&](double tip_z) {
+        dem::Cone c = s.cone;
+        c.tip_z = tip_z;
+        const dem::ConeShapeCache shape(c);
+        for (std::size_t i : near)
+            if (dem::cone_contact(c, shape, s.box, s.particles.position[i],
+                                  s.particles.radius[i]).touching)
+                return true;
+        return false;
+    };
+    double lo = surface_z, hi = surface_z;
+    for (std::size_t i : near)
+        hi = std::max(hi, s.particles.position[i].z + s.particles.radius[i]);
+    hi += 1e-9;
+    if (!touches(lo)) return lo;
+    for (int it = 0; it < 60 && hi - lo > 1e-9; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (touches(mid) ? lo : hi) = mid;
+    }
+    return hi;
+}
+
+struct ScalingPoint {
+    std::size_t grains = 0;
+    double wall_s = 0;  // [s] for the fixed number of steps
+    double bytes_per_grain = 0;
+    double contacts_per_grain = 0;
+};
+
+// Least-squares slope of ln y against ln x.
+double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) {
+    double mx = 0, my = 0;
+    for (std::size_t k = 0; k < x.size(); ++k) mx += std::log(x[k]), my += std::log(y[k]);
+    mx /= x.size();
+    my /= y.size();
+    double sxy = 0, sxx = 0;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+        const double dx = std::log(x[k]) - mx;
+        sxy += dx * (std::log(y[k]) - my);
+        sxx += dx * dx;
+    }
+    return sxy / sxx;
+}
+
+int bench_scaling(const std::string& scene_path, int steps, const std::vector<double>& sizes,
+                  const std::string& cache_dir, const GlobalOptions& g) {
+    if (steps <= 0) steps = 200;
+    const int threads = g.threads > 0 ? g.threads : 1;
+    Scene sc = load_scene(scene_path);
+    dem::System tile = dem::system_for_scene(sc, threads);
+    const dem::BedReport bed = prepare_or_load_bed_reporting(
+        tile, sc, cache_dir, "bench: settling the reference bed", g.quiet);
+    const std::size_t n0 = tile.particles.size();
+    fmt::print("conepen bench --scaling: tiles of the reference bed ({} grains, {:.0f} x {:.0f} "
+               "mm), {} steps of the cone push each, {} thread(s)\n",
+               n0, 1e3 * tile.box.lx, 1e3 * tile.box.ly, steps, threads);
+    std::vector<ScalingPoint> points;
+    for (double target : sizes) {
+        const double tiles = std::max(1.0, target / n0);
+        const int kx = std::max(1, static_cast<int>(std::lround(std::sqrt(tiles))));
+        const int ky = std::max(1, static_cast<int>(std::lround(tiles / kx)));
+        dem::System s = tiled_bed(tile, kx, ky);
+        s.threads = threads;
+        s.cone.tip_z = free_tip_height(s, bed.surface_z);
+        s.cone.active = true;
+        dem::initialize(s);
+        const auto t0 = std::chrono::steady_clock::now();
+        dem::advance(s, steps);
+        ScalingPoint pt;
+        pt.wall_s = seconds_since(t0);
+        pt.grains = s.particles.size();
+        pt.bytes_per_grain = bytes_per_grain(s);
+        pt.contacts_per_grain = static_cast<double>(s.last.contact_count) / pt.grains;
+        points.push_back(pt);
+        fmt::print("  N = {:>8} ({:>2} x {:>2} tiles, {:.0f} x {:.0f} mm): {:.2f} s, {:.3e} "
+                   "s per particle-step ({:.3e} particle-steps/s), {:.0f} bytes/grain, {:.2f} "
+                   "contacts/grain\n",
+                   pt.grains, kx, ky, 1e3 * s.box.lx, 1e3 * s.box.ly, pt.wall_s,
+                   pt.wall_s / (static_cast<double>(pt.grains) * steps),
+                   static_cast<double>(pt.grains) * steps / pt.wall_s, pt.bytes_per_grain,
+                   pt.contacts_per_grain);
+        std::fflush(stdout);
+    }
+    if (points.size() >= 2) {
+        std::vector<double> n, t;
+        for (const auto& p : points) n.push_back(p.grains), t.push_back(p.wall_s);
+        fmt::print("  wall time ~ N^{:.3f} (least squares over {} sizes; 1.0 = linear)\n",
+                   loglog_slope(n, t), points.size());
+    }
+    return 0;
 }
 
 }  // namespace
@@ -61,8 +212,7 @@ int bench(const std::string& scene_path, int steps, double skin, const std::stri
         if (skin > 0) dem::prepare_neighbors(s, skin * bed.mean_diameter);
         const auto t0 = std::chrono::steady_clock::now();
         const dem::PenetrationReport rep = dem::run_penetration(s, sc, bed, {});
-        const double wall =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double wall = seconds_since(t0);
         const double rate = static_cast<double>(s.particles.size()) * rep.steps / wall;
         if (threads == 1) rate1 = rate;
         fmt::print("  threads {}: {} steps in {:.2f} s = {:.3e} particle-steps/s{}; final F_z = "
@@ -71,6 +221,7 @@ int bench(const std::string& scene_path, int steps, double skin, const std::stri
                    threads > 1 && rate1 > 0 ? fmt::format(" (speed-up {:.2f}x)", rate / rate1) : "",
                    s.last.cone_force.z, s.neighbors.builds, s.neighbors.pairs(),
                    s.last.contact_count, bytes_per_grain(s));
+        std::fflush(stdout);
     }
     return 0;
 }
@@ -80,15 +231,27 @@ void register_bench(CLI::App& cli, const GlobalOptions& g, CommandAction& action
         std::string scene = data_path("scenes/bench_reference.toml"), cache;
         int steps = 0;
         double skin = 0;
+        bool scaling = false;
+        std::vector<double> sizes{1e4, 1e5, 1e6};
     };
     auto a = std::make_shared<Args>();
     auto* sub = cli.add_subcommand("bench", "engine throughput on the reference scene, 1 and 2 threads");
     sub->add_option("--scene", a->scene, "reference scene")->capture_default_str();
-    sub->add_option("--steps", a->steps, "penetration steps (default: the scene's full push)");
+    sub->add_option("--steps", a->steps,
+                    "penetration steps (default: the scene's full push; --scaling: 200)");
     sub->add_option("--skin", a->skin, "Verlet skin for the push, in mean diameters (default: the scene's)");
     sub->add_option("--bed-cache", a->cache, "folder to keep the settled bed in (reused next time)");
+    sub->add_flag("--scaling", a->scaling,
+                  "wall time per particle-step at N = --sizes grains (tiles of the reference "
+                  "bed) and its exponent in N; one thread unless --threads");
+    sub->add_option("--sizes", a->sizes, "grain counts for --scaling")
+        ->capture_default_str()
+        ->check(CLI::Range(1.0, 1e8));
     sub->callback([a, &g, &action] {
-        action = [a, &g] { return bench(a->scene, a->steps, a->skin, a->cache, g); };
+        action = [a, &g] {
+            return a->scaling ? bench_scaling(a->scene, a->steps, a->sizes, a->cache, g)
+                              : bench(a->scene, a->steps, a->skin, a->cache, g);
+        };
     });
 }
 }  // namespace conepen::app

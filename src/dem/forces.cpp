@@ -12,31 +12,31 @@ namespace conepen::dem {
 
 namespace {
 
-struct OverlapRecord {
-    double ratio = 0;
-    std::int32_t id_i = -1, id_j = -1;  // id_j = -1 floor, -2 cone
-};
-
 void keep_worst(OverlapRecord& w, double ratio, std::int32_t a, std::int32_t b) {
     if (ratio > w.ratio) w = {ratio, a, b};
 }
 
+// The pairs listed under the grains [lo, hi): partners inside the block are written directly,
+// the others go to `cross`.
 template <bool kRolling>
-void pair_forces(System& s, int t, int nthreads, Vec3* force, Vec3* torque,
-                 std::int64_t& contacts, OverlapRecord& worst) {
+void pair_forces(System& s, std::size_t lo, std::size_t hi, std::vector<CrossContribution>& cross,
+                 ForceTally& tally) {
     Particles& p = s.particles;
     NeighborList& nl = s.neighbors;
     const PairMaterial& mat = s.materials.grain;
-    const std::size_t n = p.size();
-    const std::size_t lo = n * t / nthreads, hi = n * (t + 1) / nthreads;
+    Vec3* const force = p.force.data();
+    Vec3* const torque = p.torque.data();
+    std::int64_t contacts = 0;
+    OverlapRecord worst = tally.worst;
     for (std::size_t i = lo; i < hi; ++i) {
         const Vec3 xi = p.position[i];
         const double ri = p.radius[i];
         Vec3 fi{}, ti{};
         for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-            const int j = nl.partner[k];
+            const auto j = static_cast<std::size_t>(nl.partner[k]);
             const Vec3 d = s.box.delta(xi, p.position[j]);
-            const double rsum = ri + p.radius[j];
+            const double rj = p.radius[j];
+            const double rsum = ri + rj;
             const double d2 = norm2(d);
             ContactHistory& h = nl.history[k];
             if (d2 >= rsum * rsum) {
@@ -44,7 +44,6 @@ void pair_forces(System& s, int t, int nthreads, Vec3* force, Vec3* torque,
                 continue;
             }
             const double dist = std::sqrt(d2);
-            const double rj = p.radius[j];
             ContactGeometry g;
             g.normal = (1.0 / dist) * d;
             g.overlap = rsum - dist;
@@ -56,22 +55,28 @@ void pair_forces(System& s, int t, int nthreads, Vec3* force, Vec3* torque,
             const ContactResult r = evaluate_contact<kRolling>(g, mo, mat, h, s.dt);
             fi += r.force_i;
             ti += r.torque_i;
-            force[j] -= r.force_i;
-            torque[j] += r.torque_j;
+            if (j >= lo && j < hi) {
+                force[j] -= r.force_i;
+                torque[j] += r.torque_j;
+            } else {
+                cross.push_back({static_cast<std::int32_t>(j), -r.force_i, r.torque_j});
+            }
             ++contacts;
             keep_worst(worst, g.overlap * nl.inv_r_min[k], p.id[i], p.id[j]);
         }
         force[i] += fi;
         torque[i] += ti;
     }
+    tally.contacts += contacts;
+    tally.worst = worst;
 }
 
 // Floor and cone: one wall contact of each kind per grain, no write conflicts.
 template <bool kRolling>
-void wall_forces(System& s, std::size_t lo, std::size_t hi, Vec3* force, Vec3* torque,
-                 Vec3& cone_force, Vec3& floor_force, std::int64_t& contacts,
-                 OverlapRecord& worst, std::int32_t& inside_id) {
+void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally) {
     Particles& p = s.particles;
+    Vec3* const force = p.force.data();
+    Vec3* const torque = p.torque.data();
     const Vec3 zero{};
     const ConeShapeCache shape(s.cone);
     for (std::size_t i = lo; i < hi; ++i) {
@@ -86,9 +91,9 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, Vec3* force, Vec3* t
                     evaluate_contact<kRolling>(g, mo, s.materials.floor, h, s.dt);
                 force[i] += c.force_i;
                 torque[i] += c.torque_i;
-                floor_force -= c.force_i;
-                ++contacts;
-                keep_worst(worst, g.overlap / r, p.id[i], -1);
+                tally.floor_force -= c.force_i;
+                ++tally.contacts;
+                keep_worst(tally.worst, g.overlap / r, p.id[i], -1);
             } else if (h.active()) {
                 h.reset();
             }
@@ -97,7 +102,7 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, Vec3* force, Vec3* t
             ContactHistory& h = p.cone_history[i];
             const ConeContact cc = cone_contact(s.cone, shape, s.box, x, r);
             if (cc.inside) {
-                inside_id = p.id[i];
+                tally.inside_id = p.id[i];
             } else if (cc.touching) {
                 const ContactGeometry g{cc.normal, cc.overlap, r, 0.0, r,
                                         std::sqrt(1.0 / p.inv_mass[i])};
@@ -106,9 +111,9 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, Vec3* force, Vec3* t
                     evaluate_contact<kRolling>(g, mo, s.materials.cone, h, s.dt);
                 force[i] += c.force_i;
                 torque[i] += c.torque_i;
-                cone_force -= c.force_i;
-                ++contacts;
-                keep_worst(worst, g.overlap / r, p.id[i], -2);
+                tally.cone_force -= c.force_i;
+                ++tally.contacts;
+                keep_worst(tally.worst, g.overlap / r, p.id[i], -2);
             } else if (h.active()) {
                 h.reset();
             }
@@ -117,64 +122,78 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, Vec3* force, Vec3* t
 }
 
 template <bool kRolling>
-void compute_forces_impl(System& s) {
+void local_impl(System& s, int t, int nt) {
     Particles& p = s.particles;
     const std::size_t n = p.size();
-    const int nthreads = worker_threads(s);
-    if (nthreads > 1) {
-        s.scratch_force.resize(nthreads);
-        s.scratch_torque.resize(nthreads);
+    const std::size_t lo = block_begin(n, t, nt), hi = block_begin(n, t + 1, nt);
+    ThreadScratch& me = s.scratch[static_cast<std::size_t>(t)];
+    me.cross.clear();
+    me.tally = ForceTally{};
+    // Gravity initialises this thread's block.
+    for (std::size_t i = lo; i < hi; ++i) {
+        p.force[i] = (1.0 / p.inv_mass[i]) * s.gravity;
+        p.torque[i] = {};
     }
-    std::vector<std::int64_t> contacts(nthreads, 0);
-    std::vector<OverlapRecord> worst(nthreads);
-    std::vector<Vec3> cone_f(nthreads), floor_f(nthreads);
-    std::vector<std::int32_t> inside(nthreads, -1);
+    pair_forces<kRolling>(s, lo, hi, me.cross, me.tally);
+    wall_forces<kRolling>(s, lo, hi, me.tally);
+}
 
-#pragma omp parallel num_threads(nthreads)
-    {
-        const int t = omp_get_thread_num();
-        const std::size_t lo = n * t / nthreads, hi = n * (t + 1) / nthreads;
-        // Gravity initialises this thread's share of the main arrays.
-        for (std::size_t i = lo; i < hi; ++i) {
-            p.force[i] = (1.0 / p.inv_mass[i]) * s.gravity;
-            p.torque[i] = {};
-        }
-        Vec3* f = p.force.data();
-        Vec3* tq = p.torque.data();
-        if (nthreads > 1) {
-            s.scratch_force[t].assign(n, Vec3{});
-            s.scratch_torque[t].assign(n, Vec3{});
-            f = s.scratch_force[t].data();
-            tq = s.scratch_torque[t].data();
-#pragma omp barrier
-        }
-        pair_forces<kRolling>(s, t, nthreads, f, tq, contacts[t], worst[t]);
-        wall_forces<kRolling>(s, lo, hi, f, tq, cone_f[t], floor_f[t], contacts[t], worst[t],
-                              inside[t]);
-        if (nthreads > 1) {
-#pragma omp barrier
-            // Reduce in thread order: bitwise reproducible for a fixed thread count.
-            for (std::size_t i = lo; i < hi; ++i) {
-                for (int u = 0; u < nthreads; ++u) {
-                    p.force[i] += s.scratch_force[u][i];
-                    p.torque[i] += s.scratch_torque[u][i];
-                }
-            }
+bool rolling_on(const System& s) {
+    return s.materials.grain.rolling_chi > 0 || s.materials.floor.rolling_chi > 0 ||
+           s.materials.cone.rolling_chi > 0;
+}
+
+}  // namespace
+
+void ensure_scratch(System& s, int nt) {
+    if (s.scratch.size() < static_cast<std::size_t>(nt)) s.scratch.resize(nt);
+}
+
+void force_pass_local(System& s, int t, int nt) {
+    if (rolling_on(s))
+        local_impl<true>(s, t, nt);
+    else
+        local_impl<false>(s, t, nt);
+}
+
+void force_pass_apply_cross(System& s, int t, int nt) {
+    if (nt == 1) return;
+    Particles& p = s.particles;
+    const std::size_t n = p.size();
+    const auto lo = static_cast<std::int32_t>(block_begin(n, t, nt));
+    const auto hi = static_cast<std::int32_t>(block_begin(n, t + 1, nt));
+    for (int u = 0; u < nt; ++u) {
+        if (u == t) continue;
+        for (const CrossContribution& c : s.scratch[static_cast<std::size_t>(u)].cross) {
+            if (c.index < lo || c.index >= hi) continue;
+            p.force[c.index] += c.force;
+            p.torque[c.index] += c.torque;
         }
     }
+}
 
+bool force_pass_failed(const System& s, int nt) {
+    for (int t = 0; t < nt; ++t) {
+        const ForceTally& f = s.scratch[static_cast<std::size_t>(t)].tally;
+        if (f.inside_id >= 0 || f.worst.ratio > s.max_overlap_ratio) return true;
+    }
+    return false;
+}
+
+void force_pass_publish(System& s, int nt) {
     StepObservables obs;
     OverlapRecord w;
-    for (int t = 0; t < nthreads; ++t) {
-        obs.cone_force += cone_f[t];
-        obs.floor_force += floor_f[t];
-        obs.contact_count += contacts[t];
-        if (worst[t].ratio > w.ratio) w = worst[t];
-        if (inside[t] >= 0)
+    for (int t = 0; t < nt; ++t) {
+        const ForceTally& f = s.scratch[static_cast<std::size_t>(t)].tally;
+        obs.cone_force += f.cone_force;
+        obs.floor_force += f.floor_force;
+        obs.contact_count += f.contacts;
+        if (f.worst.ratio > w.ratio) w = f.worst;
+        if (f.inside_id >= 0)
             throw RuntimeFailure(fmt::format(
                 "unstable at step {} (t = {:.6g} s): grain {} has its centre inside the cone; "
                 "reduce dt or the cone speed",
-                s.step, s.time, inside[t]));
+                s.step, s.time, f.inside_id));
     }
     obs.max_overlap_ratio = w.ratio;
     s.last = obs;
@@ -189,14 +208,21 @@ void compute_forces_impl(System& s) {
     }
 }
 
-}  // namespace
-
 void compute_forces(System& s) {
-    if (s.materials.grain.rolling_chi > 0 || s.materials.floor.rolling_chi > 0 ||
-        s.materials.cone.rolling_chi > 0)
-        compute_forces_impl<true>(s);
-    else
-        compute_forces_impl<false>(s);
+    const int nt = worker_threads(s);
+    ensure_scratch(s, nt);
+    if (nt == 1) {
+        force_pass_local(s, 0, 1);
+    } else {
+#pragma omp parallel num_threads(nt)
+        {
+            const int t = omp_get_thread_num();
+            force_pass_local(s, t, nt);
+#pragma omp barrier
+            force_pass_apply_cross(s, t, nt);
+        }
+    }
+    force_pass_publish(s, nt);
 }
 
 }  // namespace conepen::dem

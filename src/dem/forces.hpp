@@ -1,12 +1,33 @@
 // Force evaluation: gravity, grain-grain contacts over the Verlet list, the floor and the
 // cone. Stops the run (RuntimeFailure naming step and grain ids) when an overlap exceeds
 // System::max_overlap_ratio of the smaller radius or a grain enters the cone.
+//
+// Threads: thread t of nt owns the grains of block t (system.hpp, block_begin) and the pairs
+// listed under them. It writes the forces of its own grains directly and puts those on other
+// blocks' grains into its ThreadScratch::cross buffer; after a barrier each thread adds the
+// buffered contributions to its block in thread order. Every sum is therefore grouped the same
+// way for a given thread count: runs are bitwise reproducible for it.
 #pragma once
 
 #include "dem/system.hpp"
 
 namespace conepen::dem {
 
+// The whole evaluation, in its own parallel region of worker_threads(s) threads.
 void compute_forces(System& s);
+
+// The two halves of the evaluation for thread t of nt, to be called inside a parallel region
+// (integrator.cpp fuses them with the drift and the kick): between them every thread of the
+// team must have finished force_pass_local (a barrier). s.scratch must hold nt entries.
+void force_pass_local(System& s, int t, int nt);
+void force_pass_apply_cross(System& s, int t, int nt);
+
+// True when some thread's tally holds a failure (overlap above the limit, grain in the cone).
+bool force_pass_failed(const System& s, int nt);
+// Combines the tallies into s.last; throws RuntimeFailure on a failure.
+void force_pass_publish(System& s, int nt);
+
+// Sizes s.scratch for nt threads (no allocation when it already has them).
+void ensure_scratch(System& s, int nt);
 
 }  // namespace conepen::dem

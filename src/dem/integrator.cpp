@@ -1,6 +1,7 @@
 #include "dem/integrator.hpp"
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -29,50 +30,135 @@ void rebuild(System& s) {
     build_neighbor_list(nl, s.particles, s.box, worker_threads(s));
 }
 
-[[noreturn]] void report_bad_grain(const System& s, std::size_t i, const char* what) {
+[[noreturn]] void report_bad_grain(const System& s, std::size_t i) {
     const Particles& p = s.particles;
     const Vec3& x = p.position[i];
     const Vec3& v = p.velocity[i];
+    const char* what = !finite(x) || !finite(v) ? "has a non-finite state"
+                       : x.z < 0                ? "fell through the floor"
+                                                : "left the box through the top";
     throw RuntimeFailure(fmt::format(
         "unstable at step {} (t = {:.6g} s): grain {} {} (x = {:.4g} {:.4g} {:.4g} m, "
         "v = {:.4g} {:.4g} {:.4g} m/s); reduce dt",
         s.step, s.time, p.id[i], what, x.x, x.y, x.z, v.x, v.y, v.z));
 }
 
-// Half kick; with `drift` also the full drift, checks, and the max displacement^2 since the
-// last list build.
-double kick(System& s, bool drift) {
+// Half kick and full drift of the grains [lo, hi), with the checks; the block's largest
+// squared displacement since the list build and its first bad grain go to `me`.
+void kick_drift(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me) {
     Particles& p = s.particles;
     const double h = 0.5 * s.dt;
-    const std::size_t n = p.size();
-    const bool track = drift && p.size() == s.neighbors.reference_position.size();
+    const bool track = p.size() == s.neighbors.reference_position.size();
     double worst = track ? 0.0 : INFINITY;
     std::int64_t bad = -1;
-#pragma omp parallel for schedule(static) num_threads(worker_threads(s)) \
-    reduction(max : worst)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = lo; i < hi; ++i) {
         Vec3& v = p.velocity[i];
         v += (h * p.inv_mass[i]) * p.force[i];
         p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
-        if (!drift) continue;
         Vec3& x = p.position[i];
         x += s.dt * v;
         s.box.wrap(x);
         if (!finite(x) || !finite(v) || x.z < -p.radius[i] || x.z > s.box.z_max) {
-#pragma omp critical
-            if (bad < 0 || static_cast<std::int64_t>(i) < bad) bad = static_cast<std::int64_t>(i);
+            if (bad < 0) bad = static_cast<std::int64_t>(i);
         }
-        if (track) worst = std::max(worst, norm2(s.box.delta(x, s.neighbors.reference_position[i])));
+        if (track)
+            worst = std::max(worst, norm2(s.box.delta(x, s.neighbors.reference_position[i])));
     }
-    if (bad >= 0) {
-        const auto i = static_cast<std::size_t>(bad);
-        const Vec3& x = p.position[i];
-        const char* what = !finite(x) || !finite(p.velocity[i]) ? "has a non-finite state"
-                           : x.z < 0                           ? "fell through the floor"
-                                                                : "left the box through the top";
-        report_bad_grain(s, i, what);
+    me.moved2 = worst;
+    me.bad = bad;
+}
+
+// The closing half kick of the grains [lo, hi).
+void kick(System& s, std::size_t lo, std::size_t hi) {
+    Particles& p = s.particles;
+    const double h = 0.5 * s.dt;
+    for (std::size_t i = lo; i < hi; ++i) {
+        p.velocity[i] += (h * p.inv_mass[i]) * p.force[i];
+        p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
     }
-    return worst;
+}
+
+void team_barrier(int nt) {
+    if (nt > 1) {
+#pragma omp barrier
+    }
+}
+
+// What the team decided after the drift; every thread reaches the same answer from the
+// shared scratch, so no thread has to tell the others.
+enum class AfterDrift { forces, rebuild, bad_grain };
+
+AfterDrift after_drift(const System& s, int nt, double lim2, std::int64_t& bad) {
+    double moved2 = 0;
+    bad = -1;
+    for (int u = 0; u < nt; ++u) {
+        const ThreadScratch& o = s.scratch[static_cast<std::size_t>(u)];
+        moved2 = std::max(moved2, o.moved2);
+        if (o.bad >= 0 && bad < 0) bad = o.bad;  // blocks are in index order
+    }
+    if (bad >= 0) return AfterDrift::bad_grain;
+    return moved2 > lim2 ? AfterDrift::rebuild : AfterDrift::forces;
+}
+
+// Phase 1 of a step for thread t of nt: kick and drift its block, then the team's decision.
+AfterDrift drift_phase(System& s, int t, int nt, double lim2, std::int64_t& bad) {
+    const std::size_t n = s.particles.size();
+    kick_drift(s, block_begin(n, t, nt), block_begin(n, t + 1, nt),
+               s.scratch[static_cast<std::size_t>(t)]);
+    team_barrier(nt);
+    return after_drift(s, nt, lim2, bad);
+}
+
+// Phase 2: forces, the cross-block contributions, and the closing half kick (skipped when the
+// force pass failed: the run stops there).
+void force_phase(System& s, int t, int nt) {
+    const std::size_t n = s.particles.size();
+    force_pass_local(s, t, nt);
+    team_barrier(nt);
+    force_pass_apply_cross(s, t, nt);
+    if (force_pass_failed(s, nt)) return;
+    kick(s, block_begin(n, t, nt), block_begin(n, t + 1, nt));
+}
+
+// One step; the threads stay in one parallel region for it unless the list is rebuilt.
+void step(System& s, int nt, double lim2) {
+    const std::int64_t step0 = s.step;
+    const double time0 = s.time, tip0 = s.cone.tip_z;
+    if (s.cone.active) s.cone.tip_z += s.dt * s.cone.velocity.z;
+    s.time += s.dt;
+    ++s.step;
+    AfterDrift next = AfterDrift::forces;
+    std::int64_t bad = -1;
+    if (nt == 1) {
+        next = drift_phase(s, 0, 1, lim2, bad);
+        if (next == AfterDrift::forces) force_phase(s, 0, 1);
+    } else {
+#pragma omp parallel num_threads(nt)
+        {
+            const int t = omp_get_thread_num();
+            std::int64_t b = -1;
+            const AfterDrift a = drift_phase(s, t, nt, lim2, b);
+            if (a == AfterDrift::forces) force_phase(s, t, nt);
+            if (t == 0) next = a, bad = b;
+        }
+    }
+    if (next == AfterDrift::bad_grain) {
+        // Reported at the step that started, as before the drift.
+        s.step = step0;
+        s.time = time0;
+        s.cone.tip_z = tip0;
+        report_bad_grain(s, static_cast<std::size_t>(bad));
+    }
+    if (next == AfterDrift::rebuild) {
+        rebuild(s);
+        if (nt == 1) {
+            force_phase(s, 0, 1);
+        } else {
+#pragma omp parallel num_threads(nt)
+            force_phase(s, omp_get_thread_num(), nt);
+        }
+    }
+    force_pass_publish(s, nt);
 }
 
 }  // namespace
@@ -86,15 +172,9 @@ void initialize(System& s) {
 
 void advance(System& s, std::int64_t steps) {
     const double lim2 = 0.25 * s.neighbors.skin * s.neighbors.skin;
-    for (std::int64_t k = 0; k < steps; ++k) {
-        const double moved2 = kick(s, true);
-        if (s.cone.active) s.cone.tip_z += s.dt * s.cone.velocity.z;
-        s.time += s.dt;
-        ++s.step;
-        if (moved2 > lim2) rebuild(s);
-        compute_forces(s);
-        kick(s, false);
-    }
+    const int nt = worker_threads(s);
+    ensure_scratch(s, nt);
+    for (std::int64_t k = 0; k < steps; ++k) step(s, nt, lim2);
 }
 
 double kinetic_energy(const System& s) {

@@ -30,6 +30,36 @@ struct StepObservables {
     double max_overlap_ratio = 0;    // max delta / r_min over contacts [-]
 };
 
+// The worst overlap seen by one thread: ratio delta / min(r_i, r_j) and the two grain ids
+// (id_j = -1: the floor, -2: the cone).
+struct OverlapRecord {
+    double ratio = 0;
+    std::int32_t id_i = -1, id_j = -1;
+};
+
+// What one thread of the force pass found, combined in thread order afterwards.
+struct ForceTally {
+    Vec3 cone_force, floor_force;  // [N]
+    std::int64_t contacts = 0;
+    OverlapRecord worst;
+    std::int32_t inside_id = -1;  // a grain whose centre is inside the cone, or -1
+};
+
+// A force and torque that a thread adds to a grain of another thread's block: a pair across
+// the block boundary. Applied by the block's own thread after the pair loops, in thread order.
+struct CrossContribution {
+    std::int32_t index;  // grain index
+    Vec3 force;          // [N]
+    Vec3 torque;         // [N m]
+};
+
+struct alignas(64) ThreadScratch {
+    std::vector<CrossContribution> cross;  // this thread's contributions to other blocks
+    ForceTally tally;
+    double moved2 = 0;        // largest squared displacement since the list build [m^2]
+    std::int64_t bad = -1;    // lowest index of a grain with a bad state after the drift
+};
+
 struct System {
     Particles particles;
     Box box;
@@ -45,8 +75,9 @@ struct System {
     double max_overlap_ratio = 0.05;   // delta / min(r_i, r_j) beyond this stops the run
     StepObservables last;
 
-    // Per-thread force and torque accumulators (scratch, sized on demand).
-    std::vector<std::vector<Vec3>> scratch_force, scratch_torque;
+    // Per-thread scratch of the force pass and the drift (sized on demand, kept between steps
+    // so that a step allocates nothing).
+    std::vector<ThreadScratch> scratch;
 };
 
 // Threads actually used: the requested count, but at most one per kMinGrainsPerThread grains,
@@ -56,6 +87,13 @@ inline constexpr std::size_t kMinGrainsPerThread = 1000;
 inline int worker_threads(const System& s) {
     const auto cap = std::max<std::size_t>(1, s.particles.size() / kMinGrainsPerThread);
     return static_cast<int>(std::min<std::size_t>(std::max(1, s.threads), cap));
+}
+
+// The grains of thread t of nt: the contiguous block [block_begin(n, t, nt), block_begin(n,
+// t + 1, nt)). The grains are sorted by cell, so a block is a compact region of the bed and
+// only the pairs across its boundary touch another thread's grains.
+inline std::size_t block_begin(std::size_t n, int t, int nt) {
+    return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
 }
 
 // Sets up the neighbour list skin/cutoff for the current grains (call after adding grains).

@@ -4,6 +4,9 @@
 // A history that is all zero means "not in contact"; it is reset when the grains separate.
 #pragma once
 
+#include <bit>
+#include <cstdint>
+
 #include "dem/vec3.hpp"
 
 namespace conepen::dem {
@@ -13,8 +16,14 @@ struct ContactHistory {
     Vec3 roll;           // delta_theta_r, relative rolling rotation [rad]
     double twist = 0.0;  // delta_theta_s, relative twisting rotation about n [rad]
 
-    bool active() const { return shear.x != 0 || shear.y != 0 || shear.z != 0 || twist != 0 ||
-                                 roll.x != 0 || roll.y != 0 || roll.z != 0; }
+    // Any bit set in the seven numbers: one OR chain instead of seven compare-and-branch
+    // (a history of -0.0 counts as active; resetting it changes no value).
+    bool active() const {
+        const double v[7] = {shear.x, shear.y, shear.z, roll.x, roll.y, roll.z, twist};
+        std::uint64_t bits = 0;
+        for (double x : v) bits |= std::bit_cast<std::uint64_t>(x);
+        return bits != 0;
+    }
     void reset() { *this = ContactHistory{}; }
 };
 
