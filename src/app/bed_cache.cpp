@@ -18,37 +18,65 @@ std::uint64_t fnv1a(const std::string& s) {
 }
 }  // namespace
 
-std::string bed_cache_key(const Scene& sc, double dt) {
+namespace {
+
+// What the deposition depends on: the grains, their E, nu, e and density, the box, the
+// preparation protocol, dt, seed and skin (not mu_gg, mu_og or chi: dem::deposit_bed).
+std::string deposit_key_text(const Scene& sc, double dt) {
     const MaterialSpec& m = sc.material;
     const BedSpec& b = sc.bed;
-    std::string k = fmt::format("conepen {} bed v1|", kVersion);
+    std::string k = fmt::format("conepen {} deposit v1|", kVersion);
     for (double d : m.diameters) k += fmt::format("{:.17g},", d);
     for (double r : m.number_ratio) k += fmt::format("{:.17g},", r);
-    k += fmt::format("|{:.17g}|{:.17g}|{:.17g}|{:.17g}|{:.17g}|{:.17g}|{:.17g}|", m.density,
-                     m.youngs_modulus, m.poisson_ratio, m.restitution, m.friction_grain_grain,
-                     m.friction_object_grain, m.rolling_chi);
+    k += fmt::format("|{:.17g}|{:.17g}|{:.17g}|{:.17g}|", m.density, m.youngs_modulus,
+                     m.poisson_ratio, m.restitution);
     k += fmt::format("{:.17g}|{:.17g}|{:.17g}|{:.17g}|{:.17g}|{}{}|", b.width, b.depth, b.height,
                      b.packing_fraction, b.grain_scale, b.periodic_x, b.periodic_y);
     k += fmt::format("{:.17g}|{:.17g}|{:.17g}|{:.17g}|", b.preparation.friction,
                      b.preparation.rolling_chi, b.preparation.kinetic_energy_per_grain,
                      b.preparation.max_time);
     k += fmt::format("{:.17g}|{}|{:.17g}", dt, sc.numerics.seed, sc.numerics.skin);
-    return fmt::format("{:016x}", fnv1a(k));
+    return k;
+}
+
+}  // namespace
+
+std::string bed_deposit_key(const Scene& sc, double dt) {
+    return fmt::format("{:016x}", fnv1a(deposit_key_text(sc, dt)));
+}
+
+std::string bed_cache_key(const Scene& sc, double dt) {
+    const MaterialSpec& m = sc.material;
+    return fmt::format("{:016x}", fnv1a(fmt::format("{}|bed v2|{:.17g}|{:.17g}|{:.17g}",
+                                                    deposit_key_text(sc, dt),
+                                                    m.friction_grain_grain,
+                                                    m.friction_object_grain, m.rolling_chi)));
 }
 
 dem::BedReport prepare_or_load_bed(dem::System& s, const Scene& sc, const std::string& cache_dir,
                                    const dem::BedProgress& progress, bool* from_cache) {
     if (from_cache) *from_cache = false;
     if (cache_dir.empty()) return dem::prepare_bed(s, sc, progress);
+    namespace fs = std::filesystem;
     const std::string key = bed_cache_key(sc, s.dt);
-    const std::string path = (std::filesystem::path(cache_dir) / ("bed_" + key + ".h5")).string();
-    if (load_state_file(path, s, key)) {
+    const std::string bed_path = (fs::path(cache_dir) / ("bed_" + key + ".h5")).string();
+    if (load_state_file(bed_path, s, key)) {
         if (from_cache) *from_cache = true;
         return dem::measure_bed(s, sc);
     }
-    dem::BedReport b = dem::prepare_bed(s, sc, progress);
-    std::filesystem::create_directories(cache_dir);
-    save_state_file(path, s, key);
+    // The deposited bed is shared by the materials that differ only in friction and chi.
+    const std::string dkey = bed_deposit_key(sc, s.dt);
+    const std::string deposit_path = (fs::path(cache_dir) / ("deposit_" + dkey + ".h5")).string();
+    dem::SettleResult deposition;
+    if (!load_state_file(deposit_path, s, dkey)) {
+        deposition = dem::deposit_bed(s, sc, progress);
+        fs::create_directories(cache_dir);
+        save_state_file(deposit_path, s, dkey);
+    } else if (progress) {
+        progress("deposited bed loaded from the cache", 0.0, 0.0);
+    }
+    dem::BedReport b = dem::relax_bed(s, sc, deposition, progress);
+    save_state_file(bed_path, s, key);
     return b;
 }
 

@@ -1,7 +1,7 @@
 // The bed cache: a settled bed is saved under a key made of every input that shapes it
 // (material, bed and preparation, dt, seed, skin, conepen version), so that all cones of a
-// material at one fidelity share one deposition. A changed input gives a new key, never a
-// stale bed.
+// material at one fidelity share one bed, and all materials of equal grains and stiffness one
+// deposition. A changed input gives a new key, never a stale bed.
 #pragma once
 
 #include <string>
@@ -12,6 +12,9 @@
 namespace conepen::app {
 
 std::string bed_cache_key(const Scene& sc, double dt);
+// The key of the deposited bed before relaxation, which leaves out mu_gg, mu_og and chi: the
+// cache keeps it as well, so Types A-D of a study deposit once and relax four times.
+std::string bed_deposit_key(const Scene& sc, double dt);
 
 // Loads the bed from `cache_dir` if present, else prepares it and stores it there. An empty
 // cache_dir disables the cache. `from_cache` tells which happened.

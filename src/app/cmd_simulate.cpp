@@ -1,25 +1,113 @@
-// `conepen simulate SCENE.toml -o RUN.h5`: prepare the bed, push the cone, store the run.
+// `conepen simulate SCENE.toml -o RUN.h5 [--resume]`: prepare the bed, push the cone, store
+// the run. While it runs, everything needed to continue lives in RUN.h5.checkpoint/ (see
+// checkpoint.hpp): a checkpoint at the end of bed preparation, then every
+// --checkpoint-every seconds of wall time and on SIGINT/SIGTERM; RUN.h5 is assembled from it
+// at the end and the folder removed.
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-
-#include <CLI/CLI.hpp>
-
 #include <memory>
 
 #include "app/bed_cache.hpp"
+#include "app/checkpoint.hpp"
 #include "app/commands.hpp"
 #include "app/progress.hpp"
 #include "app/run_output.hpp"
+#include "app/simulate_sandpile.hpp"
+#include "app/stop_signal.hpp"
+#include "core/error.hpp"
 #include "core/scene.hpp"
 #include "core/time_step.hpp"
+#include "core/version.hpp"
 #include "dem/integrator.hpp"
 #include "dem/scene_setup.hpp"
 
 namespace conepen::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string resume_hint(const Scene& sc, const std::string& out_path) {
+    return fmt::format("conepen simulate {} -o {} --resume",
+                       sc.source_path.empty() ? "SCENE.toml" : sc.source_path, out_path);
+}
+
+// Why the checkpoint in `dir` cannot continue this run ("" when it can).
+std::string mismatch(const Checkpoint& c, const Scene& sc, int threads) {
+    if (c.scene_toml != sc.resolved_toml)
+        return "it belongs to a different scene (the resolved scene differs)";
+    if (c.threads != threads)
+        return fmt::format(
+            "it was written with {} thread(s) and this run has {}: the result "
+            "would not equal an uninterrupted run bit for bit",
+            c.threads, threads);
+    return "";
+}
+
+// Applies `use` to the checkpoint folder; true when the run resumes from it.
+bool decide_resume(const Scene& sc, int threads, const std::string& dir,
+                   const std::string& out_path, CheckpointUse use, bool quiet) {
+    const std::string state = dir + "/state.h5";
+    if (!has_checkpoint(dir)) {
+        if (use == CheckpointUse::resume)
+            throw InputError({state, 0, ""}, "", "nothing to resume: no checkpoint of " + out_path,
+                             "a run started earlier with -o " + out_path);
+        remove_checkpoint(dir);  // leftovers of a run stopped before its first checkpoint
+        return false;
+    }
+    if (use == CheckpointUse::refuse)
+        throw InputError({state, 0, ""}, "",
+                         "a checkpoint of an unfinished run of " + out_path +
+                             " exists and is not reused without --resume",
+                         "add --resume to continue it, or delete " + dir + " to start over");
+    const Checkpoint c = read_checkpoint_header(dir);
+    const std::string why = mismatch(c, sc, threads);
+    if (why.empty()) {
+        if (c.git_commit != kGitCommit && !quiet)
+            fmt::print(stderr,
+                       "conepen: note: the checkpoint was written by conepen {} ({}), "
+                       "this is {} ({})\n",
+                       c.conepen_version, c.git_commit, kVersion, kGitCommit);
+        return true;
+    }
+    if (use == CheckpointUse::resume)
+        throw InputError({state, 0, c.threads != threads ? "threads" : "scene"},
+                         c.threads != threads ? std::to_string(c.threads) : "",
+                         "cannot resume from this checkpoint: " + why,
+                         c.threads != threads ? fmt::format("--threads {}", c.threads)
+                                              : "the scene the run was started with");
+    if (!quiet)
+        fmt::print(stderr, "conepen: the checkpoint in {} is not used ({}); starting over\n", dir,
+                   why);
+    remove_checkpoint(dir);
+    return false;
+}
+
+// RUN.h5 from the checkpoint folder and the final state, written to RUN.h5.partial and
+// renamed into place.
+void write_run_file(const std::string& out_path, const std::string& dir, const Scene& sc,
+                    const dem::System& s, const Checkpoint& ck, double t_r, int threads,
+                    double wall) {
+    RunWriter w(out_path);
+    w.write_scene(sc.source_text, sc.resolved_toml, scene_scalars(sc, s.dt, t_r));
+    w.write_group_scalars("bed", bed_scalars(ck.bed));
+    w.write_series(ck.series);
+    for (std::int64_t k = 0; k < ck.frames; ++k) w.write_frame(load_checkpoint_frame(dir, k));
+    w.write_frame(frame_of(s, ck.bed.surface_z, sc.outputs));  // the end state
+    w.write_provenance(provenance_now(threads, wall));
+    w.finish();
+}
+
+}  // namespace
 
 int resolve_threads(const GlobalOptions& g, const Scene& sc) {
     if (g.threads > 0) return g.threads;
@@ -28,36 +116,84 @@ int resolve_threads(const GlobalOptions& g, const Scene& sc) {
 }
 
 SimulateResult simulate(const std::string& scene_path, const std::string& out_path,
-                        const GlobalOptions& g) {
-    return simulate_scene(load_scene(scene_path), out_path, g, "");
+                        const GlobalOptions& g, CheckpointUse use) {
+    return simulate_scene(load_scene(scene_path), out_path, g, "", use);
 }
 
-SimulateResult simulate_scene(const Scene& sc, const std::string& out_path,
-                              const GlobalOptions& g, const std::string& bed_cache) {
-    const auto t0 = std::chrono::steady_clock::now();
+SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, const GlobalOptions& g,
+                              const std::string& bed_cache, CheckpointUse use) {
+    if (sc.kind == "sandpile") return simulate_sandpile(sc, out_path, g);
+    const auto t0 = Clock::now();
     const int threads = resolve_threads(g, sc);
     dem::System s = dem::system_for_scene(sc, threads);
     const auto d = sc.scaled_diameters();
     const double t_r = rayleigh_time(sc.material, 0.5 * *std::min_element(d.begin(), d.end()));
     if (!g.quiet)
-        fmt::print(stderr, "conepen: scene '{}': Rayleigh time T_R = {:.4g} s, dt = {:.4g} s "
-                           "({:.3f} T_R), {} thread(s)\n",
+        fmt::print(stderr,
+                   "conepen: scene '{}': Rayleigh time T_R = {:.4g} s, dt = {:.4g} s "
+                   "({:.3f} T_R), {} thread(s)\n",
                    sc.name, t_r, s.dt, s.dt / t_r, threads);
 
     std::filesystem::path out(out_path);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-    RunWriter w(out_path);
-    w.write_scene(sc.source_text, sc.resolved_toml, scene_scalars(sc, s.dt, t_r));
+    const std::string dir = checkpoint_dir(out_path);
+    const bool resumed = decide_resume(sc, threads, dir, out_path, use, g.quiet);
+    StopSignals signals;
 
-    const dem::BedReport bed = prepare_or_load_bed_reporting(s, sc, bed_cache, "bed", g.quiet);
-    w.write_group_scalars("bed", bed_scalars(bed));
+    Checkpoint ck;
+    double wall_before = 0;  // wall time of the sessions before this one [s]
+    auto save = [&] {
+        ck.wall_s = wall_before + seconds_since(t0);
+        save_checkpoint(dir, ck, s);
+    };
+    if (resumed) {
+        ck = load_checkpoint(dir, s);
+        wall_before = ck.wall_s;
+        if (!g.quiet)
+            fmt::print(stderr,
+                       "conepen: resuming from the checkpoint in {} at step {} ({}, "
+                       "{} of {} push steps)\n",
+                       dir, s.step, ck.phase, ck.penetration.steps_done,
+                       ck.penetration.total_steps);
+    } else {
+        ck.scene_toml = sc.resolved_toml;
+        ck.threads = threads;
+        ck.conepen_version = kVersion;
+        ck.git_commit = kGitCommit;
+        Progress pr("bed", g.quiet);
+        bool cached = false;
+        ck.bed = prepare_or_load_bed(
+            s, sc, bed_cache,
+            [&](const char* phase, double t, double ke) {
+                if (StopSignals::requested())
+                    throw Interrupted(
+                        "interrupted while the bed was being prepared; nothing "
+                        "was saved (a bed cannot be checkpointed while it "
+                        "settles): run the command again");
+                pr.note(fmt::format("{}: t = {:.3f} s, KE/grain = {:.2e} J", phase, t, ke));
+            },
+            &cached);
+        if (cached) pr.note("bed loaded from the cache");
+        pr.done(fmt::format("{} grains, psi_bulk = {:.4f}, z_s = {:.2f} mm", ck.bed.grains,
+                            ck.bed.psi_bulk, 1e3 * ck.bed.surface_z));
+        ck.phase = "bed";
+        save();
+    }
+    const dem::BedReport& bed = ck.bed;
+    auto interrupted = [&] {
+        save();
+        return Interrupted(fmt::format(
+            "interrupted by signal {} at step {}; checkpoint saved in {}; resume with: {}",
+            StopSignals::signal(), s.step, dir, resume_hint(sc, out_path)));
+    };
+    if (StopSignals::requested()) throw interrupted();
+
     const std::int64_t steps_before = s.step;
-
-    Series series;
     if (sc.kind == "penetration") {
         Progress pr("penetration", g.quiet);
         dem::PenetrationHooks hooks;
         hooks.sample = [&](const dem::PenetrationSample& p) {
+            Series& series = ck.series;
             series.step.push_back(p.step);
             series.time.push_back(p.time);
             series.tip_z.push_back(p.tip_z);
@@ -68,21 +204,46 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path,
             series.kinetic_energy.push_back(p.kinetic_energy);
             series.contact_count.push_back(p.contacts);
         };
-        hooks.frame = [&](const dem::System& sys, double) { w.write_frame(frame_of(sys, bed.surface_z, sc.outputs)); };
+        hooks.frame = [&](const dem::System& sys, double) {
+            save_checkpoint_frame(dir, ck.frames, frame_of(sys, bed.surface_z, sc.outputs));
+            ++ck.frames;
+        };
         hooks.progress = [&](double f) {
             pr.update(f, fmt::format("z_p = {:.2f} mm, F_z = {:.3g} N",
                                      1e3 * (bed.surface_z - s.cone.tip_z), s.last.cone_force.z));
         };
-        dem::run_penetration(s, sc, bed, hooks);
+        const double every = g.checkpoint_every_s;
+        auto next_checkpoint = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                  std::chrono::duration<double>(every));
+        hooks.keep_going = [&](const dem::System&) {
+            if (StopSignals::requested()) return false;
+            if (every > 0 && Clock::now() >= next_checkpoint) {
+                save();
+                next_checkpoint = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                     std::chrono::duration<double>(every));
+            }
+            return true;
+        };
+        if (ck.phase == "bed") {
+            ck.penetration = dem::begin_penetration(s, sc, bed, hooks);
+            ck.phase = "penetration";
+        }
+        bool finished = false;
+        try {
+            finished = dem::continue_penetration(s, sc, bed, ck.penetration, hooks);
+        } catch (const RuntimeFailure& e) {
+            throw RuntimeFailure(fmt::format(
+                "{}\n  the last checkpoint is kept in {} (--resume would repeat the failure; "
+                "delete it to start over with a changed scene)",
+                e.what(), dir));
+        }
+        if (!finished) throw interrupted();
         pr.done(fmt::format("z_p = {:.2f} mm, F_z = {:.3g} N", 1e3 * (bed.surface_z - s.cone.tip_z),
                             s.last.cone_force.z));
     }
-    w.write_series(series);
-    w.write_frame(frame_of(s, bed.surface_z, sc.outputs));  // the end state
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    w.write_provenance(provenance_now(threads, wall));
-    w.finish();
+    const double wall = wall_before + seconds_since(t0);
+    write_run_file(out_path, dir, sc, s, ck, t_r, threads, wall);
+    remove_checkpoint(dir);
 
     SimulateResult r;
     r.run_path = out_path;
@@ -93,22 +254,30 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path,
     r.surface_z = bed.surface_z;
     r.particle_steps_per_s = static_cast<double>(s.particles.size()) * s.step / wall;
     if (!g.quiet)
-        fmt::print(stderr, "conepen: wrote {} ({} grains, {} steps of which {} penetration, "
-                           "{}, {:.3g} particle-steps/s)\n",
-                   out_path, r.grains, r.steps, s.step - steps_before, format_duration(wall),
+        fmt::print(stderr,
+                   "conepen: wrote {} ({} grains, {} steps of which {} penetration{}, "
+                   "{}, {:.3g} particle-steps/s)\n",
+                   out_path, r.grains, r.steps, s.step - steps_before,
+                   resumed ? " in this session" : "", format_duration(wall),
                    r.particle_steps_per_s);
     return r;
 }
 
 void register_simulate(CLI::App& cli, const GlobalOptions& g, CommandAction& action) {
-    struct Args { std::string scene, out; };
+    struct Args {
+        std::string scene, out;
+        bool resume = false;
+    };
     auto a = std::make_shared<Args>();
     auto* sub = cli.add_subcommand("simulate", "prepare the bed, push the cone, write RUN.h5");
     sub->add_option("scene", a->scene, "scene file (TOML)")->required();
     sub->add_option("-o,--output", a->out, "run file to write (HDF5)")->required();
+    sub->add_flag("--resume", a->resume,
+                  "continue from RUN.h5.checkpoint/ (same scene and thread count)");
     sub->callback([a, &g, &action] {
         action = [a, &g] {
-            simulate(a->scene, a->out, g);
+            simulate(a->scene, a->out, g,
+                     a->resume ? CheckpointUse::resume : CheckpointUse::refuse);
             return 0;
         };
     });

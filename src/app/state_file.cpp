@@ -38,27 +38,32 @@ void narrow(const std::vector<std::int64_t>& in, std::vector<I>& v) {
 
 }  // namespace
 
-void write_state(hid_t g, const dem::System& s) {
+void write_state(hid_t g, const dem::System& s, bool compress) {
     const dem::Particles& p = s.particles;
-    h5::write_ints(g, "id", widen(p.id), "1", true);
-    h5::write_doubles(g, "radius", p.radius, 1, "m", true);
-    h5::write_doubles(g, "inv_mass", p.inv_mass, 1, "1/kg", true);
-    h5::write_doubles(g, "inv_inertia", p.inv_inertia, 1, "1/(kg m^2)", true);
-    h5::write_doubles(g, "position", flat(p.position), 3, "m", true);
-    h5::write_doubles(g, "velocity", flat(p.velocity), 3, "m/s", true);
-    h5::write_doubles(g, "omega", flat(p.omega), 3, "rad/s", true);
-    h5::write_doubles(g, "force", flat(p.force), 3, "N", true);
-    h5::write_doubles(g, "torque", flat(p.torque), 3, "N m", true);
+    h5::write_ints(g, "id", widen(p.id), "1", compress);
+    h5::write_doubles(g, "radius", p.radius, 1, "m", compress);
+    h5::write_doubles(g, "inv_mass", p.inv_mass, 1, "1/kg", compress);
+    h5::write_doubles(g, "inv_inertia", p.inv_inertia, 1, "1/(kg m^2)", compress);
+    h5::write_doubles(g, "position", flat(p.position), 3, "m", compress);
+    h5::write_doubles(g, "velocity", flat(p.velocity), 3, "m/s", compress);
+    h5::write_doubles(g, "omega", flat(p.omega), 3, "rad/s", compress);
+    h5::write_doubles(g, "force", flat(p.force), 3, "N", compress);
+    h5::write_doubles(g, "torque", flat(p.torque), 3, "N m", compress);
     // Histories: shear [m] x3, roll [rad] x3, twist [rad].
-    h5::write_doubles(g, "floor_history", flat(p.floor_history), 7, "m m m rad rad rad rad", true);
-    h5::write_doubles(g, "cone_history", flat(p.cone_history), 7, "m m m rad rad rad rad", true);
+    const std::string history_units = "m m m rad rad rad rad";
+    h5::write_doubles(g, "floor_history", flat(p.floor_history), 7, history_units, compress);
+    h5::write_doubles(g, "cone_history", flat(p.cone_history), 7, history_units, compress);
     const dem::NeighborList& nl = s.neighbors;
-    h5::write_ints(g, "list_offset", widen(nl.offset), "1", true);
-    h5::write_ints(g, "list_partner", widen(nl.partner), "1", true);
-    h5::write_ints(g, "list_partner_id", widen(nl.partner_id), "1", true);
-    h5::write_ints(g, "list_owner_id", widen(nl.owner_id), "1", true);
-    h5::write_doubles(g, "list_history", flat(nl.history), 7, "m m m rad rad rad rad", true);
-    h5::write_doubles(g, "list_reference_position", flat(nl.reference_position), 3, "m", true);
+    h5::write_ints(g, "list_offset", widen(nl.offset), "1", compress);
+    h5::write_ints(g, "list_partner", widen(nl.partner), "1", compress);
+    h5::write_ints(g, "list_partner_id", widen(nl.partner_id), "1", compress);
+    h5::write_ints(g, "list_owner_id", widen(nl.owner_id), "1", compress);
+    h5::write_doubles(g, "list_history", flat(nl.history), 7, history_units, compress);
+    h5::write_doubles(g, "list_reference_position", flat(nl.reference_position), 3, "m", compress);
+    // The per-pair constants of the build, so that a checkpoint continues without a rebuild.
+    h5::write_doubles(g, "list_r_eff", nl.r_eff, 1, "m", compress);
+    h5::write_doubles(g, "list_sqrt_m_eff", nl.sqrt_m_eff, 1, "kg^0.5", compress);
+    h5::write_doubles(g, "list_inv_r_min", nl.inv_r_min, 1, "1/m", compress);
     h5::write_attr(g, "list_builds", nl.builds);
     h5::write_attr(g, "list_skin", nl.skin);
     h5::write_attr(g, "list_cutoff", nl.cutoff);
@@ -68,6 +73,13 @@ void write_state(hid_t g, const dem::System& s) {
     h5::write_attr(g, "cone_tip_z", s.cone.tip_z);
     h5::write_attr(g, "cone_active", static_cast<std::int64_t>(s.cone.active));
     h5::write_attr(g, "box_z_max", s.box.z_max);
+    // Observables of the last force evaluation (progress lines read them before the next step).
+    h5::write_doubles(g, "last_cone_force", {s.last.cone_force.x, s.last.cone_force.y,
+                                             s.last.cone_force.z}, 1, "N");
+    h5::write_doubles(g, "last_floor_force", {s.last.floor_force.x, s.last.floor_force.y,
+                                              s.last.floor_force.z}, 1, "N");
+    h5::write_attr(g, "last_contact_count", s.last.contact_count);
+    h5::write_attr(g, "last_max_overlap_ratio", s.last.max_overlap_ratio);
 }
 
 void read_state(hid_t g, dem::System& s) {
@@ -94,6 +106,17 @@ void read_state(hid_t g, dem::System& s) {
     narrow(h5::read_ints(g, "list_owner_id"), nl.owner_id);
     unflat(h5::read_doubles(g, "list_history"), nl.history);
     unflat(h5::read_doubles(g, "list_reference_position"), nl.reference_position);
+    // Absent from bed-cache files of earlier versions: empty, and the next build fills them.
+    auto optional = [g](const char* name) {
+        return h5::exists(g, name) ? h5::read_doubles(g, name) : std::vector<double>{};
+    };
+    nl.r_eff = optional("list_r_eff");
+    nl.sqrt_m_eff = optional("list_sqrt_m_eff");
+    nl.inv_r_min = optional("list_inv_r_min");
+    if (!nl.r_eff.empty() &&
+        (nl.r_eff.size() != nl.partner.size() || nl.sqrt_m_eff.size() != nl.partner.size() ||
+         nl.inv_r_min.size() != nl.partner.size()))
+        throw RuntimeFailure("state: pair arrays differ in length");
     nl.builds = h5::read_attr_int(g, "list_builds");
     nl.skin = h5::read_attr_double(g, "list_skin");
     nl.cutoff = h5::read_attr_double(g, "list_cutoff");
@@ -103,6 +126,15 @@ void read_state(hid_t g, dem::System& s) {
     s.cone.tip_z = h5::read_attr_double(g, "cone_tip_z");
     s.cone.active = h5::read_attr_int(g, "cone_active") != 0;
     s.box.z_max = h5::read_attr_double(g, "box_z_max");
+    if (h5::exists(g, "last_cone_force")) {
+        const auto c = h5::read_doubles(g, "last_cone_force");
+        const auto f = h5::read_doubles(g, "last_floor_force");
+        if (c.size() != 3 || f.size() != 3) throw RuntimeFailure("state: bad last_*_force");
+        s.last.cone_force = {c[0], c[1], c[2]};
+        s.last.floor_force = {f[0], f[1], f[2]};
+        s.last.contact_count = h5::read_attr_int(g, "last_contact_count");
+        s.last.max_overlap_ratio = h5::read_attr_double(g, "last_max_overlap_ratio");
+    }
 }
 
 void save_state_file(const std::string& path, const dem::System& s, const std::string& key) {

@@ -1,8 +1,10 @@
 // The engine's whole state in an HDF5 group, bit for bit: grains in their current order,
-// forces of the last evaluation, wall and pair contact histories, the neighbour list with its
-// reference positions and build count, the clock and the cone. Restoring it and continuing
-// gives exactly the run that was never interrupted (same thread count). Used for the bed
-// cache (a settled bed reused by every cone of a study) and for checkpoints.
+// forces and observables of the last evaluation, wall and pair contact histories, the
+// neighbour list with its per-pair constants, reference positions and build count, the clock
+// and the cone. Restoring it and continuing gives exactly the run that was never interrupted
+// (same thread count): any field that the engine carries from one step to the next must be
+// saved here. Used for the bed cache (a settled bed reused by every cone of a study) and for
+// checkpoints (app/checkpoint.hpp).
 #pragma once
 
 #include <hdf5.h>
@@ -13,7 +15,9 @@
 
 namespace conepen::app {
 
-void write_state(hid_t group, const dem::System& s);
+// `compress`: chunked + deflate (a third of the size; the bed cache); without, about 4x faster
+// to write (the checkpoints of a running run).
+void write_state(hid_t group, const dem::System& s, bool compress = true);
 // Restores into `s`, which must come from system_for_scene of the same scene (materials, box
 // and dt are the scene's; the state file supplies everything that evolves).
 void read_state(hid_t group, dem::System& s);

@@ -1,5 +1,7 @@
 #include "dem/scene_setup.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -74,14 +76,13 @@ BedReport measure_bed(const System& s, const Scene& sc) {
     return b;
 }
 
-BedReport prepare_bed(System& s, const Scene& sc, const BedProgress& progress) {
+SettleResult deposit_bed(System& s, const Scene& sc, const BedProgress& progress) {
     const auto d = sc.scaled_diameters();
     const std::int64_t n = grain_count_for(s.box.lx * s.box.ly, sc.bed.height,
                                            sc.bed.packing_fraction, d, sc.material.number_ratio);
     if (n < 1) throw RuntimeFailure("the bed would hold no grain");
     insert_lattice(s, d, sc.material.number_ratio, n, sc.numerics.seed);
     prepare_neighbors(s, sc.numerics.skin * mean_diameter(sc));
-    const Materials final_materials = s.materials;
     const PreparationSpec& prep = sc.bed.preparation;
     s.materials = materials_for(sc.material, prep.friction, prep.rolling_chi);
     initialize(s);
@@ -89,36 +90,66 @@ BedReport prepare_bed(System& s, const Scene& sc, const BedProgress& progress) {
     double z_top = 0;
     for (const auto& x : s.particles.position) z_top = std::max(z_top, x.z);
     const double fall = std::sqrt(2 * z_top / 9.81);
-    const double ke = prep.kinetic_energy_per_grain;
-    auto report = [&](const char* phase) {
-        return [&, phase](double t, double e) { if (progress) progress(phase, t, e); };
-    };
-    BedReport b;
-    b.preparation = settle(s, ke, prep.max_time, 1.5 * fall, report("preparing bed"));
-    s.materials = final_materials;
-    b.relaxation = settle(s, ke, prep.max_time, 0.02, report("relaxing bed"));
-    const BedReport m = measure_bed(s, sc);
-    b.grains = m.grains;
-    b.mean_diameter = m.mean_diameter;
-    b.surface_z = m.surface_z;
-    b.psi_bulk = m.psi_bulk;
-    b.axis_x = m.axis_x;
-    b.axis_y = m.axis_y;
+    return settle(s, prep.kinetic_energy_per_grain, prep.max_time, 1.5 * fall,
+                  [&](double t, double e) { if (progress) progress("preparing bed", t, e); });
+}
+
+BedReport relax_bed(System& s, const Scene& sc, const SettleResult& deposition,
+                    const BedProgress& progress) {
+    const PreparationSpec& prep = sc.bed.preparation;
+    s.materials = materials_for(sc.material, sc.material.friction_grain_grain,
+                                sc.material.rolling_chi);
+    const SettleResult relaxation =
+        settle(s, prep.kinetic_energy_per_grain, prep.max_time, 0.02,
+               [&](double t, double e) { if (progress) progress("relaxing bed", t, e); });
+    BedReport b = measure_bed(s, sc);
+    b.preparation = deposition;
+    b.relaxation = relaxation;
     return b;
 }
 
-PenetrationReport run_penetration(System& s, const Scene& sc, const BedReport& bed,
-                                  const PenetrationHooks& hooks) {
-    PenetrationReport rep;
+BedReport prepare_bed(System& s, const Scene& sc, const BedProgress& progress) {
+    const SettleResult deposition = deposit_bed(s, sc, progress);
+    return relax_bed(s, sc, deposition, progress);
+}
+
+namespace {
+
+std::vector<double> sorted_frame_depths(const Scene& sc, double final_depth) {
+    std::vector<double> depths = sc.outputs.frame_depths;
+    for (int k = 1; k <= sc.outputs.frames_per_run; ++k)
+        depths.push_back(final_depth * k / sc.outputs.frames_per_run);
+    std::sort(depths.begin(), depths.end());
+    return depths;
+}
+
+void emit_sample(const System& s, const BedReport& bed, const PenetrationHooks& hooks) {
+    if (!hooks.sample) return;
+    hooks.sample({s.step, s.time, s.cone.tip_z, bed.surface_z - s.cone.tip_z, s.last.cone_force,
+                  kinetic_energy(s), s.last.contact_count});
+}
+
+}  // namespace
+
+PenetrationState begin_penetration(System& s, const Scene& sc, const BedReport& bed,
+                                   const PenetrationHooks& hooks) {
+    // A bed too sparse for a surface (one grain, a few grains: psi_bulk 0 between 2 d and the
+    // expected surface) gives z_s = 0/0 or inf: refuse rather than push from a NaN height.
+    if (!(std::isfinite(bed.surface_z) && bed.surface_z > 0 && bed.psi_bulk > 0))
+        throw RuntimeFailure(fmt::format(
+            "the bed has no measurable free surface ({} grain(s), psi_bulk = {:.3g}, z_s = {:.3g} "
+            "m): too few grains to push a cone into; raise bed.packing_fraction or bed.height",
+            bed.grains, bed.psi_bulk, bed.surface_z));
+    PenetrationState st;
     // Start start_gap above z_s, raised just enough that no grain touches the cone: the
     // lowest such tip height, found by bisection (raising the cone only removes contacts).
     auto touches_any = [&](double tip_z) {
         Cone c = s.cone;
         c.tip_z = tip_z;
         const ConeShapeCache shape(c);
-        for (std::size_t i = 0; i < s.particles.size(); ++i)
-            if (cone_contact(c, shape, s.box, s.particles.position[i], s.particles.radius[i]).touching)
-                return true;
+        const Particles& p = s.particles;
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (cone_contact(c, shape, s.box, p.position[i], p.radius[i]).touching) return true;
         return false;
     };
     double lo = bed.surface_z + sc.intruder.start_gap;
@@ -135,46 +166,65 @@ PenetrationReport run_penetration(System& s, const Scene& sc, const BedReport& b
     }
     s.cone.tip_z = lo;
     s.cone.active = true;
-    rep.start_tip_z = s.cone.tip_z;
-    rep.final_depth = sc.intruder.final_depth();
-    const double travel = s.cone.tip_z - (bed.surface_z - rep.final_depth);
-    const auto total = static_cast<std::int64_t>(std::ceil(travel / (sc.intruder.speed * s.dt)));
+    st.start_tip_z = s.cone.tip_z;
+    st.final_depth = sc.intruder.final_depth();
+    const double travel = s.cone.tip_z - (bed.surface_z - st.final_depth);  // [m]
+    const double steps = std::ceil(travel / (sc.intruder.speed * s.dt));
+    if (!(steps >= 1 && steps < 9e18))
+        throw RuntimeFailure(fmt::format("the push from tip height {:.6g} m to z_p = {:.6g} m at "
+                                         "{:.6g} m/s would take {:.6g} steps of {:.3g} s",
+                                         s.cone.tip_z, st.final_depth, sc.intruder.speed, steps,
+                                         s.dt));
+    st.total_steps = static_cast<std::int64_t>(steps);
+    st.start_time = s.time;
+    initialize(s);  // forces with the cone in place
+    emit_sample(s, bed, hooks);
+    return st;
+}
 
-    std::vector<double> depths = sc.outputs.frame_depths;
-    for (int k = 1; k <= sc.outputs.frames_per_run; ++k)
-        depths.push_back(rep.final_depth * k / sc.outputs.frames_per_run);
-    std::sort(depths.begin(), depths.end());
-    std::size_t next_frame = 0;
+bool continue_penetration(System& s, const Scene& sc, const BedReport& bed,
+                          PenetrationState& st, const PenetrationHooks& hooks,
+                          const EnergyWatchSettings& watch_settings) {
+    const std::vector<double> depths = sorted_frame_depths(sc, st.final_depth);
     std::vector<double> times = sc.outputs.frame_times;
     std::sort(times.begin(), times.end());
-    std::size_t next_time = 0;
-    const double t_start = s.time;
-
-    initialize(s);  // forces with the cone in place
+    const auto n_depths = static_cast<std::int64_t>(depths.size());
+    const auto n_times = static_cast<std::int64_t>(times.size());
+    const std::int64_t total = st.total_steps;
     const int every = sc.numerics.force_every;
-    auto emit_sample = [&] {
-        if (!hooks.sample) return;
-        hooks.sample({s.step, s.time, s.cone.tip_z, bed.surface_z - s.cone.tip_z,
-                      s.last.cone_force, kinetic_energy(s), s.last.contact_count});
-    };
-    emit_sample();
     const std::int64_t progress_every = std::max<std::int64_t>(every, total / 200);
-    for (std::int64_t k = 0; k < total; ++k) {
+    EnergyWatch watch(watch_settings);
+    watch.start(s);
+    while (st.steps_done < total) {
         advance(s, 1);
-        ++rep.steps;
+        watch.after_step(s);
+        const std::int64_t k1 = ++st.steps_done;
         const double depth = bed.surface_z - s.cone.tip_z;
-        if ((k + 1) % every == 0 || k + 1 == total) emit_sample();
-        while (next_frame < depths.size() && depth >= depths[next_frame] - 1e-12) {
+        if (k1 % every == 0 || k1 == total) emit_sample(s, bed, hooks);
+        while (st.next_frame < n_depths && depth >= depths[st.next_frame] - 1e-12) {
             if (hooks.frame) hooks.frame(s, depth);
-            ++next_frame;
+            ++st.next_frame;
         }
-        while (next_time < times.size() && s.time - t_start >= times[next_time] - 1e-15) {
+        while (st.next_time < n_times && s.time - st.start_time >= times[st.next_time] - 1e-15) {
             if (hooks.frame) hooks.frame(s, depth);
-            ++next_time;
+            ++st.next_time;
         }
-        if (hooks.progress && (k + 1) % progress_every == 0)
-            hooks.progress(static_cast<double>(k + 1) / total);
+        if (hooks.progress && k1 % progress_every == 0)
+            hooks.progress(static_cast<double>(k1) / total);
+        if (hooks.keep_going && !hooks.keep_going(s)) break;
     }
+    return st.finished();
+}
+
+PenetrationReport run_penetration(System& s, const Scene& sc, const BedReport& bed,
+                                  const PenetrationHooks& hooks,
+                                  const EnergyWatchSettings& watch) {
+    PenetrationState st = begin_penetration(s, sc, bed, hooks);
+    continue_penetration(s, sc, bed, st, hooks, watch);
+    PenetrationReport rep;
+    rep.steps = st.steps_done;
+    rep.start_tip_z = st.start_tip_z;
+    rep.final_depth = st.final_depth;
     return rep;
 }
 

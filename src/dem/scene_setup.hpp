@@ -19,6 +19,7 @@
 
 #include "core/scene.hpp"
 #include "dem/bed.hpp"
+#include "dem/energy_watch.hpp"
 #include "dem/system.hpp"
 
 namespace conepen::dem {
@@ -39,7 +40,16 @@ struct BedReport {
 
 // progress(phase, simulated time, KE per grain)
 using BedProgress = std::function<void(const char*, double, double)>;
+// The whole protocol: deposit_bed, then relax_bed.
 BedReport prepare_bed(System& s, const Scene& sc, const BedProgress& progress = {});
+
+// Insertion and settling under the preparation friction and chi. Of the material only E, nu,
+// e and the density act here (mu_gg, mu_og and chi do not: the cone is not in the box yet),
+// so Types A-D of Table 1 share one deposited bed; `deposit_key_text` lists what it depends on.
+SettleResult deposit_bed(System& s, const Scene& sc, const BedProgress& progress = {});
+// The material's own mu and chi restored, settled again, measured.
+BedReport relax_bed(System& s, const Scene& sc, const SettleResult& deposition,
+                    const BedProgress& progress = {});
 
 // The bed measurements, for an already settled system.
 BedReport measure_bed(const System& s, const Scene& sc);
@@ -56,6 +66,9 @@ struct PenetrationHooks {
     std::function<void(const PenetrationSample&)> sample;           // every force_every steps
     std::function<void(const System&, double tip_depth)> frame;      // at the frame depths
     std::function<void(double fraction_done)> progress;              // now and then
+    // After every step, once its sample and frames are out: false stops the loop at this step
+    // boundary (continue_penetration then returns with the state ready to be saved).
+    std::function<bool(const System&)> keep_going;
 };
 
 struct PenetrationReport {
@@ -63,7 +76,32 @@ struct PenetrationReport {
     double start_tip_z = 0, final_depth = 0;
 };
 
+// What the penetration loop carries from step to step besides the System: with it and the
+// System saved at a step boundary, continue_penetration goes on exactly as if never stopped.
+// The frame depths and times are the scene's, sorted; next_* index into them.
+struct PenetrationState {
+    double start_tip_z = 0;        // tip height when the push started [m]
+    double final_depth = 0;        // z_p at which the push stops [m]
+    double start_time = 0;         // System::time when the push started [s]
+    std::int64_t total_steps = 0;  // steps of the whole push
+    std::int64_t steps_done = 0;
+    std::int64_t next_frame = 0;   // next frame depth to write
+    std::int64_t next_time = 0;    // next frame time to write
+    bool finished() const { return steps_done >= total_steps; }
+};
+
+// Places the cone (start_gap above z_s, raised until it touches no grain), evaluates the forces
+// with it in place and emits the first sample.
+PenetrationState begin_penetration(System& s, const Scene& sc, const BedReport& bed,
+                                   const PenetrationHooks& hooks);
+// Pushes until the final depth or until hooks.keep_going says stop; returns st.finished().
+// An EnergyWatch with `watch` runs alongside (started afresh on each call).
+bool continue_penetration(System& s, const Scene& sc, const BedReport& bed,
+                          PenetrationState& st, const PenetrationHooks& hooks,
+                          const EnergyWatchSettings& watch = {});
+// begin_penetration, then continue_penetration to the end.
 PenetrationReport run_penetration(System& s, const Scene& sc, const BedReport& bed,
-                                  const PenetrationHooks& hooks);
+                                  const PenetrationHooks& hooks,
+                                  const EnergyWatchSettings& watch = {});
 
 }  // namespace conepen::dem

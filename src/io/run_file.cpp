@@ -34,6 +34,79 @@ void write_scalars(hid_t file, const std::string& group, const ScalarTable& scal
 
 }  // namespace
 
+// --------------------------------------------------------------------- series and frames
+void write_series_to(hid_t g, const Series& s) {
+    h5::write_ints(g, "step", s.step, "1");
+    h5::write_doubles(g, "time", s.time, 1, "s");
+    h5::write_doubles(g, "tip_z", s.tip_z, 1, "m");
+    h5::write_doubles(g, "tip_depth", s.tip_depth, 1, "m");
+    h5::write_doubles(g, "force_x", s.force_x, 1, "N");
+    h5::write_doubles(g, "force_y", s.force_y, 1, "N");
+    h5::write_doubles(g, "force_z", s.force_z, 1, "N");
+    h5::write_doubles(g, "kinetic_energy", s.kinetic_energy, 1, "J");
+    h5::write_ints(g, "contact_count", s.contact_count, "1");
+}
+
+Series read_series_from(hid_t g, const std::string& file) {
+    Series s;
+    s.step = h5::read_ints(g, "step");
+    s.time = h5::read_doubles(g, "time");
+    s.tip_z = h5::read_doubles(g, "tip_z");
+    s.tip_depth = h5::read_doubles(g, "tip_depth");
+    s.force_x = h5::read_doubles(g, "force_x");
+    s.force_y = h5::read_doubles(g, "force_y");
+    s.force_z = h5::read_doubles(g, "force_z");
+    s.kinetic_energy = h5::read_doubles(g, "kinetic_energy");
+    s.contact_count = h5::read_ints(g, "contact_count");
+    const size_t n = s.time.size();
+    if (s.step.size() != n || s.force_z.size() != n || s.tip_depth.size() != n)
+        throw InputError({file, 0, "/series"}, "", "series datasets differ in length");
+    return s;
+}
+
+void write_frame_to(hid_t g, const Frame& fr) {
+    const size_t n = fr.size();
+    // Vector fields may be left out (empty) when the scene does not store them.
+    auto fits = [n](const std::vector<double>& v) { return v.empty() || v.size() == 3 * n; };
+    CONEPEN_CHECK(fr.radius.size() == n && fits(fr.position) && fits(fr.velocity) &&
+                      fits(fr.angular_velocity),
+                  "frame arrays of inconsistent length");
+    h5::write_attr(g, "step", fr.step);
+    h5::write_attr(g, "time", fr.time);
+    h5::write_attr(g, "tip_z", fr.tip_z);
+    h5::write_attr(g, "tip_depth", fr.tip_depth);
+    h5::write_ints(g, "id", fr.id, "1", true);
+    h5::write_doubles(g, "radius", fr.radius, 1, "m", true);
+    if (!fr.position.empty() || n == 0)
+        h5::write_doubles(g, "position", fr.position, 3, "m", true);
+    if (!fr.velocity.empty() || n == 0)
+        h5::write_doubles(g, "velocity", fr.velocity, 3, "m/s", true);
+    if (!fr.angular_velocity.empty() || n == 0)
+        h5::write_doubles(g, "angular_velocity", fr.angular_velocity, 3, "rad/s", true);
+}
+
+Frame read_frame_from(hid_t g, const std::string& file, const std::string& key) {
+    Frame fr;
+    fr.step = h5::read_attr_int(g, "step");
+    fr.time = h5::read_attr_double(g, "time");
+    fr.tip_z = h5::read_attr_double(g, "tip_z");
+    fr.tip_depth = h5::read_attr_double(g, "tip_depth");
+    fr.id = h5::read_ints(g, "id");
+    fr.radius = h5::read_doubles(g, "radius");
+    auto optional_field = [&](const char* name) {
+        return h5::exists(g, name) ? h5::read_doubles(g, name) : std::vector<double>{};
+    };
+    fr.position = optional_field("position");
+    fr.velocity = optional_field("velocity");
+    fr.angular_velocity = optional_field("angular_velocity");
+    const size_t n = fr.id.size();
+    auto fits = [n](const std::vector<double>& v) { return v.empty() || v.size() == 3 * n; };
+    if (fr.radius.size() != n || !fits(fr.position) || !fits(fr.velocity) ||
+        !fits(fr.angular_velocity))
+        throw InputError({file, 0, key}, "", "frame datasets differ in length");
+    return fr;
+}
+
 // ----------------------------------------------------------------------------------- writer
 struct RunWriter::Impl {
     h5::Handle file;
@@ -67,38 +140,14 @@ void RunWriter::write_group_scalars(const std::string& group, const ScalarTable&
 }
 
 void RunWriter::write_series(const Series& s) {
-    const hid_t f = impl_->file.get();
-    h5::Handle g = h5::require_group(f, "series");
-    h5::write_ints(g.get(), "step", s.step, "1");
-    h5::write_doubles(g.get(), "time", s.time, 1, "s");
-    h5::write_doubles(g.get(), "tip_z", s.tip_z, 1, "m");
-    h5::write_doubles(g.get(), "tip_depth", s.tip_depth, 1, "m");
-    h5::write_doubles(g.get(), "force_x", s.force_x, 1, "N");
-    h5::write_doubles(g.get(), "force_y", s.force_y, 1, "N");
-    h5::write_doubles(g.get(), "force_z", s.force_z, 1, "N");
-    h5::write_doubles(g.get(), "kinetic_energy", s.kinetic_energy, 1, "J");
-    h5::write_ints(g.get(), "contact_count", s.contact_count, "1");
+    h5::Handle g = h5::require_group(impl_->file.get(), "series");
+    write_series_to(g.get(), s);
 }
 
 std::string RunWriter::write_frame(const Frame& fr) {
-    const size_t n = fr.size();
-    // Vector fields may be left out (empty) when the scene does not store them.
-    auto fits = [n](const std::vector<double>& v) { return v.empty() || v.size() == 3 * n; };
-    CONEPEN_CHECK(fr.radius.size() == n && fits(fr.position) && fits(fr.velocity) &&
-                      fits(fr.angular_velocity),
-                  "frame arrays of inconsistent length");
     const std::string name = fmt::format("{:06d}", frames_++);
     h5::Handle g = h5::create_group(impl_->file.get(), "frames/" + name);
-    h5::write_attr(g.get(), "step", fr.step);
-    h5::write_attr(g.get(), "time", fr.time);
-    h5::write_attr(g.get(), "tip_z", fr.tip_z);
-    h5::write_attr(g.get(), "tip_depth", fr.tip_depth);
-    h5::write_ints(g.get(), "id", fr.id, "1", true);
-    h5::write_doubles(g.get(), "radius", fr.radius, 1, "m", true);
-    if (!fr.position.empty() || n == 0) h5::write_doubles(g.get(), "position", fr.position, 3, "m", true);
-    if (!fr.velocity.empty() || n == 0) h5::write_doubles(g.get(), "velocity", fr.velocity, 3, "m/s", true);
-    if (!fr.angular_velocity.empty() || n == 0)
-        h5::write_doubles(g.get(), "angular_velocity", fr.angular_velocity, 3, "rad/s", true);
+    write_frame_to(g.get(), fr);
     return name;
 }
 
@@ -221,23 +270,10 @@ double RunReader::scalar(const std::string& group, const std::string& key) const
 }
 
 Series RunReader::series() const {
-    Series s;
     const hid_t f = impl_->file.get();
-    if (!h5::exists(f, "series")) return s;
+    if (!h5::exists(f, "series")) return {};
     h5::Handle g = h5::open_group(f, "series");
-    s.step = h5::read_ints(g.get(), "step");
-    s.time = h5::read_doubles(g.get(), "time");
-    s.tip_z = h5::read_doubles(g.get(), "tip_z");
-    s.tip_depth = h5::read_doubles(g.get(), "tip_depth");
-    s.force_x = h5::read_doubles(g.get(), "force_x");
-    s.force_y = h5::read_doubles(g.get(), "force_y");
-    s.force_z = h5::read_doubles(g.get(), "force_z");
-    s.kinetic_energy = h5::read_doubles(g.get(), "kinetic_energy");
-    s.contact_count = h5::read_ints(g.get(), "contact_count");
-    const size_t n = s.time.size();
-    if (s.step.size() != n || s.force_z.size() != n || s.tip_depth.size() != n)
-        throw InputError({path_, 0, "/series"}, "", "series datasets differ in length");
-    return s;
+    return read_series_from(g.get(), path_);
 }
 
 std::vector<std::string> RunReader::frame_names() const {
@@ -252,25 +288,7 @@ Frame RunReader::read_frame(const std::string& name) const {
     if (!h5::exists(f, "frames/" + name))
         throw InputError({path_, 0, "/frames/" + name}, "", "no such frame");
     h5::Handle g = h5::open_group(f, "frames/" + name);
-    Frame fr;
-    fr.step = h5::read_attr_int(g.get(), "step");
-    fr.time = h5::read_attr_double(g.get(), "time");
-    fr.tip_z = h5::read_attr_double(g.get(), "tip_z");
-    fr.tip_depth = h5::read_attr_double(g.get(), "tip_depth");
-    fr.id = h5::read_ints(g.get(), "id");
-    fr.radius = h5::read_doubles(g.get(), "radius");
-    auto optional_field = [&](const char* name) {
-        return h5::exists(g.get(), name) ? h5::read_doubles(g.get(), name) : std::vector<double>{};
-    };
-    fr.position = optional_field("position");
-    fr.velocity = optional_field("velocity");
-    fr.angular_velocity = optional_field("angular_velocity");
-    const size_t n = fr.id.size();
-    auto fits = [n](const std::vector<double>& v) { return v.empty() || v.size() == 3 * n; };
-    if (fr.radius.size() != n || !fits(fr.position) || !fits(fr.velocity) ||
-        !fits(fr.angular_velocity))
-        throw InputError({path_, 0, "/frames/" + name}, "", "frame datasets differ in length");
-    return fr;
+    return read_frame_from(g.get(), path_, "/frames/" + name);
 }
 
 Provenance RunReader::provenance() const {

@@ -31,6 +31,8 @@
 #include <string>
 #include <vector>
 
+#include <hdf5.h>
+
 #include "io/frame.hpp"
 
 namespace conepen {
@@ -57,6 +59,14 @@ struct Provenance {
     int threads = 1;
     double wall_s = 0.0;
 };
+
+// The /series and /frames/NNNNNN layouts on their own, for any open HDF5 group (the run file,
+// and the checkpoint files that hold a running run's frames and series). `where` names the
+// file and group in error messages.
+void write_series_to(hid_t group, const Series& s);
+Series read_series_from(hid_t group, const std::string& file);
+void write_frame_to(hid_t group, const Frame& f);
+Frame read_frame_from(hid_t group, const std::string& file, const std::string& key);
 
 class RunWriter {
 public:

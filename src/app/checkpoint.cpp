@@ -1,0 +1,209 @@
+#include "app/checkpoint.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <functional>
+
+#include "app/state_file.hpp"
+#include "core/error.hpp"
+#include "io/h5.hpp"
+
+namespace conepen::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kStateName = "state.h5";
+
+void fsync_path(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    if (fd < 0) return;  // best effort: the rename below still orders the files for a kill
+    ::fsync(fd);
+    ::close(fd);
+}
+
+// Writes an HDF5 file through `fill` into path.tmp and renames it to path: readers see the old
+// file or the new one, never a half-written one.
+void write_atomically(const std::string& path, const std::function<void(hid_t)>& fill) {
+    const std::string tmp = path + ".tmp";
+    {
+        h5::QuietErrors quiet;
+        h5::Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+        if (!f.valid()) throw RuntimeFailure("cannot create checkpoint file " + tmp);
+        fill(f.get());
+    }
+    fsync_path(tmp);
+    std::error_code ec;
+    fs::rename(tmp, path, ec);
+    if (ec) throw RuntimeFailure(fmt::format("cannot move {} into place: {}", tmp, ec.message()));
+    fsync_path(fs::path(path).parent_path().string());
+}
+
+h5::Handle open_checked(const std::string& path) {
+    const InputLocation where{path, 0, ""};
+    h5::QuietErrors quiet;
+    if (!fs::exists(path)) throw InputError(where, "", "checkpoint file not found");
+    if (H5Fis_hdf5(path.c_str()) <= 0)
+        throw InputError(where, "", "not an HDF5 file (truncated, corrupted or another format)");
+    h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+    if (!f.valid()) throw InputError(where, "", "cannot open HDF5 file (truncated or corrupted)");
+    return f;
+}
+
+void write_settle(hid_t g, const std::string& prefix, const dem::SettleResult& r) {
+    h5::write_attr(g, prefix + "_time", r.time);
+    h5::write_attr(g, prefix + "_steps", r.steps);
+    h5::write_attr(g, prefix + "_ke_per_grain", r.kinetic_energy_per_grain);
+    h5::write_attr(g, prefix + "_converged", static_cast<std::int64_t>(r.converged));
+}
+dem::SettleResult read_settle(hid_t g, const std::string& prefix) {
+    dem::SettleResult r;
+    r.time = h5::read_attr_double(g, prefix + "_time");
+    r.steps = h5::read_attr_int(g, prefix + "_steps");
+    r.kinetic_energy_per_grain = h5::read_attr_double(g, prefix + "_ke_per_grain");
+    r.converged = h5::read_attr_int(g, prefix + "_converged") != 0;
+    return r;
+}
+
+void write_bed(hid_t g, const dem::BedReport& b) {
+    h5::write_attr(g, "grains", b.grains);
+    h5::write_attr(g, "mean_diameter", b.mean_diameter);
+    h5::write_attr(g, "surface_z", b.surface_z);
+    h5::write_attr(g, "psi_bulk", b.psi_bulk);
+    h5::write_attr(g, "axis_x", b.axis_x);
+    h5::write_attr(g, "axis_y", b.axis_y);
+    write_settle(g, "preparation", b.preparation);
+    write_settle(g, "relaxation", b.relaxation);
+}
+dem::BedReport read_bed(hid_t g) {
+    dem::BedReport b;
+    b.grains = h5::read_attr_int(g, "grains");
+    b.mean_diameter = h5::read_attr_double(g, "mean_diameter");
+    b.surface_z = h5::read_attr_double(g, "surface_z");
+    b.psi_bulk = h5::read_attr_double(g, "psi_bulk");
+    b.axis_x = h5::read_attr_double(g, "axis_x");
+    b.axis_y = h5::read_attr_double(g, "axis_y");
+    b.preparation = read_settle(g, "preparation");
+    b.relaxation = read_settle(g, "relaxation");
+    return b;
+}
+
+void write_penetration(hid_t g, const dem::PenetrationState& p) {
+    h5::write_attr(g, "start_tip_z", p.start_tip_z);
+    h5::write_attr(g, "final_depth", p.final_depth);
+    h5::write_attr(g, "start_time", p.start_time);
+    h5::write_attr(g, "total_steps", p.total_steps);
+    h5::write_attr(g, "steps_done", p.steps_done);
+    h5::write_attr(g, "next_frame", p.next_frame);
+    h5::write_attr(g, "next_time", p.next_time);
+}
+dem::PenetrationState read_penetration(hid_t g) {
+    dem::PenetrationState p;
+    p.start_tip_z = h5::read_attr_double(g, "start_tip_z");
+    p.final_depth = h5::read_attr_double(g, "final_depth");
+    p.start_time = h5::read_attr_double(g, "start_time");
+    p.total_steps = h5::read_attr_int(g, "total_steps");
+    p.steps_done = h5::read_attr_int(g, "steps_done");
+    p.next_frame = h5::read_attr_int(g, "next_frame");
+    p.next_time = h5::read_attr_int(g, "next_time");
+    return p;
+}
+
+std::string frame_path(const std::string& dir, std::int64_t index) {
+    return (fs::path(dir) / fmt::format("frame_{:06d}.h5", index)).string();
+}
+
+}  // namespace
+
+std::string checkpoint_dir(const std::string& run_path) { return run_path + ".checkpoint"; }
+
+bool has_checkpoint(const std::string& dir) { return fs::exists(fs::path(dir) / kStateName); }
+
+void save_checkpoint(const std::string& dir, const Checkpoint& c, const dem::System& s) {
+    fs::create_directories(dir);
+    write_atomically((fs::path(dir) / kStateName).string(), [&](hid_t f) {
+        h5::write_attr(f, "format", std::string("conepen-checkpoint"));
+        h5::write_attr(f, "format_version", static_cast<std::int64_t>(kCheckpointFormatVersion));
+        h5::write_attr(f, "threads", static_cast<std::int64_t>(c.threads));
+        h5::write_attr(f, "conepen_version", c.conepen_version);
+        h5::write_attr(f, "git_commit", c.git_commit);
+        h5::write_attr(f, "phase", c.phase);
+        h5::write_attr(f, "wall_s", c.wall_s);
+        h5::write_attr(f, "frames", c.frames);
+        h5::write_attr(f, "step", s.step);
+        h5::write_string(f, "scene_toml", c.scene_toml);
+        write_bed(h5::create_group(f, "bed").get(), c.bed);
+        write_penetration(h5::create_group(f, "penetration").get(), c.penetration);
+        write_series_to(h5::create_group(f, "series").get(), c.series);
+        write_state(h5::create_group(f, "state").get(), s, /*compress=*/false);  // 14x faster
+    });
+}
+
+namespace {
+Checkpoint read_header(hid_t f, const std::string& path) {
+    const InputLocation where{path, 0, ""};
+    if (!h5::has_attr(f, "format") || h5::read_attr_string(f, "format") != "conepen-checkpoint")
+        throw InputError(where, "",
+                         "not a conepen checkpoint (no format = \"conepen-checkpoint\")");
+    const auto version = h5::read_attr_int(f, "format_version");
+    if (version != kCheckpointFormatVersion)
+        throw InputError(where, std::to_string(version),
+                         "checkpoint written by another conepen format",
+                         fmt::format("format_version = {}", kCheckpointFormatVersion));
+    Checkpoint c;
+    c.threads = static_cast<int>(h5::read_attr_int(f, "threads"));
+    c.conepen_version = h5::read_attr_string(f, "conepen_version");
+    c.git_commit = h5::read_attr_string(f, "git_commit");
+    c.phase = h5::read_attr_string(f, "phase");
+    c.wall_s = h5::read_attr_double(f, "wall_s");
+    c.frames = h5::read_attr_int(f, "frames");
+    c.scene_toml = h5::read_string(f, "scene_toml");
+    c.bed = read_bed(h5::open_group(f, "bed").get());
+    c.penetration = read_penetration(h5::open_group(f, "penetration").get());
+    c.series = read_series_from(h5::open_group(f, "series").get(), path);
+    return c;
+}
+}  // namespace
+
+Checkpoint read_checkpoint_header(const std::string& dir) {
+    const std::string path = (fs::path(dir) / kStateName).string();
+    h5::Handle f = open_checked(path);
+    return read_header(f.get(), path);
+}
+
+Checkpoint load_checkpoint(const std::string& dir, dem::System& s) {
+    const std::string path = (fs::path(dir) / kStateName).string();
+    h5::Handle f = open_checked(path);
+    Checkpoint c = read_header(f.get(), path);
+    read_state(h5::open_group(f.get(), "state").get(), s);
+    for (std::int64_t k = 0; k < c.frames; ++k)
+        if (!fs::exists(frame_path(dir, k)))
+            throw InputError({frame_path(dir, k), 0, ""}, "",
+                             fmt::format("frame {} of the checkpoint is missing", k));
+    return c;
+}
+
+void save_checkpoint_frame(const std::string& dir, std::int64_t index, const Frame& fr) {
+    fs::create_directories(dir);
+    write_atomically(frame_path(dir, index), [&](hid_t f) {
+        h5::write_attr(f, "format", std::string("conepen-checkpoint-frame"));
+        write_frame_to(h5::create_group(f, "frame").get(), fr);
+    });
+}
+
+Frame load_checkpoint_frame(const std::string& dir, std::int64_t index) {
+    const std::string path = frame_path(dir, index);
+    h5::Handle f = open_checked(path);
+    return read_frame_from(h5::open_group(f.get(), "frame").get(), path, "/frame");
+}
+
+void remove_checkpoint(const std::string& dir) {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+}
+
+}  // namespace conepen::app

@@ -1,0 +1,61 @@
+// Checkpoints of a running `conepen simulate`: the folder RUN.h5.checkpoint/ beside the run.
+//
+// Why a sidecar folder and not the run file itself: HDF5 is not crash-safe while a file is
+// open for writing (its metadata lives in a cache; a kill -9 between two flushes can leave the
+// whole file unreadable), so whatever must survive a crash is never in a file that is open.
+// Each piece is written to NAME.tmp, flushed to disk (fsync) and renamed into place, which on
+// POSIX replaces the old version atomically:
+//   state.h5           the checkpoint proper: the whole System (state_file), the bed report,
+//                      the penetration loop's state, the series so far, how many frames were
+//                      written, and what it belongs to (resolved scene, threads, version)
+//   frame_NNNNNN.h5    one file per frame, written when the run passes its depth or time
+// A frame is in place before any state.h5 that counts it, so the last state.h5 always finds
+// its frames; frames past its count (written after it) are written again on resume, with the
+// same content. The run file RUN.h5 is assembled from the folder when the run finishes
+// (RUN.h5.partial, renamed into place), and then the folder is removed.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "dem/scene_setup.hpp"
+#include "dem/system.hpp"
+#include "io/frame.hpp"
+#include "io/run_file.hpp"
+
+namespace conepen::app {
+
+inline constexpr int kCheckpointFormatVersion = 1;
+
+// Everything of a run in progress but the System (which travels beside it).
+struct Checkpoint {
+    std::string scene_toml;       // the resolved scene it belongs to
+    int threads = 1;              // thread count of the run (bitwise results need the same)
+    std::string conepen_version;  // of the binary that wrote it
+    std::string git_commit;
+    std::string phase = "bed";  // "bed": bed ready, push not begun; "penetration"
+    double wall_s = 0;          // wall time spent before this checkpoint [s]
+    dem::BedReport bed;
+    dem::PenetrationState penetration;
+    Series series;
+    std::int64_t frames = 0;  // frame_000000 .. frame_{frames-1} are in place
+};
+
+// RUN.h5 -> RUN.h5.checkpoint
+std::string checkpoint_dir(const std::string& run_path);
+bool has_checkpoint(const std::string& dir);  // dir/state.h5 exists
+
+// Writes dir/state.h5 atomically (tmp, fsync, rename).
+void save_checkpoint(const std::string& dir, const Checkpoint& c, const dem::System& s);
+// The checkpoint without the System (to check what it belongs to before loading it).
+// Throws InputError naming the file when it is unreadable or not a conepen checkpoint.
+Checkpoint read_checkpoint_header(const std::string& dir);
+// The whole checkpoint; `s` must come from system_for_scene of the same scene.
+Checkpoint load_checkpoint(const std::string& dir, dem::System& s);
+
+void save_checkpoint_frame(const std::string& dir, std::int64_t index, const Frame& f);
+Frame load_checkpoint_frame(const std::string& dir, std::int64_t index);
+
+void remove_checkpoint(const std::string& dir);
+
+}  // namespace conepen::app

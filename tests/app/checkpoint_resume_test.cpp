@@ -1,0 +1,212 @@
+// Checkpoints and resume through the CLI: a run killed with SIGKILL after a checkpoint, or
+// stopped with SIGINT, and then resumed, gives a run file whose /series, /frames and /bed
+// equal those of an uninterrupted run bit for bit; SIGINT exits 130 with a line saying how
+// to resume and leaves no run file; an existing checkpoint is not reused without --resume.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <thread>
+
+#include "io/h5.hpp"
+#include "io/run_file.hpp"
+#include "run_conepen.hpp"
+
+namespace conepen {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run;
+
+const std::string kScene = std::string(CONEPEN_SOURCE_DIR) + "/tests/app/checkpoint_scene.toml";
+
+fs::path temp_dir(const std::string& name) {
+    const fs::path d =
+        fs::temp_directory_path() / ("conepen_ckpt_" + name + "_" + std::to_string(getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+// Starts conepen with `args` in the background, stdout and stderr into `log`.
+pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+        const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        dup2(fd, 1);
+        dup2(fd, 2);
+        std::vector<char*> argv{const_cast<char*>(CONEPEN_EXE)};
+        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        execv(CONEPEN_EXE, argv.data());
+        _exit(127);
+    }
+    return pid;
+}
+
+// Steps of the push saved in the checkpoint (-1: no checkpoint of the push yet).
+std::int64_t checkpointed_push_steps(const fs::path& dir) {
+    const fs::path state = dir / "state.h5";
+    if (!fs::exists(state)) return -1;
+    h5::QuietErrors quiet;
+    h5::Handle f(H5Fopen(state.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+    if (!f.valid() || h5::read_attr_string(f.get(), "phase") != "penetration") return -1;
+    h5::Handle g = h5::open_group(f.get(), "penetration");
+    return h5::read_attr_int(g.get(), "steps_done");
+}
+
+// Waits (at most 60 s) until `ready` or the process ended; true when ready.
+template <class F>
+bool wait_for(pid_t pid, F ready) {
+    for (int k = 0; k < 6000; ++k) {
+        if (ready()) return true;
+        int st = 0;
+        if (waitpid(pid, &st, WNOHANG) == pid) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return false;
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() &&
+           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+// Every dataset of /series, /frames and /bed, bit for bit.
+void expect_identical_runs(const fs::path& a_path, const fs::path& b_path) {
+    const RunReader a(a_path.string()), b(b_path.string());
+    const Series sa = a.series(), sb = b.series();
+    ASSERT_GT(sa.size(), 10u);
+    EXPECT_TRUE(same_bits(sa.step, sb.step));
+    EXPECT_TRUE(same_bits(sa.time, sb.time));
+    EXPECT_TRUE(same_bits(sa.tip_z, sb.tip_z));
+    EXPECT_TRUE(same_bits(sa.tip_depth, sb.tip_depth));
+    EXPECT_TRUE(same_bits(sa.force_x, sb.force_x));
+    EXPECT_TRUE(same_bits(sa.force_y, sb.force_y));
+    EXPECT_TRUE(same_bits(sa.force_z, sb.force_z));
+    EXPECT_TRUE(same_bits(sa.kinetic_energy, sb.kinetic_energy));
+    EXPECT_TRUE(same_bits(sa.contact_count, sb.contact_count));
+    const auto fa = a.frame_names(), fb = b.frame_names();
+    ASSERT_EQ(fa, fb);
+    EXPECT_EQ(fa.size(), 3u);  // frames at z_p = 2 and 4 mm, and the end state
+    for (const auto& name : fa) {
+        const Frame x = a.read_frame(name), y = b.read_frame(name);
+        EXPECT_EQ(x.step, y.step) << name;
+        EXPECT_TRUE(same_bits(std::vector<double>{x.time, x.tip_z, x.tip_depth},
+                              std::vector<double>{y.time, y.tip_z, y.tip_depth}))
+            << name;
+        EXPECT_TRUE(same_bits(x.id, y.id)) << name;
+        EXPECT_TRUE(same_bits(x.radius, y.radius)) << name;
+        EXPECT_TRUE(same_bits(x.position, y.position)) << name;
+        EXPECT_TRUE(same_bits(x.velocity, y.velocity)) << name;
+        EXPECT_TRUE(same_bits(x.angular_velocity, y.angular_velocity)) << name;
+    }
+    const ScalarTable ba = a.scalars("bed"), bb = b.scalars("bed");
+    ASSERT_EQ(ba.size(), bb.size());
+    for (const auto& [key, e] : ba) {
+        ASSERT_TRUE(bb.count(key)) << key;
+        EXPECT_EQ(std::memcmp(&e.value, &bb.at(key).value, sizeof(double)), 0) << key;
+    }
+}
+
+std::string read_text(const fs::path& p) {
+    std::ifstream in(p);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(Checkpoint, KillNineAfterACheckpointThenResumeEqualsAnUninterruptedRun) {
+    const fs::path d = temp_dir("kill");
+    const fs::path ref = d / "ref.h5", out = d / "run.h5", ck = d / "run.h5.checkpoint";
+    const auto r0 =
+        run("--quiet --threads 1 --checkpoint-every 0 simulate " + kScene + " -o " + ref.string());
+    ASSERT_EQ(r0.status, 0) << r0.output;
+    EXPECT_FALSE(fs::exists(d / "ref.h5.checkpoint"));  // a finished run removes its checkpoint
+
+    // A checkpoint every 0.1 s of wall time; killed once one holds part of the push.
+    const pid_t pid = spawn(
+        {"--threads", "1", "--checkpoint-every", "0.1", "simulate", kScene, "-o", out.string()},
+        d / "killed.log");
+    const bool ready = wait_for(pid, [&] { return checkpointed_push_steps(ck) > 0; });
+    kill(pid, SIGKILL);
+    int st = 0;
+    waitpid(pid, &st, 0);
+    ASSERT_TRUE(ready) << "no checkpoint of the push before the run ended:\n"
+                       << read_text(d / "killed.log");
+    EXPECT_TRUE(WIFSIGNALED(st));
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+    const std::int64_t saved = checkpointed_push_steps(ck);
+    std::printf("killed with %lld push steps checkpointed\n", static_cast<long long>(saved));
+
+    const auto r1 = run("--threads 1 --checkpoint-every 0.1 simulate " + kScene + " -o " +
+                        out.string() + " --resume");
+    ASSERT_EQ(r1.status, 0) << r1.output;
+    EXPECT_NE(r1.output.find("resuming from the checkpoint"), std::string::npos) << r1.output;
+    EXPECT_FALSE(fs::exists(ck));
+    expect_identical_runs(ref, out);
+    fs::remove_all(d);
+}
+
+TEST(Checkpoint, SigintSavesExitsWith130AndResumesToTheSameRun) {
+    const fs::path d = temp_dir("sigint");
+    const fs::path ref = d / "ref.h5", out = d / "run.h5", ck = d / "run.h5.checkpoint";
+    const auto r0 = run("--quiet --threads 1 simulate " + kScene + " -o " + ref.string());
+    ASSERT_EQ(r0.status, 0) << r0.output;
+
+    // Signalled once a checkpoint shows the push under way; the signal's checkpoint is later.
+    const pid_t pid = spawn(
+        {"--threads", "1", "--checkpoint-every", "0.1", "simulate", kScene, "-o", out.string()},
+        d / "sigint.log");
+    std::int64_t seen = -1;
+    const bool ready = wait_for(pid, [&] { return (seen = checkpointed_push_steps(ck)) > 0; });
+    kill(pid, SIGINT);
+    int st = 0;
+    waitpid(pid, &st, 0);
+    const std::string log = read_text(d / "sigint.log");
+    ASSERT_TRUE(ready) << log;
+    ASSERT_TRUE(WIFEXITED(st)) << log;
+    EXPECT_EQ(WEXITSTATUS(st), 130) << log;
+    EXPECT_NE(log.find("interrupted by signal 2"), std::string::npos) << log;
+    EXPECT_NE(log.find("--resume"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+    EXPECT_GE(checkpointed_push_steps(ck), seen) << log;
+
+    // Not reused without --resume; refused with another thread count.
+    const auto again = run("--threads 1 simulate " + kScene + " -o " + out.string());
+    EXPECT_EQ(again.status, 2) << again.output;
+    EXPECT_NE(again.output.find("add --resume"), std::string::npos) << again.output;
+    const auto threads =
+        run("--threads 2 simulate " + kScene + " -o " + out.string() + " --resume");
+    EXPECT_EQ(threads.status, 2) << threads.output;
+    EXPECT_NE(threads.output.find("thread"), std::string::npos) << threads.output;
+    EXPECT_TRUE(fs::exists(ck / "state.h5"));
+
+    const auto r1 =
+        run("--quiet --threads 1 simulate " + kScene + " -o " + out.string() + " --resume");
+    ASSERT_EQ(r1.status, 0) << r1.output;
+    EXPECT_FALSE(fs::exists(ck));
+    expect_identical_runs(ref, out);
+    fs::remove_all(d);
+}
+
+TEST(Checkpoint, ResumeWithoutACheckpointIsRefused) {
+    const fs::path d = temp_dir("none");
+    const auto r =
+        run("--quiet simulate " + kScene + " -o " + (d / "run.h5").string() + " --resume");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("nothing to resume"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(d / "run.h5"));
+    fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace conepen
