@@ -1,13 +1,20 @@
-// `conepen info RUN.h5`: what a run file holds, readable without any other tool.
+// `conepen info RUN.h5`: what a run file holds, readable without any other tool. For a sandpile
+// run: the fitted angle of repose phi +- SE next to the paper's phi (app/sandpile_run.hpp).
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "app/commands.hpp"
+#include "app/sandpile_run.hpp"
+#include "app/sandpile_summary.hpp"
+#include "core/config.hpp"
 #include "core/units.hpp"
 #include "io/run_file.hpp"
 
@@ -30,6 +37,20 @@ int info(const std::string& run_path, bool json) {
         j["final_tip_depth_m"] = s.tip_depth.back();
         j["final_force_z_N"] = s.force_z.back();
     }
+    std::optional<SandpileRecord> pile;
+    if (r.status() == "complete" && is_sandpile_run(run_path)) {
+        pile = read_sandpile_record(run_path);
+        // The keys a study writes into its sandpile summary.json, and the fit's window.
+        std::string name = std::filesystem::path(run_path).stem().string();
+        try {
+            name = ConfigTable::load_string(r.resolved_toml(), run_path).string_or("name", name);
+        } catch (const InputError&) {  // keep the file's stem
+        }
+        j["sandpile"] = sandpile_summary(run_path, name, pile->material);
+        j["sandpile"]["window_m"] = {pile->r_lo, pile->r_hi};
+        j["sandpile"]["height_m"] = pile->height;
+        j["sandpile"]["surface_points"] = pile->surface_r.size();
+    }
     j["provenance"] = {{"conepen_version", p.conepen_version}, {"git_commit", p.git_commit},
                        {"compiler", p.compiler}, {"host", p.host}, {"date", p.date},
                        {"threads", p.threads}, {"wall_s", p.wall_s}};
@@ -51,14 +72,33 @@ int info(const std::string& run_path, bool json) {
                get(scene, "material/friction_grain_grain"),
                get(scene, "material/friction_object_grain"), get(scene, "material/rolling_chi"),
                get(scene, "material/youngs_modulus"), get(scene, "numerics/dt"));
-    if (!bed.empty())
+    if (pile) {
+        fmt::print("sandpile   {:.0f} grains poured onto {:.0f} base grains, {}settled, pile "
+                   "{:.2f} mm high\n",
+                   get(bed, "grains"), get(bed, "base_grains"),
+                   get(bed, "settled") != 0.0 ? "" : "NOT ", 1e3 * pile->height);
+        if (pile->ok())
+            fmt::print("phi        {:.1f} +- {:.1f} deg (SE_fit {:.2f}, SE_sectors {:.2f} deg; "
+                       "flank r = {:.1f}..{:.1f} mm, {:.0f} points)",
+                       rad_to_deg(pile->phi), rad_to_deg(pile->se()), rad_to_deg(pile->se_fit),
+                       rad_to_deg(pile->se_sectors), 1e3 * pile->r_lo, 1e3 * pile->r_hi,
+                       pile->points);
+        else
+            fmt::print("phi        not fitted: {}", pile->fit_status);
+        if (std::isfinite(pile->phi_paper))
+            fmt::print("; paper {:.1f} deg", rad_to_deg(pile->phi_paper));
+        fmt::print("\n");
+    } else if (!bed.empty())
         fmt::print("bed        {:.0f} grains, psi_bulk = {:.4f}, z_s = {:.2f} mm\n",
                    get(bed, "grains"), get(bed, "psi_bulk"), 1e3 * get(bed, "surface_z"));
-    fmt::print("series     {} samples", s.size());
-    if (s.size())
-        fmt::print(", final z_p = {:.2f} mm, F_z = {:.4g} N", 1e3 * s.tip_depth.back(),
-                   s.force_z.back());
-    fmt::print("\nframes     {}\n", frames.size());
+    if (!pile) {
+        fmt::print("series     {} samples", s.size());
+        if (s.size())
+            fmt::print(", final z_p = {:.2f} mm, F_z = {:.4g} N", 1e3 * s.tip_depth.back(),
+                       s.force_z.back());
+        fmt::print("\n");
+    }
+    fmt::print("frames     {}{}\n", frames.size(), pile ? " (the final pile and its base)" : "");
     fmt::print("provenance conepen {} ({}), {}, {} thread(s), {:.1f} s wall, {}\n",
                p.conepen_version, p.git_commit, p.compiler, p.threads, p.wall_s, p.date);
     return 0;

@@ -5,10 +5,15 @@
 //   cones     = ["cone15", ..., "cone75"]     files in data/cones/ (or paths)
 //   [fidelity]  name, grain_scale, cone_scale (R multiplied by this), width, height,
 //               youngs_modulus (replaces E; omit to keep Table 1's), speed, dt_rayleigh,
-//               margin, force_every, frames_per_run, skin, seed, preparation_friction
+//               margin, force_every, frames_per_run, skin, seed, preparation_friction,
+//               sandpile_grains (0, the default: no sandpiles), sandpile_grain_scale (default:
+//               grain_scale), sandpile_pour_rate (grains per sqrt(d/g), default 8)
 //
 // Each (material, cone) becomes an ordinary scene, generated as TOML text that includes the
-// material and cone files, so every run file stores exactly what it simulated.
+// material and cone files, so every run file stores exactly what it simulated. With
+// sandpile_grains > 0 each material also gets one kind = "sandpile" scene "sandpile_<material>"
+// (the fidelity's youngs_modulus, dt_rayleigh, skin and seed apply to it too), for the
+// measured phi.
 #pragma once
 
 #include <string>
@@ -25,6 +30,7 @@ struct StudyRun {
 struct StudySpec {
     std::string name, description, fidelity_name, source_path;
     std::vector<StudyRun> runs;
+    std::vector<StudyRun> sandpiles;  // one "sandpile" scene per material (cone ""), or none
     std::string fidelity_toml;  // the [fidelity] table as written, for the report
 };
 

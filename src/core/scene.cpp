@@ -26,6 +26,42 @@ std::vector<double> Scene::scaled_diameters() const {
     return d;
 }
 
+namespace {
+
+constexpr double kGravity = 9.81;  // [m/s^2]
+
+// Number means of the scaled diameter [m] and of the grain volume [m^3].
+double mean_diameter(const MaterialSpec& m, double grain_scale) {
+    double d = 0;
+    for (std::size_t k = 0; k < m.diameters.size(); ++k)
+        d += m.number_ratio[k] * grain_scale * m.diameters[k];
+    return d;
+}
+double mean_grain_volume(const MaterialSpec& m, double grain_scale) {
+    double v = 0;
+    for (std::size_t k = 0; k < m.diameters.size(); ++k)
+        v += m.number_ratio[k] * kPi / 6.0 * std::pow(grain_scale * m.diameters[k], 3);
+    return v;
+}
+
+}  // namespace
+
+SandpileSceneSpec sandpile_defaults(const MaterialSpec& material, double grain_scale,
+                                    std::int64_t grains, double phi_min) {
+    SandpileSceneSpec p;
+    p.grains = grains;
+    p.phi_min = phi_min;
+    const double d = mean_diameter(material, grain_scale);                // [m]
+    const double v = mean_grain_volume(material, grain_scale);            // [m^3]
+    const double volume = static_cast<double>(grains) * v / 0.6;          // pile bulk [m^3]
+    const double toe = std::cbrt(3 * volume / (kPi * std::tan(phi_min)));  // [m]
+    p.box_width = 3 * toe;
+    p.inlet_radius = 3 * d;
+    p.drop_height = 2 * d;
+    p.kinetic_energy_per_grain = 1e-4 * material.density * v * kGravity * d;
+    return p;
+}
+
 MaterialSpec material_from_table(const ConfigTable& t) {
     MaterialSpec m;
     m.name = t.string_or("name", "unnamed");
@@ -95,8 +131,10 @@ BedSpec bed_from_table(const ConfigTable& t) {
     b.packing_fraction =
         t.quantity_or("packing_fraction", dim::none, Range::open(0.0, 0.74048), 0.60);
     b.grain_scale = t.quantity_or("grain_scale", dim::none, Range::closed(0.1, 100.0), 1.0);
-    b.periodic_x = t.boolean_or("periodic_x", true);
-    b.periodic_y = t.boolean_or("periodic_y", true);
+    for (const char* key : {"periodic_x", "periodic_y"})
+        if (t.has(key) && !t.boolean_or(key, true))
+            throw t.error(key, "the engine has no side walls: the box is periodic in x and y",
+                          "true");
     if (auto p = t.optional_table("preparation")) {
         b.preparation.friction = p->quantity_or("friction", dim::none, Range::non_negative(),
                                                 b.preparation.friction);
@@ -128,6 +166,62 @@ NumericsSpec numerics_from_table(const ConfigTable& t) {
     return n;
 }
 
+// [bed] of a sandpile scene: grain_scale only.
+double sandpile_grain_scale(const ConfigTable& t) {
+    for (const char* key : {"width", "depth", "height", "packing_fraction", "preparation",
+                            "periodic_x", "periodic_y"})
+        if (t.has(key))
+            throw t.error(key, "kind = \"sandpile\" has no packed bed: its box is sized by "
+                               "[sandpile]",
+                          "only grain_scale in [bed] (box_width, grains in [sandpile])");
+    const double g = t.quantity_or("grain_scale", dim::none, Range::closed(0.1, 100.0), 1.0);
+    t.reject_unknown();
+    return g;
+}
+
+SandpileSceneSpec sandpile_from_table(const ConfigTable& t, const MaterialSpec& m,
+                                      double grain_scale) {
+    const auto grains = t.integer_or("grains", 100, 10000000, 1000);
+    const double phi_min =
+        t.quantity_or("phi_min", dim::angle, Range::closed(deg_to_rad(5), deg_to_rad(60)), 0.26);
+    SandpileSceneSpec p = sandpile_defaults(m, grain_scale, grains, phi_min);
+    if (t.has("box_width") && t.has("phi_min"))
+        throw t.error("phi_min", "contradictory settings: both box_width and phi_min are given",
+                      "either box_width or phi_min (which derives the box width)");
+    p.pour_rate = t.quantity_or("pour_rate", dim::none, Range::left_open(0.0, 1000.0), 8.0);
+    p.box_width = t.quantity_or("box_width", dim::length, Range::positive(), p.box_width);
+    p.inlet_radius = t.quantity_or("inlet_radius", dim::length, Range::positive(), p.inlet_radius);
+    p.drop_height =
+        t.quantity_or("drop_height", dim::length, Range::non_negative(), p.drop_height);
+    p.kinetic_energy_per_grain = t.quantity_or("kinetic_energy_per_grain", dim::energy,
+                                               Range::positive(), p.kinetic_energy_per_grain);
+    p.max_settle_time =
+        t.quantity_or("max_settle_time", dim::time, Range::positive(), p.max_settle_time);
+    t.string_or("notes", "");
+    t.reject_unknown();
+
+    const double d_max =
+        grain_scale * *std::max_element(m.diameters.begin(), m.diameters.end());  // [m]
+    if (p.box_width < 8 * d_max)
+        throw t.error(t.has("box_width") ? "box_width" : t.has("phi_min") ? "phi_min" : "grains",
+                      fmt::format("box {:g} m wide is narrower than 8 grain diameters",
+                                  p.box_width),
+                      fmt::format("box_width >= {:g} m", 8 * d_max));
+    if (p.inlet_radius < d_max || p.inlet_radius > 0.25 * p.box_width)
+        throw t.error("inlet_radius",
+                      fmt::format("inlet radius {:g} m cannot hold a grain or exceeds a quarter "
+                                  "of the box ({:g} m)",
+                                  p.inlet_radius, p.box_width),
+                      fmt::format("[{:g}, {:g}] m", d_max, 0.25 * p.box_width));
+    if (p.drop_height > 0.25 * p.box_width)
+        throw t.error("drop_height",
+                      fmt::format("drop height {:g} m: grains would land far faster than a pour "
+                                  "(a quarter of the box is {:g} m)",
+                                  p.drop_height, 0.25 * p.box_width),
+                      fmt::format("[0, {:g}] m", 0.25 * p.box_width));
+    return p;
+}
+
 OutputSpec outputs_from_table(const ConfigTable& t) {
     OutputSpec o;
     o.frame_depths = t.optional_quantity_array("frame_depths", dim::length, Range::non_negative(),
@@ -154,16 +248,33 @@ OutputSpec outputs_from_table(const ConfigTable& t) {
 Scene scene_from_table(const ConfigTable& t) {
     Scene s;
     s.name = t.string_or("name", "scene");
-    s.kind = t.choice_or("kind", {"penetration", "bed"}, "penetration");
+    s.kind = t.choice_or("kind", {"penetration", "bed", "sandpile"}, "penetration");
     s.material = material_from_table(t.table("material"));
-    s.bed = bed_from_table(t.table("bed"));
+    const bool sandpile = s.kind == "sandpile";
+    if (sandpile) {
+        if (auto b = t.optional_table("bed")) s.bed.grain_scale = sandpile_grain_scale(*b);
+        s.sandpile = sandpile_from_table(t.table("sandpile"), s.material, s.bed.grain_scale);
+        s.bed.width = s.bed.depth = s.sandpile.box_width;
+        s.bed.height = 0.0;
+    } else {
+        s.bed = bed_from_table(t.table("bed"));
+        if (t.has("sandpile"))
+            throw t.error("sandpile",
+                          fmt::format("contradictory settings: kind = \"{}\" has no [sandpile]",
+                                      s.kind),
+                          "remove [sandpile] or set kind = \"sandpile\"");
+    }
     if (s.kind == "penetration") {
         s.intruder = intruder_from_table(t.table("intruder"));
     } else if (t.has("intruder")) {
-        throw t.error("intruder", "contradictory settings: kind = \"bed\" has no intruder",
+        throw t.error("intruder",
+                      fmt::format("contradictory settings: kind = \"{}\" has no intruder", s.kind),
                       "remove [intruder] or set kind = \"penetration\"");
     }
     if (auto n = t.optional_table("numerics")) s.numerics = numerics_from_table(*n);
+    if (sandpile && t.has("outputs"))
+        throw t.error("outputs", "kind = \"sandpile\" stores the final pile only",
+                      "no [outputs] in a sandpile scene");
     if (auto o = t.optional_table("outputs")) s.outputs = outputs_from_table(*o);
     t.string_or("description", "");
     t.reject_unknown();
@@ -172,14 +283,16 @@ Scene scene_from_table(const ConfigTable& t) {
     // Cross-field checks.
     const auto d = s.scaled_diameters();
     const double d_max = *std::max_element(d.begin(), d.end());
-    const ConfigTable bed = t.table("bed");
-    if (s.bed.width < 4 * d_max || s.bed.depth < 4 * d_max)
-        throw bed.error("width", fmt::format("box narrower than 4 grain diameters ({:g} m)",
-                                             4 * d_max),
-                        fmt::format(">= {:g} m", 4 * d_max));
-    if (s.bed.height < 2 * d_max)
-        throw bed.error("height", "bed thinner than 2 grain diameters",
-                        fmt::format(">= {:g} m", 2 * d_max));
+    if (!sandpile) {
+        const ConfigTable bed = t.table("bed");
+        if (s.bed.width < 4 * d_max || s.bed.depth < 4 * d_max)
+            throw bed.error("width", fmt::format("box narrower than 4 grain diameters ({:g} m)",
+                                                 4 * d_max),
+                            fmt::format(">= {:g} m", 4 * d_max));
+        if (s.bed.height < 2 * d_max)
+            throw bed.error("height", "bed thinner than 2 grain diameters",
+                            fmt::format(">= {:g} m", 2 * d_max));
+    }
     if (s.kind == "penetration") {
         const ConfigTable cone = t.table("intruder");
         const double span = 2.0 * s.intruder.radius;

@@ -1,13 +1,19 @@
 // A scene: what one run simulates, read from a TOML file and validated once, in SI.
 //
 // Layout of a scene file (every key is documented in README.md, "Scene files"):
-//   name, kind                      kind = "penetration" | "bed" (a bed alone)
+//   name, kind                      kind = "penetration" | "bed" (a bed alone) | "sandpile"
 //   [material]  from = "../materials/B.toml" + overrides   (Table 1 of the paper)
 //   [bed]       width, depth, height (settled bed), packing_fraction, grain_scale, ...
+//               (periodic_x/y may only be true: the engine has no side walls);
+//               kind = "sandpile": grain_scale only (the box is sized by [sandpile])
 //   [bed.preparation]  friction, rolling_chi, kinetic_energy_per_grain, max_time
 //   [intruder]  from = "../cones/cone45.toml" + speed, start_gap, margin, shaft_height
+//   [sandpile]  kind = "sandpile" only (dem/sandpile.hpp): grains, pour_rate (grains per
+//               sqrt(d/g), a bare number), drop_height, inlet_radius, box_width (or phi_min to
+//               derive it), kinetic_energy_per_grain, max_settle_time
 //   [numerics]  dt | dt_rayleigh, threads, seed, force_every, skin
-//   [outputs]   frame_depths, frame_interval
+//   [outputs]   frame_depths, frame_interval (not for kind = "sandpile": it stores the final
+//               pile)
 //
 // Assumption stated here because the paper gives no object stiffness: the cone and the floor
 // use the grains' E and nu; the cone uses friction_object_grain, the floor the grains' own
@@ -41,7 +47,10 @@ struct MaterialSpec {
 };
 
 struct PreparationSpec {
-    double friction = 0.1;                   // temporary mu_gg while the bed settles [-]
+    // Temporary mu_gg while the bed settles [-]. Measured (1:2:1 mix, 6651 grains, 60 x 60 x
+    // 45 mm, E = 0.2 GPa): psi_bulk = 0.628, 0.610, 0.603 at 0.1, 0.3, 0.5; 0.5 meets the
+    // paper's 0.60 within 0.01 for every material (only the preparation values act here).
+    double friction = 0.5;
     double rolling_chi = 0.0;                // temporary chi while the bed settles [-]
     double kinetic_energy_per_grain = 1e-9;  // settled when mean KE per grain below [J]
     double max_time = 2.0;                   // give up settling after this [s]
@@ -68,6 +77,26 @@ struct IntruderSpec {
     double base_depth() const;               // z_p at which the base is buried: R / tan(Theta)
     double final_depth() const;
 };
+
+// A poured sandpile (kind = "sandpile"), resolved: every derived default filled in.
+// Defaults (d, d_max, m: the mean and largest scaled diameter and the mean grain mass):
+//   box_width = 3 R_toe, R_toe = (3 V / (pi tan phi_min))^(1/3), V = grains * v_mean / 0.6
+//   (the toe of the flattest pile expected stays clear of the periodic images),
+//   inlet_radius = 3 d, drop_height = 2 d, kinetic_energy_per_grain = 1e-4 m g d.
+struct SandpileSceneSpec {
+    std::int64_t grains = 1000;             // grains poured [-]
+    double pour_rate = 8.0;                 // grains per sqrt(d/g) [-]
+    double phi_min = 0.26;                  // flattest pile the derived box holds [rad]
+    double box_width = 0.0;                 // periodic box, x and y [m]
+    double inlet_radius = 0.0;              // [m]
+    double drop_height = 0.0;               // inlet bottom above the pile top [m]
+    double kinetic_energy_per_grain = 0.0;  // settled below this mean KE [J]
+    double max_settle_time = 2.0;           // [s]
+};
+
+// The derived defaults above for a material at a grain scale.
+SandpileSceneSpec sandpile_defaults(const MaterialSpec& material, double grain_scale,
+                                    std::int64_t grains, double phi_min = 0.26);
 
 struct NumericsSpec {
     std::optional<double> dt;           // [s]
@@ -97,6 +126,7 @@ struct Scene {
     MaterialSpec material;
     BedSpec bed;
     IntruderSpec intruder;
+    SandpileSceneSpec sandpile;  // kind = "sandpile" only
     NumericsSpec numerics;
     OutputSpec outputs;
 

@@ -148,15 +148,34 @@ SandpileSpec sandpile_spec_for(const MaterialSpec& material, double grain_scale,
     spec.material = material;
     spec.grain_scale = grain_scale;
     spec.grains = grains;
-    const double d = spec.mean_diameter();
-    const double volume = static_cast<double>(grains) * mean_grain_volume(spec) / 0.6;  // [m^3]
-    const double toe = std::cbrt(3 * volume / (M_PI * std::tan(phi_min)));              // [m]
-    spec.box_width = 2 * 1.5 * toe;
-    spec.inlet_radius = 3 * d;
-    spec.drop_height = 2 * d;
-    spec.pour_rate = 40 / std::sqrt(d / kGravity);
-    const double mass = material.density * mean_grain_volume(spec);
-    spec.kinetic_energy_per_grain = 1e-4 * mass * kGravity * d;
+    const SandpileSceneSpec p = sandpile_defaults(material, grain_scale, grains, phi_min);
+    spec.box_width = p.box_width;
+    spec.inlet_radius = p.inlet_radius;
+    spec.drop_height = p.drop_height;
+    spec.pour_rate = p.pour_rate / std::sqrt(spec.mean_diameter() / kGravity);
+    spec.kinetic_energy_per_grain = p.kinetic_energy_per_grain;
+    return spec;
+}
+
+SandpileSpec sandpile_spec_for_scene(const Scene& sc, int threads) {
+    CONEPEN_CHECK(sc.kind == "sandpile", "not a sandpile scene");
+    SandpileSpec spec;
+    spec.material = sc.material;
+    spec.grain_scale = sc.bed.grain_scale;
+    const SandpileSceneSpec& p = sc.sandpile;
+    spec.grains = p.grains;
+    spec.box_width = p.box_width;
+    spec.inlet_radius = p.inlet_radius;
+    spec.drop_height = p.drop_height;
+    spec.pour_rate = p.pour_rate / std::sqrt(spec.mean_diameter() / kGravity);
+    spec.kinetic_energy_per_grain = p.kinetic_energy_per_grain;
+    spec.max_settle_time = p.max_settle_time;
+    const auto d = spec.scaled_diameters();
+    const double t_r = rayleigh_time(sc.material, 0.5 * *std::min_element(d.begin(), d.end()));
+    spec.dt_rayleigh = resolved_dt(sc.numerics, t_r) / t_r;
+    spec.skin = sc.numerics.skin;
+    spec.seed = sc.numerics.seed;
+    spec.threads = threads;
     return spec;
 }
 

@@ -48,13 +48,18 @@ struct SandpileSpec {
     double mean_diameter() const;                  // number mean of the scaled diameters [m]
 };
 
-// A spec with geometry derived from the grain count, for a pile no flatter than phi_min:
-// the cone holding N grains at packing 0.6 has toe radius R = (3 V / (pi tan phi_min))^(1/3);
-// the box is 2 * 1.5 R wide (the toe stays clear of the periodic images), the inlet radius
-// 3 d, the drop height 2 d, the rate 40 grains per sqrt(d/g), and the settling threshold
-// 1e-4 m g d (an rms speed of 1.4 % of sqrt(g d)); d and m are the mean diameter and mass.
+// A spec with geometry derived from the grain count (core/scene.hpp, sandpile_defaults), for a
+// pile no flatter than phi_min: the cone holding N grains at packing 0.6 has toe radius
+// R = (3 V / (pi tan phi_min))^(1/3); the box is 2 * 1.5 R wide (the toe stays clear of the
+// periodic images), the inlet radius 3 d, the drop height 2 d, the rate 8 grains per
+// sqrt(d/g), and the settling threshold 1e-4 m g d (an rms speed of 1.4 % of sqrt(g d)); d and
+// m are the mean diameter and mass.
 SandpileSpec sandpile_spec_for(const MaterialSpec& material, double grain_scale,
                                std::int64_t grains, double phi_min = 0.26);
+
+// The spec of a kind = "sandpile" scene: its [sandpile] table, [bed] grain_scale, and
+// [numerics] dt (or dt_rayleigh), skin and seed.
+SandpileSpec sandpile_spec_for_scene(const Scene& sc, int threads);
 
 // Checks the spec; throws InputError naming the field, the value and the allowed range.
 void validate(const SandpileSpec& spec);

@@ -39,11 +39,11 @@ struct PileOutcome {
     double box_width = 0;       // [m]
 };
 
-// 500 grains 2.5 x the paper's size, poured at 8 grains per sqrt(d/g) (one fifth of the
-// default rate: faster pours leave flatter, still-flowing piles).
+// 500 grains 2.5 x the paper's size, poured at the default 8 grains per sqrt(d/g) (faster
+// pours leave flatter, still-flowing piles: at 40, 1000-grain piles came out 6 deg (A) and
+// 21 deg (C) against 16 and 28 deg at 8).
 PileOutcome pour(const std::string& type) {
     SandpileSpec spec = sandpile_spec_for(material(type), 2.5, 500);
-    spec.pour_rate *= 0.2;
     System s = sandpile_system(spec);
     const std::vector<Vec3> base_home = s.particles.position;  // ids 0..base-1, unsorted yet
     const auto t0 = std::chrono::steady_clock::now();
@@ -108,7 +108,7 @@ TEST(Sandpile, SpecDerivesGeometryAndRejectsBadValues) {
                          4;  // [m^3]
     const double toe = std::cbrt(3 * 3000 * grain / 0.6 / (M_PI * std::tan(0.26)));
     EXPECT_NEAR(spec.box_width, 3 * toe, 1e-12);
-    EXPECT_NEAR(spec.pour_rate, 40 / std::sqrt(d / 9.81), 1e-9);
+    EXPECT_NEAR(spec.pour_rate, 8 / std::sqrt(d / 9.81), 1e-9);
     SandpileSpec bad = spec;
     bad.dt_rayleigh = 1.2;
     try {

@@ -1,0 +1,32 @@
+// `conepen simulate SANDPILE.toml -o RUN.h5` for kind = "sandpile": pour the pile
+// (dem/sandpile.hpp), fit its angle of repose phi (analysis/repose_fit.hpp) and write the run
+// file: /scene, /bed (the pile's grain counts and timings), /frames/000000 (the final pile; ids
+// below /bed/base_grains are the fixed rough base) and /provenance, as for other runs, plus the
+// /sandpile group (app/sandpile_run.hpp). Sandpile runs take no checkpoints: an interrupted
+// pour starts over.
+#pragma once
+
+#include <string>
+
+#include "app/commands.hpp"
+#include "app/sandpile_run.hpp"
+
+namespace conepen::dem {
+struct System;
+struct SandpileReport;
+}  // namespace conepen::dem
+
+namespace conepen::app {
+
+// Threads of a run: --threads, else the scene's, else all cores (defined in cmd_simulate.cpp).
+int resolve_threads(const GlobalOptions& g, const Scene& sc);
+
+SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path,
+                                 const GlobalOptions& g);
+
+// The phi fit of a poured pile, as stored in /sandpile (fit_status "not fitted" in a build
+// without the analysis library).
+SandpileRecord fit_sandpile(const dem::System& s, const dem::SandpileReport& report,
+                            const Scene& sc);
+
+}  // namespace conepen::app
