@@ -32,11 +32,15 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
+# The quick study end to end: the runs (finished ones are kept), their renders and the report.
+# A study whose runs partly failed exits 1 after writing the others, and the report lists the
+# failed runs with the engine's message: the demo goes on and says so at the end.
 demo: build
-	./$(BUILD)/conepen simulate data/scenes/demo.toml -o out/demo/run.h5
-	./$(BUILD)/conepen analyze out/demo/run.h5
-	./$(BUILD)/conepen render out/demo/run.h5 -o out/demo
-	./$(BUILD)/conepen info out/demo/run.h5
+	@./$(BUILD)/conepen study data/studies/quick.toml -o $(DEMO_OUT); st=$$?; \
+	  if [ $$st -gt 1 ]; then exit $$st; fi; \
+	  ./$(BUILD)/conepen render $(DEMO_OUT) && ./$(BUILD)/conepen report $(DEMO_OUT) || exit 1; \
+	  echo "conepen: the report is $(DEMO_OUT)/report.html and $(DEMO_OUT)/report.pdf"; \
+	  if [ $$st -eq 1 ]; then echo "conepen: some runs of the study stopped; the report's summary lists them"; fi
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900

@@ -150,7 +150,7 @@ BedViewImage render_bed_view(const Frame& frame, const ConeOutline& cone,
 
     auto title = vtkSmartPointer<vtkTextActor>::New();
     title->SetInput(figure.title.c_str());
-    style_text(title->GetTextProperty(), font_px(figure.height, 0.032), true);
+    style_text(title->GetTextProperty(), font_px(figure.height, 0.036), true);
     title->GetTextProperty()->SetJustificationToCentered();
     title->GetTextProperty()->SetVerticalJustificationToTop();
     title->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
@@ -162,11 +162,12 @@ BedViewImage render_bed_view(const Frame& frame, const ConeOutline& cone,
     bar->SetNumberOfLabels(5);
     bar->SetLabelFormat("%.0f");
     bar->UnconstrainedFontSizeOn();
-    style_text(bar->GetTitleTextProperty(), font_px(figure.height, 0.026), true);
-    style_text(bar->GetLabelTextProperty(), font_px(figure.height, 0.022), false);
+    // Large enough to read where the report prints two views side by side (85 mm wide).
+    style_text(bar->GetTitleTextProperty(), font_px(figure.height, 0.038), true);
+    style_text(bar->GetLabelTextProperty(), font_px(figure.height, 0.036), false);
     bar->SetTextPositionToSucceedScalarBar();
     bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    bar->SetPosition(0.86, 0.10);
+    bar->SetPosition(0.83, 0.10);  // the wide title "|v| (mm/s)" clear of the right edge
     bar->SetWidth(0.12);
     bar->SetHeight(0.74);
     bar->SetBarRatio(0.3);

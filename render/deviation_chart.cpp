@@ -52,8 +52,9 @@ ChartImage render_deviation_chart(const DeviationPlot& plot, const std::filesyst
                                          s.d_malt.size(), s.d_ts.size()),
                              "series arrays differ in length", "one D_MALT and one D_TS per angle");
         }
-        const Rgb colour = material_colour(m);
-        const int shape = kShapes[m % 4];
+        const std::size_t c = s.colour_index >= 0 ? static_cast<std::size_t>(s.colour_index) : m;
+        const Rgb colour = material_colour(c);
+        const int shape = kShapes[c % 4];
         // Hollow marker: the marker in colour with a smaller white one on top.
         add_points(s.material + " D_MALT", s.theta, s.d_malt, colour, shape, marker, false, "");
         add_points(s.material + " D_MALT hole", s.theta, s.d_malt, {1.0, 1.0, 1.0}, shape,

@@ -17,6 +17,7 @@ struct DeviationSeries {
     std::vector<double> theta;   // Θ [rad]
     std::vector<double> d_malt;  // D_MALT [-], one per Θ
     std::vector<double> d_ts;    // D_TS [-], one per Θ
+    int colour_index = -1;       // material_colour(colour_index); -1: the series' position
 };
 
 struct DeviationPlot {

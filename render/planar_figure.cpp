@@ -144,7 +144,7 @@ PlanarFigure::PlanarFigure(int width, int height, const PlaneWindow& view, std::
 
     auto title_actor = vtkSmartPointer<vtkTextActor>::New();
     title_actor->SetInput(title.c_str());
-    style_text(title_actor->GetTextProperty(), font_px(height, 0.032), true);
+    style_text(title_actor->GetTextProperty(), font_px(height, 0.036), true);
     title_actor->GetTextProperty()->SetJustificationToCentered();
     title_actor->GetTextProperty()->SetVerticalJustificationToTop();
     title_actor->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
@@ -230,7 +230,7 @@ void PlanarFigure::add_scale_bar(double length_m, double front_mm) {
         front_mm + 0.5, kBlack, width_px));
     auto label = vtkSmartPointer<vtkTextActor>::New();
     label->SetInput(fmt::format("{:g} mm", length_m * 1e3).c_str());
-    style_text(label->GetTextProperty(), font_px(window_.height(), 0.024), true);
+    style_text(label->GetTextProperty(), font_px(window_.height(), 0.030), true);
     label->GetTextProperty()->SetJustificationToCentered();
     label->GetTextProperty()->SetVerticalJustificationToBottom();
     label->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);
@@ -250,8 +250,8 @@ void PlanarFigure::add_colour_bar(vtkLookupTable* table, const std::string& titl
     bar->SetLabelFormat(limit >= 10.0 ? "%.0f" : (limit >= 1.0 ? "%.1f" : "%.2f"));
     bar->UnconstrainedFontSizeOn();
     bar->SetDrawTickLabels(true);
-    style_text(bar->GetTitleTextProperty(), font_px(window_.height(), 0.026), true);
-    style_text(bar->GetLabelTextProperty(), font_px(window_.height(), 0.022));
+    style_text(bar->GetTitleTextProperty(), font_px(window_.height(), 0.032), true);
+    style_text(bar->GetLabelTextProperty(), font_px(window_.height(), 0.030));
     bar->SetTextPositionToSucceedScalarBar();
     bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
     bar->SetPosition(0.86, 0.10);
@@ -264,7 +264,8 @@ void PlanarFigure::add_colour_bar(vtkLookupTable* table, const std::string& titl
 
 void PlanarFigure::add_legend() {
     // Rows of [line symbol, label] in the top-left corner of the data area, on a white box.
-    const double font = font_px(window_.height(), 0.022);                      // [px]
+    // 0.030 of the height: 8.5 pt where the report prints the figure 100 mm tall.
+    const double font = font_px(window_.height(), 0.030);                      // [px]
     const double row_h = 1.6 * font, symbol_w = 3.0 * font, pad = 0.6 * font;  // [px]
     std::size_t longest = 0;
     for (const auto& e : legend_) longest = std::max(longest, e.label.size());

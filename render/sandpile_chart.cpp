@@ -3,20 +3,34 @@
 #include <fmt/format.h>
 #include <vtkAxis.h>
 #include <vtkChartXY.h>
+#include <vtkDoubleArray.h>
 #include <vtkPlotPoints.h>
 #include <vtkTable.h>
 #include <vtkVariant.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "core/error.hpp"
 
 namespace conepen::render {
 
+namespace {
+
+// The 1, 2 or 5 x 10^k nearest above `at_least`.
+double tick_step(double at_least) {
+    const double decade = std::pow(10.0, std::floor(std::log10(at_least)));
+    for (double m : {1.0, 2.0, 5.0})
+        if (m * decade >= at_least) return m * decade;
+    return 10.0 * decade;
+}
+
+}  // namespace
+
 ChartImage render_sandpile_chart(const SandpilePlot& plot, const std::filesystem::path& png) {
     constexpr double kMm = 1e3;  // [mm/m]
-    auto chart = make_chart(plot.title, "x (mm)", "h (mm)", false, false, plot.height);
+    auto chart = make_chart(plot.title, plot.x_title, "h (mm)", false, false, plot.height);
     double lo[2] = {std::numeric_limits<double>::infinity(),
                     std::numeric_limits<double>::infinity()};
     double hi[2] = {-lo[0], -lo[1]};
@@ -83,6 +97,16 @@ ChartImage render_sandpile_chart(const SandpilePlot& plot, const std::filesystem
     vtkAxis* h_axis = chart->GetAxis(vtkAxis::LEFT);
     h_axis->SetBehavior(vtkAxis::FIXED);
     h_axis->SetUnscaledRange(h0, h0 + box_h * mm_per_px);
+    // One tick step for both axes (1, 2 or 5 x 10^k mm, about 8 ticks across the wider one):
+    // VTK's own choice crowds the labels of a wide axis into each other.
+    const double step = tick_step(std::max(box_w, box_h) * mm_per_px / 8.0);  // [mm]
+    for (vtkAxis* axis : {x_axis, h_axis}) {
+        auto ticks = vtkSmartPointer<vtkDoubleArray>::New();
+        for (double t = std::ceil(axis->GetUnscaledMinimum() / step) * step;
+             t <= axis->GetUnscaledMaximum(); t += step)
+            ticks->InsertNextValue(std::abs(t) < 1e-9 * step ? 0.0 : t);
+        axis->SetCustomTickPositions(ticks);
+    }
     return render_chart(*chart, plot.width, plot.height, png, "sandpile chart");
 }
 

@@ -27,6 +27,7 @@ struct FittedLine {
 
 struct SandpilePlot {
     std::string title;
+    std::string x_title = "x (mm)";  // the profile's horizontal coordinate, with its unit
     std::vector<SandpileProfile> profiles;
     std::vector<FittedLine> fits;
     int width = 1800, height = 1200;  // [px]

@@ -43,6 +43,8 @@ named here are ignored; every named key is required.
             bed_view: {<run name>: path}}
   bench: null | {particle_steps_per_s_1t: num, particle_steps_per_s_2t: num,
                  liggghts_particle_steps_per_s: num, bytes_per_grain: num}
+  failed_runs (optional, default []): [ {run: str, material: str, cone: str, reason: str} ]
+                             runs that stopped with a runtime failure; listed in the summary
 
 RUN, the run's summary (also written as STUDY_DIR/<run>/summary.json; the report reads the
 copy in study.json). SI units, angles in degrees:

@@ -166,6 +166,10 @@ STUDY = record(name=text, description=text, created=iso_date, provenance=PROVENA
                bench=or_null(BENCH))
 
 
+FAILED_RUN = record(run=text, material=text, cone=text, reason=text)
+FAILED_RUNS = list_of(FAILED_RUN)
+
+
 def _unique(items, field, key):
     seen = set()
     for i, item in enumerate(items):
@@ -216,6 +220,8 @@ def load_study(study_dir):
                               f"{error.colno}: {error.msg}") from None
     try:
         study = STUDY(data, "")
+        # Optional: runs that stopped with a runtime failure (absent in older indexes).
+        study["failed_runs"] = FAILED_RUNS(data.get("failed_runs", []), "failed_runs")
         _cross_check(study)
     except _Bad as bad:
         raise StudyInputError(path, bad.key, bad.problem) from None

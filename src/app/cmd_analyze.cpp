@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/sandpile_run.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
 
@@ -29,12 +30,19 @@
 
 namespace conepen::app {
 
-struct AnalyzeArgs {
-    std::string run;
-    double eps = 0.10;              // [1]
-    double phi_measured_deg = NAN;  // [deg]; NaN: not given
-    double window_depth_mm = NAN;   // tip travel of the window [mm]; NaN: the default
-};
+// A sandpile run has no cone: its phi was fitted when it was simulated.
+static void refuse_sandpile_run(const std::string& run) {
+    if (!is_sandpile_run(run)) return;
+    const SandpileRecord rec = read_sandpile_record(run);
+    throw InputError({run, 0, "/sandpile"},
+                     rec.ok() ? fmt::format("phi = {:.1f} +- {:.1f} deg", rad_to_deg(rec.phi),
+                                            rad_to_deg(rec.se()))
+                              : rec.fit_status,
+                     "a sandpile run: `conepen analyze` analyses penetration runs; this run's "
+                     "angle of repose was fitted when it was simulated and is in /sandpile "
+                     "(`conepen info` shows it)",
+                     "a penetration run");
+}
 
 #ifdef CONEPEN_HAVE_ANALYSIS
 
@@ -184,6 +192,7 @@ void print_prediction(const char* which, const analysis::BetaPrediction& p, doub
 }  // namespace
 
 int analyze(const AnalyzeArgs& args, const GlobalOptions& g) {
+    refuse_sandpile_run(args.run);
     if (!(args.eps > 0.0 && args.eps < 1.0))
         throw InputError({"", 0, "--eps"}, fmt::format("{}", args.eps),
                          "SZ threshold on |v - v_cone| / |v_cone|", "0 < eps < 1");
@@ -264,7 +273,8 @@ int analyze(const AnalyzeArgs& args, const GlobalOptions& g) {
 
 #else
 
-int analyze(const AnalyzeArgs&, const GlobalOptions&) {
+int analyze(const AnalyzeArgs& args, const GlobalOptions&) {
+    refuse_sandpile_run(args.run);
     throw RuntimeFailure("conepen was built without the CGAL analysis (CONEPEN_WITH_CGAL=OFF)");
 }
 

@@ -3,7 +3,10 @@
 // Katsuragi: the slab through the cone axis coloured by v_z), axisymmetric.png (the (r, z)
 // v_z grid of /analysis), bed_view.png (3D) and force_depth.png (F_z(z_p) on log-log axes with
 // MALT and the modified model). Without -o the images go beside the run file; a study renders
-// each STUDY_DIR/<run>/run.h5 into <run>/ (under DIR when given). Needs no display.
+// each run of STUDY_DIR/study.json into <run>/ (under DIR when given), its study figures into
+// figures/ (render_study.hpp) and, rendered in place, lists them all in the `figures` of
+// study.json. A folder of <run>/run.h5 without a study.json gets one first (study_json.hpp).
+// Needs no display.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
@@ -21,7 +24,12 @@
 #include "core/units.hpp"
 
 #ifdef CONEPEN_HAVE_RENDER
+#include <nlohmann/json.hpp>
+
+#include "app/render_study.hpp"
+#include "app/run_summary.hpp"
 #include "app/run_views.hpp"
+#include "app/study_json.hpp"
 #include "bed_view_render.hpp"
 #include "section_render.hpp"
 #endif
@@ -51,12 +59,13 @@ double scale_bar_length(double radius) {
 }
 
 // The section figures (render/planar_figure.cpp) fill a data area of 82 % x 88 % of the image
-// with the view at 1:1 aspect; its top-left corner holds the legend (up to four rows, about
-// 19 % of the image height), its bottom-left corner the scale bar and its label (about 10 %).
+// with the view at 1:1 aspect; its top-left corner holds the legend (up to four rows of 1.6
+// fonts of 3 % of the height, with padding: about 24 % of the image height), its bottom-left
+// corner the scale bar and its label (about 11 %).
 // Widening the view by those heights in metres keeps both clear of the data, whichever of width
 // and height limits the scale.
 render::PlaneWindow with_key_margins(render::PlaneWindow v, int width, int height) {
-    constexpr double kLegend = 0.19, kScaleBar = 0.10;                       // [image height]
+    constexpr double kLegend = 0.24, kScaleBar = 0.11;                       // [image height]
     constexpr double kAreaWidth = 0.82, kAreaHeight = 0.88;                  // [image size]
     const double top_px = kLegend * height, bottom_px = kScaleBar * height;  // [px]
     const double span_x = v.x_max - v.x_min, span_z = v.z_max - v.z_min;     // [m]
@@ -153,19 +162,6 @@ std::vector<std::string> render_run(const std::string& run_path, const fs::path&
     return failures;
 }
 
-// The runs of a study folder: every <folder>/<run>/run.h5, sorted.
-std::vector<fs::path> study_runs(const fs::path& dir) {
-    std::vector<fs::path> runs;
-    for (const auto& e : fs::directory_iterator(dir))
-        if (e.is_directory() && fs::exists(e.path() / "run.h5"))
-            runs.push_back(e.path() / "run.h5");
-    std::sort(runs.begin(), runs.end());
-    if (runs.empty())
-        throw InputError({dir.string(), 0, ""}, "", "no <run>/run.h5 in this folder",
-                         "a run file, or a study folder of <run>/run.h5");
-    return runs;
-}
-
 }  // namespace
 
 int render(const RenderArgs& a, const GlobalOptions& g) {
@@ -180,10 +176,17 @@ int render(const RenderArgs& a, const GlobalOptions& g) {
         for (const auto& f : failures) all += (all.empty() ? "" : "; ") + f;
         throw RuntimeFailure("render failed: " + all);
     }
+    // A study folder: its index (built from the runs when it has no study.json), each run's
+    // images into <run>/, the study's figures into figures/, then the index's figures object.
+    const fs::path out_root = a.out_dir.empty() ? input : fs::path(a.out_dir);
+    std::error_code ec;
+    const bool in_place = a.out_dir.empty() || fs::equivalent(out_root, input, ec);
+    nlohmann::json index = load_or_build_study_index(a.input, in_place);
     int status = 0;
-    for (const fs::path& run : study_runs(input)) {
-        const fs::path folder = run.parent_path();
-        const fs::path out = a.out_dir.empty() ? folder : fs::path(a.out_dir) / folder.filename();
+    for (const nlohmann::json& entry : index.value("runs", nlohmann::json::array())) {
+        const std::string name = entry.value("run", "");
+        const fs::path run = input / entry.value("path", name + "/run.h5");
+        const fs::path out = out_root / run.parent_path().lexically_relative(input);
         try {
             for (const auto& f : render_run(run.string(), out, g)) {
                 std::fprintf(stderr, "conepen: failed: render: %s\n", f.c_str());
@@ -196,6 +199,15 @@ int render(const RenderArgs& a, const GlobalOptions& g) {
             std::fprintf(stderr, "conepen: failed: %s: %s\n", run.c_str(), e.what());
             status = 1;
         }
+    }
+    for (const auto& f : render_study_figures(index, a.input, out_root.string(), g.quiet)) {
+        std::fprintf(stderr, "conepen: failed: render: %s\n", f.c_str());
+        status = 1;
+    }
+    if (in_place) {
+        attach_figures_on_disk(a.input, index);
+        write_json_file((input / "study.json").string(), index);
+        if (!g.quiet) fmt::print("{}  (figures listed)\n", (input / "study.json").string());
     }
     return status;
 }

@@ -1,6 +1,7 @@
 // conepen: headless DEM workbench for cone penetration into dry granular beds.
 // A thin driver: register the subcommands, parse the command line, run the chosen one, and
-// map errors to exit codes (0 success, 2 bad input, 1 runtime failure).
+// map errors to exit codes (0 success, 2 bad input, 1 runtime failure, 130 stopped by
+// SIGINT/SIGTERM after saving a checkpoint).
 #include <CLI/CLI.hpp>
 
 #include <unistd.h>
@@ -32,6 +33,7 @@ constexpr CommandRegistrar kCommands[] = {
     register_export_liggghts,
     register_import_liggghts,
     register_export_xdmf,
+    register_report,
 };
 
 }  // namespace conepen::app
@@ -53,6 +55,11 @@ int main(int argc, char** argv) {
     cli.add_option("--threads", g.threads, "worker threads (default: the scene's, else all cores)")
         ->check(CLI::Range(0, 1024));
     cli.add_flag("-q,--quiet", g.quiet, "no progress output");
+    cli.add_option("--checkpoint-every", g.checkpoint_every_s,
+                   "seconds of wall time between checkpoints of simulate/study runs (0: only "
+                   "after bed preparation and on SIGINT/SIGTERM)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     app::CommandAction action;
     for (auto reg : app::kCommands) reg(cli, g, action);
 
@@ -64,6 +71,9 @@ int main(int argc, char** argv) {
     }
     try {
         return action ? action() : 2;
+    } catch (const app::Interrupted& e) {
+        std::fprintf(stderr, "conepen: %s\n", e.what());
+        return app::kExitInterrupted;
     } catch (const InputError& e) {
         std::fprintf(stderr, "conepen: error: %s\n", e.what());
         return 2;

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/scene.hpp"
 #include "core/units.hpp"
+#include "io/run_analysis.hpp"
 #include "io/run_file.hpp"
 #include "models/deviation_ratios.hpp"
 #include "models/k_phi.hpp"
@@ -45,7 +46,8 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
     const double phi_paper = r.has_scalar("scene", "material/repose_angle_paper")
                                  ? r.scalar("scene", "material/repose_angle_paper")
                                  : std::nan("");
-    const double phi = phi_measured.value_or(phi_paper);
+    // The models use the paper's phi; a measured phi is recorded beside it (with its beta).
+    const double phi = phi_paper;
     const double psi = r.scalar("bed", "psi_bulk");
     const double rho = r.scalar("scene", "material/density");
 
@@ -67,13 +69,21 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
     j["status"] = r.status();
 
     if (std::isfinite(phi)) {
-        const MaterialSpec m;  // K_phi from phi (an override is not recorded in run files yet)
+        MaterialSpec m;  // the run's material, for its K_phi_override; else K_phi from phi
+        try {
+            m = load_scene_string(r.resolved_toml(), run_path + ":/scene/resolved_toml").material;
+        } catch (const std::exception&) {
+            // An imported run may carry no scene of conepen's: K_phi from phi.
+        }
         const models::KphiChoice k = models::choose_k_phi(m, phi);
         const models::TipShapeFactor tip = models::tip_shape_factor(theta, phi);
         j["K_phi"] = k.K_phi;
         j["K_phi_label"] = std::string(models::k_phi_source_label(k.source));
         j["beta_pred_deg"] = rad_to_deg(tip.beta);
         j["f_theta"] = tip.f;
+        j["beta_pred_measured_phi_deg"] =
+            phi_measured ? number(rad_to_deg(models::stagnant_zone_half_angle(*phi_measured)))
+                         : nlohmann::json();
         models::PenetrationModel pm;
         pm.cone = {theta, radius, r.scalar("scene", "intruder/shaft_height")};
         pm.K_phi = k.K_phi;
@@ -90,6 +100,22 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
     j["loglog_slope"] = number(slope.slope);
     j["loglog_slope_se"] = number(slope.standard_error);
 
+    // The stagnant zone: from /analysis when the run has been analysed, else measured here.
+    if (const auto a = read_run_analysis(run_path)) {
+        const StagnantZoneRecord& sz = a->sz;
+        const bool fitted = sz.found && std::isfinite(sz.beta_meas);  // as analysis_json.cpp
+        j["eps"] = sz.eps;
+        j["sz_found"] = sz.found;
+        j["sz_status"] = sz.status;
+        j["sz_depth_m"] = sz.found ? number(sz.depth) : nlohmann::json(0.0);
+        j["sz_volume_m3"] = number(sz.volume);
+        j["beta_meas_deg"] = fitted ? number(rad_to_deg(sz.beta_meas)) : nlohmann::json();
+        j["beta_ci_deg"] = fitted && std::isfinite(sz.beta_ci_lo) && std::isfinite(sz.beta_ci_hi)
+                               ? nlohmann::json::array({rad_to_deg(sz.beta_ci_lo),
+                                                        rad_to_deg(sz.beta_ci_hi)})
+                               : nlohmann::json();
+        return j;
+    }
 #ifdef CONEPEN_HAVE_ANALYSIS
     analysis::AnalysisOptions opt;
     if (std::isfinite(phi_paper)) opt.phi_paper = phi_paper;

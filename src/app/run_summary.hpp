@@ -9,7 +9,9 @@
 
 namespace conepen::app {
 
-// Reads the run file; phi_measured [rad] is used for beta_pred when given.
+// Reads the run file. The models (K_phi, beta_pred, f(Theta), D_MALT, D_TS) use the paper's phi
+// of the material; phi_measured [rad], when given, is recorded as phi_measured_deg with its
+// beta_pred_measured_phi_deg, and the stagnant-zone analysis reports both.
 nlohmann::json run_summary(const std::string& run_path, const std::string& run_name,
                            const std::string& material, const std::string& cone,
                            std::optional<double> phi_measured = std::nullopt);

@@ -24,6 +24,8 @@ namespace conepen::app {
 namespace {
 
 constexpr double kSlabHalfWidthD = 1.5;  // w of the section [mean diameters], as the analysis
+// The force-depth curves start at this fraction of the fit window's shallowest depth [-].
+constexpr double kDemFromWindowStart = 0.25;
 // Longest edge of the SZ's alpha shape: the diameter of its probing disk, 2 x 1 d [d].
 constexpr double kMaxSzEdgeD = 2.0;
 
@@ -64,7 +66,7 @@ std::string k_phi_short_label(models::KphiSource source) {
 // deepest 80 % of the samples in the bed, models/fit_window.hpp): the range in which the paper
 // compares them. Below it a continuum force of a few micronewtons would stretch the log axis
 // over decades that hold only the noise of the first grain contacts.
-void add_model_curves(RunViews& v, const Series& s, const models::ConeShape& cone,
+void add_model_curves(RunForceDepth& v, const Series& s, const models::ConeShape& cone,
                       const models::BedProperties& bed) {
     if (!v.phi_paper) return;
     const models::FitWindow window = models::select_fit_window(s.tip_depth, s.force_z);
@@ -78,11 +80,66 @@ void add_model_curves(RunViews& v, const Series& s, const models::ConeShape& con
         modified.depth.push_back(z);
         modified.force.push_back(models::modified_force(z, cone, v.k_phi, f, bed));
     }
-    v.force_depth.malt.push_back(std::move(malt));
-    v.force_depth.modified.push_back(std::move(modified));
+    v.plot.malt.push_back(std::move(malt));
+    v.plot.modified.push_back(std::move(modified));
 }
 
 }  // namespace
+
+RunForceDepth load_force_depth(const RunReader& run, std::optional<double> phi_fallback) {
+    RunForceDepth v;
+    std::optional<MaterialSpec> material;
+    v.run_name = std::filesystem::path(run.path()).parent_path().filename().string();
+    try {
+        const Scene sc =
+            load_scene_string(run.resolved_toml(), run.path() + ":/scene/resolved_toml");
+        if (!sc.name.empty()) v.run_name = sc.name;
+        v.material_name = sc.material.name;
+        material = sc.material;
+    } catch (const std::exception&) {
+        // An imported run may carry no scene of conepen's: fall back on the scalars.
+    }
+    if (v.run_name.empty()) v.run_name = std::filesystem::path(run.path()).stem().string();
+    if (run.has_scalar("scene", "material/repose_angle_paper"))
+        v.phi_paper = run.scalar("scene", "material/repose_angle_paper");
+    else
+        v.phi_paper = phi_fallback;
+    v.theta = need(run, "scene", "intruder/half_angle");
+    const models::ConeShape shape{v.theta, need(run, "scene", "intruder/radius"),
+                                  run.has_scalar("scene", "intruder/shaft_height")
+                                      ? run.scalar("scene", "intruder/shaft_height")
+                                      : 0.0};
+    models::BedProperties bed;
+    bed.grain_density = need(run, "scene", "material/density");
+    bed.packing_fraction = need(run, "bed", "psi_bulk");
+    if (v.phi_paper) {
+        if (material) {
+            const models::KphiChoice k = models::choose_k_phi(*material, *v.phi_paper);
+            v.k_phi = k.K_phi;
+            v.k_phi_label = k_phi_short_label(k.source);
+        } else {
+            const models::KphiResult k = models::k_phi(*v.phi_paper);
+            v.k_phi = k.K_phi;
+            v.k_phi_label = k_phi_short_label(k.source);
+        }
+    }
+    if (v.material_name.size() == 1 && v.material_name[0] >= 'A' && v.material_name[0] <= 'Z')
+        v.plot.material = render::material_colour(v.material_name[0] - 'A');
+    const Series s = run.series();
+    // The DEM curve from a quarter of the fit window's shallowest depth: above it lie the first
+    // grain contacts, whose forces at depths of microns would stretch the log axis over decades
+    // that show nothing of the penetration (the paper's Fig. 3 starts near one grain radius).
+    const models::FitWindow window = models::select_fit_window(s.tip_depth, s.force_z);
+    render::ForceCurve dem{v.theta, {}, {}};
+    for (std::size_t k = 0; k < s.size(); ++k)
+        if (window.indices.empty() || s.tip_depth[k] >= kDemFromWindowStart * window.z_from) {
+            dem.depth.push_back(s.tip_depth[k]);
+            dem.force.push_back(s.force_z[k]);
+        }
+    v.plot.dem.push_back(std::move(dem));
+    add_model_curves(v, s, shape, bed);
+    return v;
+}
 
 std::vector<render::PlanePoint> sz_outline(const std::vector<double>& boundary_r,
                                            const std::vector<double>& boundary_z, double tip_z,
@@ -162,17 +219,15 @@ RunViews load_run_views(const std::string& run_path) {
     v.frame = run.read_frame(v.frame_name);
     v.tip_depth = v.frame.tip_depth;
 
-    std::optional<MaterialSpec> material;
-    v.run_name = std::filesystem::path(run_path).parent_path().filename().string();
-    try {
-        const Scene sc = load_scene_string(run.resolved_toml(), run_path + ":/scene/resolved_toml");
-        if (!sc.name.empty()) v.run_name = sc.name;
-        v.material_name = sc.material.name;
-        material = sc.material;
-    } catch (const std::exception&) {
-        // An imported run may carry no scene of conepen's: fall back on the scalars.
-    }
-    if (v.run_name.empty()) v.run_name = std::filesystem::path(run_path).stem().string();
+    const std::optional<double> analysed_phi =
+        v.analysis ? v.analysis->phi_paper : std::optional<double>();
+    RunForceDepth fd = load_force_depth(run, analysed_phi);
+    v.run_name = fd.run_name;
+    v.material_name = fd.material_name;
+    v.phi_paper = fd.phi_paper;
+    v.k_phi = fd.k_phi;
+    v.k_phi_label = fd.k_phi_label;
+    v.force_depth = std::move(fd.plot);
 
     render::ConeOutline& cone = v.overlays.cone;
     cone.axis_x = need(run, "bed", "axis_x");
@@ -182,10 +237,6 @@ RunViews load_run_views(const std::string& run_path) {
     cone.tip_z = v.frame.tip_z;
     v.overlays.surface_z = need(run, "bed", "surface_z");
     v.slab_half_width = kSlabHalfWidthD * need(run, "bed", "mean_diameter");
-    if (run.has_scalar("scene", "material/repose_angle_paper"))
-        v.phi_paper = run.scalar("scene", "material/repose_angle_paper");
-    else if (v.analysis && v.analysis->phi_paper)
-        v.phi_paper = v.analysis->phi_paper;
     if (v.phi_paper) v.overlays.beta = models::stagnant_zone_half_angle(*v.phi_paper);
 
     if (v.analysis) {
@@ -196,30 +247,6 @@ RunViews load_run_views(const std::string& run_path) {
         v.axisymmetric = axisymmetric_field(a.axisymmetric, a.tip_z);
     }
 
-    // F_z(z_p) with MALT and the modified model.
-    const Series s = run.series();
-    const models::ConeShape shape{cone.half_angle, cone.radius,
-                                  run.has_scalar("scene", "intruder/shaft_height")
-                                      ? run.scalar("scene", "intruder/shaft_height")
-                                      : 0.0};
-    models::BedProperties bed;
-    bed.grain_density = need(run, "scene", "material/density");
-    bed.packing_fraction = need(run, "bed", "psi_bulk");
-    if (v.phi_paper) {
-        if (material) {
-            const models::KphiChoice k = models::choose_k_phi(*material, *v.phi_paper);
-            v.k_phi = k.K_phi;
-            v.k_phi_label = k_phi_short_label(k.source);
-        } else {
-            const models::KphiResult k = models::k_phi(*v.phi_paper);
-            v.k_phi = k.K_phi;
-            v.k_phi_label = k_phi_short_label(k.source);
-        }
-    }
-    if (v.material_name.size() == 1 && v.material_name[0] >= 'A' && v.material_name[0] <= 'Z')
-        v.force_depth.material = render::material_colour(v.material_name[0] - 'A');
-    v.force_depth.dem.push_back({cone.half_angle, s.tip_depth, s.force_z});
-    add_model_curves(v, s, shape, bed);
     return v;
 }
 

@@ -11,7 +11,8 @@
 //   models:    K_phi from the calibration of models/k_phi.hpp at that phi (or the material's
 //              K_phi_override), rho_g = /scene/material/density, psi = /bed/psi_bulk,
 //              g = 9.81 m/s^2, V_p with /scene/intruder/shaft_height; drawn over the fit
-//              window of D_MALT and D_TS (models/fit_window.hpp)
+//              window of D_MALT and D_TS (models/fit_window.hpp); the DEM curve from a quarter
+//              of that window's shallowest depth
 #pragma once
 
 #include <optional>
@@ -24,7 +25,27 @@
 #include "io/run_analysis.hpp"
 #include "section_geometry.hpp"
 
+namespace conepen {
+class RunReader;
+}
+
 namespace conepen::app {
+
+// F_z(z_p) of one run with MALT and the modified model, and what they were evaluated with.
+struct RunForceDepth {
+    std::string run_name;             // the scene's name, else the run file's folder
+    std::string material_name;        // "B", or empty when the scene does not say
+    std::optional<double> phi_paper;  // [rad]
+    std::string k_phi_label;          // where K_phi came from: "calibration", ...
+    double k_phi = 0.0;               // [-]
+    double theta = 0.0;               // [rad]
+    render::ForceDepthPlot plot;      // one DEM curve, and the model curves when phi is known
+};
+
+// Reads only the scene, the bed and the series of the run file (no frame); phi_fallback [rad]
+// stands in where the scene gives no phi (an imported run analysed with one).
+RunForceDepth load_force_depth(const RunReader& run,
+                               std::optional<double> phi_fallback = std::nullopt);
 
 struct RunViews {
     std::string run_name;       // the scene's name, else the run file's folder

@@ -1,8 +1,10 @@
 // Cross-validation against LIGGGHTS 3.8 through the command line: export the scene of
 // tests/liggghts/crossval_scene.toml, run the deck with the Debian `liggghts` on one rank,
 // import it, analyse it and write its XDMF sidecar; run the same scene with `conepen simulate`
-// at two seeds; compare the depth-binned mean cone force F_z. About two CPU minutes on one core
-// (LIGGGHTS ~55 s, each conepen run ~33 s); skipped where no `liggghts` is installed.
+// at two seeds; compare the depth-binned mean cone force F_z. The imported run also goes through
+// `conepen render` and `conepen report` as a folder of one run. About two and a half CPU
+// minutes on one core (LIGGGHTS ~55 s, each conepen run ~33 s, the report ~10 s); skipped where
+// no `liggghts` is installed.
 //
 // The band. Each run is one realisation of a chaotic packing: the two conepen seeds measure
 // the run-to-run spread. Per bin b, with m_b the mean of the seeds and D_b = F_1 - F_2,
@@ -24,6 +26,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "io/run_file.hpp"
@@ -86,6 +89,26 @@ TEST(LiggghtsRoundTrip, SlowForceCurveAgreesWithConepenWithinTheSeedSpread) {
         EXPECT_EQ(r.status, 0) << r.output;
     } else {
         std::printf("no `conepen analyze` in this build: the analysis step is skipped\n");
+    }
+    // On through render and report: a folder holding the imported run, which the report
+    // indexes from its run file (no study.json; study_json.hpp).
+    const fs::path folder = dir / "imported_study";
+    fs::create_directories(folder / "liggghts");
+    fs::copy_file(imported, folder / "liggghts" / "run.h5");
+    r = run("render " + folder.string());
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(fs::exists(folder / "liggghts" / "section.png")) << r.output;
+    EXPECT_TRUE(fs::exists(folder / "figures" / "deviation.png")) << r.output;
+    r = run("-q report " + folder.string());
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(fs::exists(folder / "report.pdf"));
+    {
+        std::ifstream index_file(folder / "study.json");
+        const nlohmann::json index = nlohmann::json::parse(index_file);
+        ASSERT_EQ(index["runs"].size(), 1u);
+        EXPECT_EQ(index["runs"][0]["run"], "liggghts");
+        EXPECT_TRUE(index["runs"][0]["D_MALT"].is_number()) << index["runs"][0].dump();
+        EXPECT_EQ(index["figures"]["sections"]["liggghts"], "liggghts/section.png");
     }
 
     // conepen's own runs of the very scene the deck holds (resolved, so no `from` paths), at the

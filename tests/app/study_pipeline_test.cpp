@@ -1,0 +1,329 @@
+// The study -> render -> report pipeline through the command line, with no display. First a
+// study of Type B with two cones at a tiny fidelity (~280 grains per bed, a few seconds) and a
+// sandpile of 500 grains (~8 s), its renders and its HTML/PDF report (~10 s, WeasyPrint):
+// study.json follows the input contract of reports/make_report.py (the report is written with exit
+// status 0), the figures it lists exist and are not one colour, report.html and the text of
+// report.pdf hold every section title, no PDF page is blank, and a second `study` keeps the
+// finished runs. Then a folder of one run without a study.json: `report` indexes it from the run
+// file; bad input exits 2.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "png_pixels.hpp"
+#include "run_conepen.hpp"
+
+namespace conepen {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using testing::Result;
+
+// The report's section titles as plain text (reports/make_report.py, SECTIONS).
+constexpr const char* kSectionTitles[] = {
+    "Summary",         "Scene and materials", "Angle of repose", "Coefficient Kφ",
+    "Resistive force", "DMALT and DTS",       "Stagnant zone",   "Speed against error",
+    "Run costs",       "Provenance"};
+
+// The keys of a run that the contract names (make_report.py, RUN).
+constexpr const char* kRunKeys[] = {"run",
+                                    "material",
+                                    "cone",
+                                    "theta_deg",
+                                    "R_m",
+                                    "phi_deg",
+                                    "phi_measured_deg",
+                                    "K_phi",
+                                    "beta_pred_deg",
+                                    "D_MALT",
+                                    "D_TS",
+                                    "K_DEM",
+                                    "loglog_slope",
+                                    "loglog_slope_se",
+                                    "psi_bulk",
+                                    "n_particles",
+                                    "n_steps",
+                                    "wall_s",
+                                    "particle_steps_per_s",
+                                    "beta_meas_deg",
+                                    "sz_depth_m",
+                                    "sz_volume_m3",
+                                    "eps",
+                                    "beta_ci_deg",
+                                    "sz_found",
+                                    "status"};
+
+const char kStudy[] = R"(name = "tiny <pipeline> & co"
+description = "Type B, two cones, tiny"
+materials = ["B"]
+cones = ["cone30", "cone60"]
+[fidelity]
+name = "tiny"
+grain_scale = 2.5
+cone_scale = 0.19
+width = "40 mm"
+height = "20 mm"
+youngs_modulus = "0.1 GPa"
+speed = "0.1 m/s"
+dt_rayleigh = 0.4
+margin = "2 mm"
+force_every = 20
+frames_per_run = 2
+notes = "the CLI test's study"
+sandpile_grains = 500
+)";
+
+std::string text_of(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+json json_of(const fs::path& p) { return json::parse(text_of(p)); }
+
+// Output of a shell command (stdout only).
+std::string capture(const std::string& cmd) {
+    FILE* p = popen(cmd.c_str(), "r");
+    std::string out;
+    char buf[4096];
+    while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+    pclose(p);
+    return out;
+}
+
+std::string without_space(const std::string& s) {
+    std::string out;
+    for (char c : s)
+        if (!std::isspace(static_cast<unsigned char>(c))) out += c;
+    return out;
+}
+
+// A fresh folder under the temporary directory, removed at the end of the test.
+struct TempDir {
+    fs::path path;
+    explicit TempDir(const std::string& name)
+        : path(fs::temp_directory_path() / (name + "_" + std::to_string(getpid()))) {
+        fs::remove_all(path);
+        fs::create_directories(path);
+        unsetenv("DISPLAY");  // everything here runs without a display
+    }
+    ~TempDir() { fs::remove_all(path); }
+};
+
+void expect_study_json_follows_the_contract(const fs::path& dir) {
+    const json j = json_of(dir / "study.json");
+    for (const char* key : {"name", "description", "created", "provenance", "materials", "cones",
+                            "fidelity", "runs", "speed_error", "figures", "bench"})
+        EXPECT_TRUE(j.contains(key)) << key;
+    EXPECT_EQ(j["name"], "tiny <pipeline> & co");
+    EXPECT_EQ(j["created"].get<std::string>().size(), 20u);  // 2024-05-01T12:00:00Z
+    for (const char* key : {"conepen_version", "git_commit", "compiler", "host", "cpu", "date"})
+        EXPECT_TRUE(j["provenance"][key].is_string()) << key;
+    EXPECT_EQ(j["provenance"]["threads"], 1);
+
+    // Type B as simulated (data/materials/B.toml, the fidelity's E and grain scale 2.5).
+    ASSERT_EQ(j["materials"].size(), 1u);
+    const json& m = j["materials"][0];
+    EXPECT_EQ(m["name"], "B");
+    EXPECT_DOUBLE_EQ(m["friction_grain_grain"].get<double>(), 0.2);
+    EXPECT_DOUBLE_EQ(m["rolling_chi"].get<double>(), 0.2);
+    EXPECT_DOUBLE_EQ(m["youngs_modulus_Pa"].get<double>(), 1e8);
+    ASSERT_EQ(m["diameters_m"].size(), 3u);
+    EXPECT_NEAR(m["diameters_m"][1].get<double>(), 2.5 * 2.0e-3, 1e-15);
+    // phi = 25.0 deg; beta = 45 - 25/2 deg to rounding; the K_phi calibration reproduces the
+    // paper's 20.0 within 0.34 % (README), so 0.5 % holds it.
+    EXPECT_NEAR(m["phi_paper_deg"].get<double>(), 25.0, 1e-9);
+    EXPECT_NEAR(m["beta_pred_deg"].get<double>(), 32.5, 1e-9);
+    EXPECT_NEAR(m["K_phi"].get<double>(), 20.0, 0.1);
+    EXPECT_NE(m["K_phi_label"].get<std::string>().find("calibration"), std::string::npos);
+    // phi measured on the study's sandpile (a pile of 500 grains: its fit may fail, then null
+    // everywhere), in the material and in every run's summary.
+    ASSERT_EQ(j["sandpiles"].size(), 1u);
+    const json phi = j["sandpiles"][0]["phi_measured_deg"];
+    EXPECT_EQ(j["sandpiles"][0]["run"], "sandpile_B");
+    EXPECT_EQ(m["phi_measured_deg"], phi);
+    for (const json& r : j["runs"]) EXPECT_EQ(r["phi_measured_deg"], phi) << r["run"];
+
+    ASSERT_EQ(j["cones"].size(), 2u);
+    EXPECT_NEAR(j["cones"][0]["theta_deg"].get<double>(), 30.0, 1e-9);
+    EXPECT_NEAR(j["cones"][1]["R_m"].get<double>(), 0.19 * 42.9e-3, 1e-12);
+    EXPECT_EQ(j["fidelity"]["name"], "tiny");
+    EXPECT_EQ(j["fidelity"]["notes"], "the CLI test's study");
+    EXPECT_DOUBLE_EQ(j["fidelity"]["grain_scale"].get<double>(), 2.5);
+    EXPECT_TRUE(j["fidelity"]["dt_s"].is_number());
+
+    ASSERT_EQ(j["runs"].size(), 2u);
+    for (const json& r : j["runs"]) {
+        for (const char* key : kRunKeys) EXPECT_TRUE(r.contains(key)) << r["run"] << ": " << key;
+        EXPECT_EQ(r["status"], "complete");
+        EXPECT_TRUE(r["D_MALT"].is_number()) << r["run"];
+        EXPECT_TRUE(fs::exists(dir / r["path"].get<std::string>()));
+        EXPECT_EQ(json_of(dir / r["run"].get<std::string>() / "summary.json")["D_MALT"],
+                  r["D_MALT"]);
+    }
+    // speed_error and bench come from data/reference when those files exist.
+    const fs::path reference = fs::path(CONEPEN_SOURCE_DIR) / "data" / "reference";
+    EXPECT_EQ(j["speed_error"].is_null(), !fs::exists(reference / "speed_error.json"));
+    EXPECT_EQ(j["bench"].is_null(), !fs::exists(reference / "bench.json"));
+}
+
+void expect_figures_listed_and_drawn(const fs::path& dir, const std::string& render_output) {
+    const json f = json_of(dir / "study.json")["figures"];
+    ASSERT_TRUE(f["force_depth"].contains("B")) << f.dump(1);
+    EXPECT_EQ(f["force_depth"]["B"], "figures/force_depth_B.png");
+    EXPECT_EQ(f["deviation"], "figures/deviation.png");
+    EXPECT_EQ(f["sandpiles"], "figures/sandpiles.png");
+    for (const char* group : {"sections", "axisymmetric", "bed_view"})
+        EXPECT_EQ(f[group].size(), 2u) << group;
+    std::vector<std::string> listed = {f["sandpiles"].get<std::string>()};
+    for (const char* group : {"force_depth", "sections", "axisymmetric", "bed_view"})
+        for (const auto& [name, path] : f[group].items()) listed.push_back(path.get<std::string>());
+    for (const std::string& path : listed) {
+        const testing::Pixels px = testing::read_png(dir / path);
+        EXPECT_GT(px.width, 0) << path;
+        // Not one colour: the data, axes and labels of each image leave the background.
+        EXPECT_GT(testing::colour_spread(px, 0, px.height, 32).off_background, 0.01) << path;
+    }
+    EXPECT_EQ(listed.size(), 2u + 3u * 2u);
+    const testing::Pixels chart = testing::read_png(dir / "figures" / "deviation.png");
+    EXPECT_EQ(chart.width, 1800);
+    EXPECT_EQ(chart.height, 1200);
+    EXPECT_EQ(render_output.find("skipped"), std::string::npos) << render_output;
+}
+
+void expect_report_with_every_section(const fs::path& dir, const fs::path& scratch,
+                                      const std::string& report_output) {
+    EXPECT_NE(report_output.find((dir / "report.html").string()), std::string::npos)
+        << report_output;
+    EXPECT_NE(report_output.find((dir / "report.pdf").string()), std::string::npos)
+        << report_output;
+    const std::string html = text_of(dir / "report.html");
+    for (const char* id :
+         {"summary", "scene-and-materials", "angle-of-repose", "k-phi", "resistive-force",
+          "d-malt-and-d-ts", "stagnant-zone", "speed-against-error", "run-costs", "provenance"})
+        EXPECT_NE(html.find(std::string("<h2 id=\"") + id + "\">"), std::string::npos) << id;
+    EXPECT_NE(html.find("tiny &lt;pipeline&gt; &amp; co"), std::string::npos);  // escaped
+    EXPECT_NE(html.find("src=\"figures/force_depth_B.png\""), std::string::npos);
+
+    // pdftotext breaks lines where it likes and sets subscripts apart: compare without spaces.
+    const std::string text =
+        without_space(capture("pdftotext " + (dir / "report.pdf").string() + " - 2>/dev/null"));
+    for (const char* title : kSectionTitles)
+        EXPECT_NE(text.find(without_space(title)), std::string::npos) << title;
+
+    // Pages at 30 dpi: an A4 page is 248 x 351 px; its margins (18 mm top, 20 mm bottom: 21 and
+    // 24 px) hold the running header and the page number, so only the body between them is
+    // looked at. One line of 9.5 pt text is ~4 px x 190 px at a third ink, ~0.3 % of the body's
+    // 248 x 306 px: a body with under 0.1 % of its pixels off the background counts as blank.
+    const fs::path pages = scratch / "pages";
+    fs::create_directories(pages);
+    ASSERT_EQ(std::system(("pdftoppm -r 30 -png " + (dir / "report.pdf").string() + " " +
+                           (pages / "page").string())
+                              .c_str()),
+              0);
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(pages)) {
+        const testing::Pixels px = testing::read_png(e.path());
+        ASSERT_GT(px.height, 100) << e.path();
+        const testing::ColourSpread s = testing::colour_spread(px, 21, px.height - 24, 32);
+        EXPECT_GT(s.colours, 1u) << e.path();
+        EXPECT_GT(s.off_background, 0.001) << e.path();
+        ++n;
+    }
+    EXPECT_GE(n, 3);
+}
+
+TEST(StudyPipeline, StudyRenderAndReportOfATinyStudy) {
+    const TempDir tmp("conepen_study_pipeline");
+    const fs::path dir = tmp.path / "study";
+    std::ofstream(tmp.path / "tiny.toml") << kStudy;
+    const std::string study =
+        "--threads 1 study " + (tmp.path / "tiny.toml").string() + " -o " + dir.string();
+    const Result s = testing::run("-q " + study);
+    ASSERT_EQ(s.status, 0) << s.output;
+    expect_study_json_follows_the_contract(dir);
+    // A speed-against-error comparison as data/reference/speed_error.json would give it (two
+    // settings with made-up costs and errors: only their drawing is tested), so that render
+    // draws its chart and lists it.
+    json index = json_of(dir / "study.json");
+    index["speed_error"] = {{"reference", "test reference"},
+                            {"command", "none"},
+                            {"figure", nullptr},
+                            {"rows",
+                             {{{"setting", "coarse"},
+                               {"wall_s", 10.0},
+                               {"particle_steps", 1e8},
+                               {"err_D_MALT", 0.3},
+                               {"err_slope", 0.2},
+                               {"err_beta_deg", 2.0}},
+                              {{"setting", "fine"},
+                               {"wall_s", 100.0},
+                               {"particle_steps", 1e9},
+                               {"err_D_MALT", 0.1},
+                               {"err_slope", 0.05},
+                               {"err_beta_deg", 1.0}}}}};
+    std::ofstream(dir / "study.json") << index.dump(2);
+    const Result r = testing::run("render " + dir.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    expect_figures_listed_and_drawn(dir, r.output);
+    EXPECT_EQ(json_of(dir / "study.json")["speed_error"]["figure"], "figures/speed_error.png");
+    EXPECT_GT(testing::read_png(dir / "figures" / "speed_error.png").width, 0);
+    const Result report = testing::run("-q report " + dir.string());
+    ASSERT_EQ(report.status, 0) << report.output;
+    expect_report_with_every_section(dir, tmp.path, report.output);
+    EXPECT_NE(text_of(dir / "report.html").find("src=\"figures/speed_error.png\""),
+              std::string::npos);
+
+    // Run again: the finished runs are kept as they are.
+    const std::string before = text_of(dir / "B_cone30" / "run.h5");
+    const Result again = testing::run(study);
+    ASSERT_EQ(again.status, 0) << again.output;
+    EXPECT_NE(again.output.find("finished earlier with the same inputs: kept"), std::string::npos);
+    EXPECT_EQ(text_of(dir / "B_cone30" / "run.h5"), before);
+    EXPECT_EQ(json_of(dir / "study.json")["runs"].size(), 2u);
+}
+
+TEST(StudyPipeline, AFolderOfRunsReportsThroughAnIndexBuiltFromItsRuns) {
+    const TempDir tmp("conepen_run_folder_report");
+    const fs::path folder = tmp.path / "loose";
+    fs::create_directories(folder / "one");
+    const Result sim =
+        testing::run("-q simulate " + std::string(CONEPEN_SOURCE_DIR) +
+                     "/tests/app/tiny_scene.toml -o " + (folder / "one" / "run.h5").string());
+    ASSERT_EQ(sim.status, 0) << sim.output;
+    const Result r = testing::run("-q report " + folder.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    const json j = json_of(folder / "study.json");
+    ASSERT_EQ(j["runs"].size(), 1u);
+    EXPECT_EQ(j["runs"][0]["run"], "one");  // the folder's name: unique within the folder
+    EXPECT_EQ(j["runs"][0]["material"], "B");
+    EXPECT_EQ(j["runs"][0]["cone"], "cone60");
+    EXPECT_EQ(j["materials"][0]["name"], "B");
+    EXPECT_TRUE(fs::exists(folder / "report.pdf"));
+
+    // Bad input exits 2: no folder; a study.json the contract refuses (nothing written).
+    EXPECT_EQ(testing::run("-q report " + (tmp.path / "none").string()).status, 2);
+    const fs::path bad = tmp.path / "bad";
+    fs::create_directories(bad);
+    std::ofstream(bad / "study.json") << R"({"name": "no other keys"})";
+    const Result refused = testing::run("-q report " + bad.string());
+    EXPECT_EQ(refused.status, 2) << refused.output;
+    EXPECT_NE(refused.output.find("description"), std::string::npos) << refused.output;
+    EXPECT_FALSE(fs::exists(bad / "report.html"));
+}
+
+}  // namespace
+}  // namespace conepen
