@@ -1,0 +1,108 @@
+// The paper's central observation on a small bed (Iikawa & Katsuragi, Fig. 4): D_MALT rises
+// from a sharp to a blunt cone, while D_TS (which includes f(Theta)) stays near the sharp
+// cone's value.
+//
+// Scene: Type C grains at their own size (d = 1.7 / 2.0 / 2.3 mm, 1:2:1), E softened to
+// 0.3 GPa, a 36 x 36 mm periodic box filled 22 mm high (~3950 grains, psi_bulk 0.60), pushed
+// at 0.1 m/s to 1 mm past base burial: the 30 deg cone with R = 8 mm (R/d = 4, box/2R = 2.25)
+// and the 75 deg cone with R = 6 mm (box/2R = 3). Both cones go into one deposited bed.
+// Narrower boxes jam under a blunt cone: at box/2R = 2 (40 mm box, R = 10 mm, d = 3 mm) the
+// 75 deg cone carried 34 N, 47 times the bed's weight, and pressed two grains 5 % into each
+// other, which stops a run.
+//
+// Measured (seed 1): D_MALT 1.80 (30 deg) and 17.6 (75 deg), D_TS 1.60 and 2.43; seed 2 of
+// the 30 deg cone alone: D_MALT 2.02. The blunt cone's D_MALT counts V_p of the cone alone
+// after burial (no shaft in this scene), which is what makes it this large past z_p = h.
+//
+// Not asserted: the z_p^3 law. The 30 deg cone's log-log slope over its continuum window
+// (models/loglog_slope.hpp: z_p tan Theta >= 2 d up to burial) is 3.04 with seed 1 but 1.10
+// with seed 2, and 2.11 / 1.14 over the paper's last-80 % window: at R/d = 4 single force
+// chains decide F_z, and a test of n = 3 +- 0.3 needs a larger cone in grains (or an
+// ensemble of beds) than a unit test can afford.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/scene.hpp"
+#include "core/units.hpp"
+#include "dem/scene_setup.hpp"
+#include "models/deviation_ratios.hpp"
+#include "models/k_phi.hpp"
+#include "models/loglog_slope.hpp"
+#include "models/tip_shape_factor.hpp"
+
+namespace conepen {
+namespace {
+
+Scene cone_scene(const std::string& cone, const std::string& radius) {
+    const std::string text =
+        "name = \"tip_angle_" + cone + "\"\n"
+        "[material]\nfrom = \"../materials/C.toml\"\nyoungs_modulus = \"0.3 GPa\"\n"
+        "[bed]\nwidth = \"36 mm\"\nheight = \"22 mm\"\ngrain_scale = 1.0\n"
+        "[intruder]\nfrom = \"../cones/" + cone + ".toml\"\nradius = \"" + radius + "\"\n"
+        "speed = \"0.1 m/s\"\nmargin = \"1 mm\"\n"
+        "[numerics]\ndt_rayleigh = 0.4\nforce_every = 10\nthreads = 1\n";
+    return load_scene_string(text, std::string(CONEPEN_SOURCE_DIR) + "/data/scenes/test.toml");
+}
+
+struct ConeResult {
+    double slope_continuum = NAN, slope_paper = NAN, D_MALT = NAN, D_TS = NAN;
+};
+
+ConeResult push(const Scene& sc, const dem::System& deposited,
+                const dem::SettleResult& deposition) {
+    dem::System s = deposited;
+    s.cone.half_angle = sc.intruder.half_angle;
+    s.cone.radius = sc.intruder.radius;
+    s.cone.shaft_height = sc.intruder.shaft_height;
+    const dem::BedReport bed = dem::relax_bed(s, sc, deposition);
+    std::vector<double> z, F;
+    dem::PenetrationHooks hooks;
+    hooks.sample = [&](const dem::PenetrationSample& p) {
+        z.push_back(p.tip_depth);
+        F.push_back(p.force.z);
+    };
+    dem::run_penetration(s, sc, bed, hooks);
+
+    const double phi = sc.material.repose_angle_paper.value();
+    models::PenetrationModel m;
+    m.cone = {sc.intruder.half_angle, sc.intruder.radius, sc.intruder.shaft_height};
+    m.K_phi = models::choose_k_phi(sc.material, phi).K_phi;
+    m.f_theta = models::tip_shape_factor(sc.intruder.half_angle, phi).f;
+    m.bed.grain_density = sc.material.density;
+    m.bed.packing_fraction = bed.psi_bulk;
+    const auto d = models::deviation_ratios(z, F, m);
+    const auto w = models::continuum_window(sc.intruder.half_angle, sc.intruder.radius,
+                                            bed.mean_diameter);
+    ConeResult r;
+    if (w.usable) r.slope_continuum = models::loglog_slope_between(z, F, w.z_from, w.z_to).slope;
+    r.slope_paper = models::loglog_slope(z, F).slope;
+    r.D_MALT = d.D_MALT.value;
+    r.D_TS = d.D_TS.value;
+    std::printf("Theta = %.0f deg, R = %.1f mm, psi = %.4f: slope %.3f (continuum window), "
+                "%.3f (last 80 %%); D_MALT %.3f, D_TS %.3f\n",
+                rad_to_deg(sc.intruder.half_angle), 1e3 * sc.intruder.radius, bed.psi_bulk,
+                r.slope_continuum, r.slope_paper, r.D_MALT, r.D_TS);
+    return r;
+}
+
+TEST(ConeTipAngle, SlowDMaltRisesFromTheSharpToTheBluntCone) {
+    const Scene sharp = cone_scene("cone30", "8 mm"), blunt = cone_scene("cone75", "6 mm");
+    dem::System s = dem::system_for_scene(sharp, 1);
+    const dem::SettleResult deposition = dem::deposit_bed(s, sharp);
+    const ConeResult a = push(sharp, s, deposition);
+    const ConeResult b = push(blunt, s, deposition);
+
+    // Fig. 4: D_MALT grows with Theta beyond the stagnant zone's beta = 27.2 deg (Type C).
+    // Measured ratio 9.8 (seed 1); asserting 2 leaves room for the seed spread of D_MALT(30 deg)
+// (1.80 and 2.02 in seeds 1 and 2).
+    EXPECT_GT(b.D_MALT, 2.0 * a.D_MALT);
+    // The modified model takes most of that rise away: D_TS of the blunt cone is nearer the
+    // sharp cone's D_MALT than its own D_MALT is (on a log scale).
+    EXPECT_LT(std::abs(std::log(b.D_TS / a.D_MALT)), std::abs(std::log(b.D_MALT / a.D_MALT)));
+}
+
+}  // namespace
+}  // namespace conepen
