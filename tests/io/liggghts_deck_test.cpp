@@ -112,7 +112,7 @@ TEST(LiggghtsDeck, WritesTheExpectedCommands) {
                          "fix mat_e all property/global coefficientRestitution "
                          "peratomtypepair 2 0.9 0.9 0.9 0.9"));
     // Preparation friction first, then Type C's own values, in this order.
-    const auto prep = in.find("coefficientFriction peratomtypepair 2 0.1 0.3 0.3 0.3");
+    const auto prep = in.find("coefficientFriction peratomtypepair 2 0.5 0.3 0.3 0.3");
     const auto fin = in.find("coefficientFriction peratomtypepair 2 0.8 0.3 0.3 0.3");
     ASSERT_NE(prep, std::string::npos);
     ASSERT_NE(fin, std::string::npos);
@@ -204,10 +204,13 @@ TEST(LiggghtsDeck, EveryPaperSceneIsExportable) {
             ++written;
         }
     EXPECT_EQ(written, 20);
-    const Scene bed = load_scene_string(
+    // Scene files refuse non-periodic boxes (conepen's engine has no side walls), but the deck
+    // writer supports LIGGGHTS' walls: a scene changed in code exercises that branch.
+    Scene bed = load_scene_string(
         "name = \"bed\"\nkind = \"bed\"\n[material]\nfrom = \"../materials/B.toml\"\n"
-        "[bed]\nwidth = \"30 mm\"\nheight = \"10 mm\"\nperiodic_x = false\n",
+        "[bed]\nwidth = \"30 mm\"\nheight = \"10 mm\"\n",
         std::string(CONEPEN_SOURCE_DIR) + "/data/scenes/x.toml");
+    bed.bed.periodic_x = false;
     const DeckPlan p = write_liggghts_deck(bed, tmp / "bed", {});
     ASSERT_EQ(p.frames.size(), 1u);
     const std::string in = read(tmp / "bed/in.cone");
