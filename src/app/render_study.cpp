@@ -109,6 +109,13 @@ std::vector<std::string> render_study_figures(const json& index, const std::stri
     for (std::size_t m = 0; m < materials.size(); ++m) {
         const std::string material = text_or(materials[m], "name", "");
         const std::string name = force_depth_figure_name(material);
+        const bool has_run = std::any_of(runs.begin(), runs.end(), [&](const json& r) {
+            return text_or(r, "material", "") == material;
+        });
+        if (!has_run) {  // e.g. a material whose runs all failed: only its sandpile exists
+            skip(name, "no finished penetration run of material " + material);
+            continue;
+        }
         attempt(name, [&](const fs::path& png) {
             return render::render_force_depth_chart(material_force_depth(dir, runs, material, m),
                                                     png)

@@ -61,7 +61,15 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
     j["phi_measured_deg"] = phi_measured ? number(rad_to_deg(*phi_measured)) : nlohmann::json();
     j["psi_bulk"] = psi;
     j["n_particles"] = r.scalar("bed", "grains");
-    const std::int64_t steps = s.size() ? s.step.back() : 0;
+    // The steps this run simulated: its bed's settling (zero for the parts loaded from the
+    // bed cache, which store no settling time) and its push. The engine's step counter also
+    // counts the cached bed's steps, which would overstate the throughput.
+    const double dt = r.has_scalar("scene", "numerics/dt") ? r.scalar("scene", "numerics/dt") : 0;
+    const auto settle_steps = [&](const char* key) {
+        return dt > 0 && r.has_scalar("bed", key) ? std::llround(r.scalar("bed", key) / dt) : 0LL;
+    };
+    const std::int64_t steps = (s.size() ? s.step.back() - s.step.front() : 0) +
+                               settle_steps("preparation_time") + settle_steps("relaxation_time");
     j["n_steps"] = steps;
     j["wall_s"] = prov.wall_s;
     j["particle_steps_per_s"] =
