@@ -159,10 +159,12 @@ int study(const std::string& study_path, const std::string& out_dir, const Globa
                                fmt::format("run {}/{}", k + 1, st.runs.size()), summarise);
         } catch (const RuntimeFailure& e) {
             fmt::print(stderr, "conepen study: run {} failed: {}\n", run.name, e.what());
+            // The first line is the engine's diagnosis; the rest is advice for `simulate`.
+            const std::string what = e.what();
             index.failed.push_back({{"run", run.name},
                                     {"material", run.material},
                                     {"cone", run.cone},
-                                    {"reason", e.what()}});
+                                    {"reason", what.substr(0, what.find('\n'))}});
             continue;
         }
         // A kept run whose sandpile was redone: its summary again, with the new phi.
