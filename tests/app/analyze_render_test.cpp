@@ -6,7 +6,6 @@
 #include <hdf5.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <zlib.h>  // PNG pixels; zlib comes with HDF5, which conepen_io links
 
 #include <array>
 #include <cmath>
@@ -22,6 +21,7 @@
 #include "io/h5.hpp"
 #include "io/run_analysis.hpp"
 #include "io/run_file.hpp"
+#include "png_pixels.hpp"
 
 namespace conepen {
 namespace {
@@ -55,72 +55,7 @@ json read_json(const fs::path& p) {
 }
 
 // ----------------------------------------------------------------------- PNG pixels (RGB)
-struct Pixels {
-    int width = 0, height = 0;
-    std::vector<std::uint8_t> rgb;  // top row first
-};
-
-std::uint32_t be32(const std::string& s, std::size_t at) {
-    return (std::uint32_t(std::uint8_t(s[at])) << 24) |
-           (std::uint32_t(std::uint8_t(s[at + 1])) << 16) |
-           (std::uint32_t(std::uint8_t(s[at + 2])) << 8) | std::uint32_t(std::uint8_t(s[at + 3]));
-}
-
-// Decodes an 8-bit, non-interlaced RGB or RGBA PNG (what the renderer writes); empty on error.
-Pixels read_png_pixels(const fs::path& path) {
-    const std::string s = bytes_of(path);
-    Pixels px;
-    if (s.size() < 8 || s.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) return px;
-    std::string idat;
-    int channels = 0;
-    for (std::size_t at = 8; at + 12 <= s.size();) {
-        const std::uint32_t len = be32(s, at);
-        const std::string type = s.substr(at + 4, 4);
-        if (at + 12 + len > s.size()) return {};
-        if (type == "IHDR") {
-            px.width = static_cast<int>(be32(s, at + 8));
-            px.height = static_cast<int>(be32(s, at + 12));
-            const int depth = std::uint8_t(s[at + 16]), colour = std::uint8_t(s[at + 17]);
-            if (depth != 8 || (colour != 2 && colour != 6) || s[at + 20] != 0) return {};
-            channels = colour == 2 ? 3 : 4;
-        } else if (type == "IDAT") {
-            idat += s.substr(at + 8, len);
-        }
-        at += 12 + len;
-    }
-    const std::size_t stride = static_cast<std::size_t>(px.width) * channels;
-    std::vector<std::uint8_t> raw((stride + 1) * px.height);
-    uLongf raw_size = raw.size();
-    if (channels == 0 ||
-        uncompress(raw.data(), &raw_size, reinterpret_cast<const Bytef*>(idat.data()),
-                   idat.size()) != Z_OK ||
-        raw_size != raw.size())
-        return {};
-    std::vector<std::uint8_t> prev(stride, 0), line(stride);
-    px.rgb.reserve(static_cast<std::size_t>(px.width) * px.height * 3);
-    for (int y = 0; y < px.height; ++y) {
-        const std::uint8_t filter = raw[y * (stride + 1)];
-        const std::uint8_t* in = &raw[y * (stride + 1) + 1];
-        for (std::size_t i = 0; i < stride; ++i) {
-            const int a = i >= std::size_t(channels) ? line[i - channels] : 0, b = prev[i],
-                      c = i >= std::size_t(channels) ? prev[i - channels] : 0;
-            int predictor = 0;
-            if (filter == 1) predictor = a;
-            if (filter == 2) predictor = b;
-            if (filter == 3) predictor = (a + b) / 2;
-            if (filter == 4) {
-                const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b),
-                          pc = std::abs(p - c);
-                predictor = pa <= pb && pa <= pc ? a : (pb <= pc ? b : c);
-            }
-            line[i] = static_cast<std::uint8_t>(in[i] + predictor);
-        }
-        for (int x = 0; x < px.width; ++x)
-            px.rgb.insert(px.rgb.end(), &line[x * channels], &line[x * channels] + 3);
-        prev = line;
-    }
-    return px;
-}
+using testing::Pixels;
 
 struct ColourCounts {
     std::size_t most_common = 0;  // pixels of the most frequent colour
@@ -289,7 +224,7 @@ TEST_F(AnalyzeRender, RenderWithoutDisplayWritesFourImagesThatShowTheRun) {
                                                                  {"force_depth.png", {1800, 1200}}};
     for (const auto& [name, size] : images) {
         EXPECT_NE(r.output.find((out / name).string()), std::string::npos) << r.output;
-        const Pixels px = read_png_pixels(out / name);
+        const Pixels px = testing::read_png(out / name);
         ASSERT_EQ(px.width, size[0]) << name;
         ASSERT_EQ(px.height, size[1]) << name;
         const ColourCounts c = count_colours(px);
