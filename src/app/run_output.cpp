@@ -1,9 +1,6 @@
 #include "app/run_output.hpp"
 
-#include <unistd.h>
-
-#include <fstream>
-
+#include "core/machine_info.hpp"
 #include "core/version.hpp"
 
 namespace conepen::app {
@@ -101,16 +98,8 @@ Provenance provenance_now(int threads, double wall_s) {
     p.conepen_version = kVersion;
     p.git_commit = kGitCommit;
     p.compiler = kCompiler;
-    char host[256] = {};
-    gethostname(host, sizeof host - 1);
-    p.host = host;
-    std::ifstream cpu("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(cpu, line))
-        if (line.rfind("model name", 0) == 0) {
-            p.host += " (" + line.substr(line.find(':') + 2) + ")";
-            break;
-        }
+    p.host = host_name();
+    if (const std::string cpu = cpu_model(); !cpu.empty()) p.host += " (" + cpu + ")";
     p.threads = threads;
     p.wall_s = wall_s;
     return p;

@@ -1,11 +1,9 @@
 #include "app/study_json.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -16,6 +14,7 @@
 #include "app/sandpile_summary.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/machine_info.hpp"
 #include "core/scene.hpp"
 #include "core/units.hpp"
 #include "core/version.hpp"
@@ -60,22 +59,6 @@ constexpr const char* kRunKeys[] = {"run",
                                     "status"};
 
 json number(double v) { return std::isfinite(v) ? json(v) : json(); }
-
-std::string utc_now() {
-    const std::time_t t = std::time(nullptr);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-    return buf;
-}
-
-std::string cpu_model() {
-    std::ifstream cpu("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(cpu, line))
-        if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos)
-            return line.substr(line.find(':') + 2);
-    return "";
-}
 
 json null_if_empty(const std::string& s) { return s.empty() ? json() : json(s); }
 
@@ -189,18 +172,16 @@ json fidelity_entry(const StudyIndexSource& s) {
 
 // The provenance of the index: this build and machine, and the threads the runs used.
 json provenance_entry(const StudyIndexSource& s) {
-    char host[256] = {};
-    gethostname(host, sizeof host - 1);
     int threads = 0;
     for (const IndexedRun& run : s.runs)
         threads = std::max(threads, RunReader(run.run_path).provenance().threads);
     return {{"conepen_version", kVersion},
             {"git_commit", kGitCommit},
             {"compiler", kCompiler},
-            {"host", null_if_empty(host)},
+            {"host", null_if_empty(host_name())},
             {"cpu", null_if_empty(cpu_model())},
             {"threads", threads > 0 ? json(threads) : json()},
-            {"date", utc_now()},
+            {"date", utc_timestamp()},
             {"wall_s", s.wall_s}};
 }
 
@@ -241,7 +222,7 @@ json study_index(const StudyIndexSource& s) {
     json j;
     j["name"] = s.name;
     j["description"] = s.description;
-    j["created"] = utc_now();
+    j["created"] = utc_timestamp();
     j["provenance"] = provenance_entry(s);
 
     std::map<std::string, const json*> sandpile_of;

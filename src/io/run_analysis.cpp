@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <ctime>
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/machine_info.hpp"
 #include "io/h5.hpp"
 #include "io/run_file.hpp"
 
@@ -15,13 +15,6 @@ namespace conepen {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string utc_now() {
-    const std::time_t t = std::time(nullptr);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-    return buf;
-}
 
 std::string eps_name(double eps) { return fmt::format("eps_{:g}", eps); }
 
@@ -97,7 +90,7 @@ void write_analysis_group(hid_t file, const RunAnalysis& a, const std::string& p
     h5::Handle g = h5::create_group(file, "analysis");
     const hid_t id = g.get();
     h5::write_attr(id, "format_version", static_cast<std::int64_t>(kAnalysisFormatVersion));
-    h5::write_attr(id, "created", utc_now());
+    h5::write_attr(id, "created", utc_timestamp());
     h5::write_attr(id, "last_frame", a.last_frame);
     h5::write_scalar(id, "theta", a.theta, "rad");
     h5::write_scalar(id, "mean_diameter", a.mean_diameter, "m");

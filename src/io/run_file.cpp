@@ -4,10 +4,10 @@
 
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/machine_info.hpp"
 #include "io/h5.hpp"
 
 namespace conepen {
@@ -15,13 +15,6 @@ namespace conepen {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string utc_now() {
-    const std::time_t t = std::time(nullptr);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-    return buf;
-}
 
 void write_scalars(hid_t file, const std::string& group, const ScalarTable& scalars) {
     for (const auto& [key, entry] : scalars) {
@@ -121,7 +114,7 @@ RunWriter::RunWriter(std::string path) : impl_(std::make_unique<Impl>()), path_(
     h5::write_attr(f, "format", std::string("conepen-run"));
     h5::write_attr(f, "format_version", static_cast<std::int64_t>(kRunFormatVersion));
     h5::write_attr(f, "status", std::string("incomplete"));
-    h5::write_attr(f, "created", utc_now());
+    h5::write_attr(f, "created", utc_timestamp());
 }
 
 RunWriter::~RunWriter() = default;
@@ -157,7 +150,7 @@ void RunWriter::write_provenance(const Provenance& p) {
     h5::write_attr(g.get(), "git_commit", p.git_commit);
     h5::write_attr(g.get(), "compiler", p.compiler);
     h5::write_attr(g.get(), "host", p.host);
-    h5::write_attr(g.get(), "date", p.date.empty() ? utc_now() : p.date);
+    h5::write_attr(g.get(), "date", p.date.empty() ? utc_timestamp() : p.date);
     h5::write_attr(g.get(), "threads", static_cast<std::int64_t>(p.threads));
     h5::write_attr(g.get(), "wall_s", p.wall_s);
 }
