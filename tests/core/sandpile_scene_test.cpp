@@ -9,11 +9,16 @@
 #include "core/error.hpp"
 #include "core/scene.hpp"
 #include "core/units.hpp"
+#include "scene_test_util.hpp"
 
 namespace conepen {
 namespace {
 
-const std::string kScenes = std::string(CONEPEN_SOURCE_DIR) + "/data/scenes/";
+using testing::error_of;
+using testing::expect_contains;
+using testing::kScenes;
+using testing::load;
+using testing::replace;
 
 // Type B (1.7 / 2.0 / 2.3 mm, 1:2:1) at grain scale 2.5: d = 5 mm, d_max = 5.75 mm.
 std::string pile_scene() {
@@ -41,29 +46,6 @@ height = "50 mm"
 from = "../cones/cone60.toml"
 radius = "15 mm"
 )";
-}
-
-Scene load(const std::string& text) { return load_scene_string(text, kScenes + "test.toml"); }
-
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-    const auto k = s.find(from);
-    EXPECT_NE(k, std::string::npos) << from;
-    return s.replace(k, from.size(), to);
-}
-
-std::string error_of(const std::string& text) {
-    try {
-        load(text);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no InputError for:\n" << text;
-    return {};
-}
-
-void expect_contains(const std::string& msg, std::initializer_list<std::string> parts) {
-    for (const auto& p : parts)
-        EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
 }
 
 // Adds lines to the [sandpile] table.

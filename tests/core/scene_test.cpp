@@ -10,11 +10,16 @@
 #include "core/scene.hpp"
 #include "core/time_step.hpp"
 #include "core/units.hpp"
+#include "scene_test_util.hpp"
 
 namespace conepen {
 namespace {
 
-const std::string kScenes = std::string(CONEPEN_SOURCE_DIR) + "/data/scenes/";
+using testing::error_of;
+using testing::expect_contains;
+using testing::kScenes;
+using testing::load;
+using testing::replace;
 
 // A valid scene; tests replace one line to break it. Material and cone come from data/.
 std::string base_scene() {
@@ -30,30 +35,6 @@ radius = "15 mm"
 [numerics]
 dt_rayleigh = 0.3
 )";
-}
-
-// Loads text as if it were the file data/scenes/test.toml, so `from` paths resolve.
-Scene load(const std::string& text) { return load_scene_string(text, kScenes + "test.toml"); }
-
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-    const auto k = s.find(from);
-    EXPECT_NE(k, std::string::npos) << from;
-    return s.replace(k, from.size(), to);
-}
-
-// Returns the message of the InputError that loading `text` must throw.
-std::string error_of(const std::string& text) {
-    try {
-        load(text);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no InputError for:\n" << text;
-    return {};
-}
-
-void expect_contains(const std::string& msg, std::initializer_list<std::string> parts) {
-    for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
 }
 
 TEST(Scene, ValidSceneResolvesIncludesAndUnits) {
