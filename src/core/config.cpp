@@ -110,6 +110,8 @@ std::shared_ptr<toml::table> resolve_from(const toml::table& t, const std::strin
 
 std::string node_text(const toml::node& n) {
     if (auto s = n.value<std::string>(); s && n.is_string()) return "\"" + *s + "\"";
+    // The shortest text that reads back as the same double: 0.3, not 0.29999999999999999.
+    if (n.is_floating_point()) return fmt::format("{}", n.value<double>().value());
     std::ostringstream ss;
     n.visit([&](auto&& v) {
         if constexpr (toml::is_table<decltype(v)>)
