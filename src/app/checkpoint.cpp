@@ -100,6 +100,7 @@ void write_penetration(hid_t g, const dem::PenetrationState& p) {
     h5::write_attr(g, "steps_done", p.steps_done);
     h5::write_attr(g, "next_frame", p.next_frame);
     h5::write_attr(g, "next_time", p.next_time);
+    h5::write_attr(g, "overlap_since_sample", p.overlap_since_sample);
 }
 dem::PenetrationState read_penetration(hid_t g) {
     dem::PenetrationState p;
@@ -110,6 +111,7 @@ dem::PenetrationState read_penetration(hid_t g) {
     p.steps_done = h5::read_attr_int(g, "steps_done");
     p.next_frame = h5::read_attr_int(g, "next_frame");
     p.next_time = h5::read_attr_int(g, "next_time");
+    p.overlap_since_sample = h5::read_attr_double(g, "overlap_since_sample");
     return p;
 }
 

@@ -203,6 +203,7 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
             series.force_z.push_back(p.force.z);
             series.kinetic_energy.push_back(p.kinetic_energy);
             series.contact_count.push_back(p.contacts);
+            series.max_overlap.push_back(p.max_overlap);
         };
         hooks.frame = [&](const dem::System& sys, double) {
             save_checkpoint_frame(dir, ck.frames, frame_of(sys, bed.surface_z, sc.outputs));

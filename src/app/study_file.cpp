@@ -56,6 +56,9 @@ StudySpec load_study(const std::string& path) {
     const double speed = f.quantity_or("speed", dim::speed, Range::positive(), 0.05);
     const double dt_r = f.quantity_or("dt_rayleigh", dim::none, Range::positive(), 0.35);
     const double margin = f.quantity_or("margin", dim::length, Range::non_negative(), 0.0);
+    const double shaft = f.quantity_or("shaft_height", dim::length, Range::non_negative(), 0.0);
+    const double max_overlap = f.quantity_or("max_overlap", dim::none, Range::left_open(0.0, 0.25),
+                                             NumericsSpec{}.max_overlap);
     const auto force_every = f.integer_or("force_every", 1, 1000000, 25);
     const auto frames = f.integer_or("frames_per_run", 0, 1000, 3);
     const double skin = f.quantity_or("skin", dim::none, Range::left_open(0.0, 2.0), 0.25);
@@ -113,11 +116,11 @@ StudySpec load_study(const std::string& path) {
                              width, height, grain_scale);
             s += fmt::format("\n[bed.preparation]\nfriction = {:.17g}\n", prep);
             s += fmt::format("\n[intruder]\nfrom = {}\nradius = {:.17g}\nspeed = {:.17g}\n"
-                             "margin = {:.17g}\n",
-                             toml_string(cfile), radius, speed, margin);
+                             "margin = {:.17g}\nshaft_height = {:.17g}\n",
+                             toml_string(cfile), radius, speed, margin, shaft);
             s += fmt::format("\n[numerics]\ndt_rayleigh = {:.17g}\nforce_every = {}\nskin = {:.17g}\n"
-                             "seed = {}\n",
-                             dt_r, force_every, skin, seed);
+                             "seed = {}\nmax_overlap = {:.17g}\n",
+                             dt_r, force_every, skin, seed, max_overlap);
             s += fmt::format("\n[outputs]\nframes_per_run = {}\n", frames);
             run.scene_toml = s;
             st.runs.push_back(std::move(run));

@@ -162,6 +162,7 @@ NumericsSpec numerics_from_table(const ConfigTable& t) {
     n.seed = static_cast<std::uint64_t>(t.integer_or("seed", 0, INT64_MAX, 1));
     n.force_every = static_cast<int>(t.integer_or("force_every", 1, 1000000, 25));
     n.skin = t.quantity_or("skin", dim::none, Range::left_open(0.0, 2.0), 0.25);
+    n.max_overlap = t.quantity_or("max_overlap", dim::none, Range::left_open(0.0, 0.25), 0.05);
     t.reject_unknown();
     return n;
 }

@@ -105,6 +105,9 @@ struct NumericsSpec {
     std::uint64_t seed = 1;
     int force_every = 25;               // record the cone force every N steps
     double skin = 0.25;                 // Verlet skin as a fraction of the mean diameter [-]
+    // A contact overlap delta / min(r_i, r_j) beyond this stops the run [-]. Hertz stays a fair
+    // law to ~10 %; the default guards against a dt too large for the stiffness.
+    double max_overlap = 0.05;
 };
 
 struct OutputSpec {

@@ -36,6 +36,7 @@ System system_for_scene(const Scene& sc, int threads) {
     const double r_min = 0.5 * *std::min_element(d.begin(), d.end());
     s.dt = resolved_dt(sc.numerics, rayleigh_time(sc.material, r_min));
     s.threads = threads;
+    s.max_overlap_ratio = sc.numerics.max_overlap;
     s.cone.half_angle = sc.intruder.half_angle;
     s.cone.radius = sc.intruder.radius;
     s.cone.shaft_height = sc.intruder.shaft_height;
@@ -123,10 +124,13 @@ std::vector<double> sorted_frame_depths(const Scene& sc, double final_depth) {
     return depths;
 }
 
-void emit_sample(const System& s, const BedReport& bed, const PenetrationHooks& hooks) {
+void emit_sample(const System& s, const BedReport& bed, PenetrationState& st,
+                 const PenetrationHooks& hooks) {
+    const double overlap = std::max(st.overlap_since_sample, s.last.max_overlap_ratio);
+    st.overlap_since_sample = 0;
     if (!hooks.sample) return;
     hooks.sample({s.step, s.time, s.cone.tip_z, bed.surface_z - s.cone.tip_z, s.last.cone_force,
-                  kinetic_energy(s), s.last.contact_count});
+                  kinetic_energy(s), s.last.contact_count, overlap});
 }
 
 }  // namespace
@@ -178,7 +182,7 @@ PenetrationState begin_penetration(System& s, const Scene& sc, const BedReport& 
     st.total_steps = static_cast<std::int64_t>(steps);
     st.start_time = s.time;
     initialize(s);  // forces with the cone in place
-    emit_sample(s, bed, hooks);
+    emit_sample(s, bed, st, hooks);
     return st;
 }
 
@@ -198,9 +202,10 @@ bool continue_penetration(System& s, const Scene& sc, const BedReport& bed,
     while (st.steps_done < total) {
         advance(s, 1);
         watch.after_step(s);
+        st.overlap_since_sample = std::max(st.overlap_since_sample, s.last.max_overlap_ratio);
         const std::int64_t k1 = ++st.steps_done;
         const double depth = bed.surface_z - s.cone.tip_z;
-        if (k1 % every == 0 || k1 == total) emit_sample(s, bed, hooks);
+        if (k1 % every == 0 || k1 == total) emit_sample(s, bed, st, hooks);
         while (st.next_frame < n_depths && depth >= depths[st.next_frame] - 1e-12) {
             if (hooks.frame) hooks.frame(s, depth);
             ++st.next_frame;

@@ -60,6 +60,7 @@ struct PenetrationSample {
     Vec3 force;                     // grains on the cone [N]
     double kinetic_energy;          // [J]
     std::int64_t contacts;
+    double max_overlap;             // largest delta / min(r_i, r_j) since the last sample [-]
 };
 
 struct PenetrationHooks {
@@ -87,6 +88,7 @@ struct PenetrationState {
     std::int64_t steps_done = 0;
     std::int64_t next_frame = 0;   // next frame depth to write
     std::int64_t next_time = 0;    // next frame time to write
+    double overlap_since_sample = 0;  // peak delta / r_min since the last sample [-]
     bool finished() const { return steps_done >= total_steps; }
 };
 

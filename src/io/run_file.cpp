@@ -38,6 +38,7 @@ void write_series_to(hid_t g, const Series& s) {
     h5::write_doubles(g, "force_z", s.force_z, 1, "N");
     h5::write_doubles(g, "kinetic_energy", s.kinetic_energy, 1, "J");
     h5::write_ints(g, "contact_count", s.contact_count, "1");
+    if (!s.max_overlap.empty()) h5::write_doubles(g, "max_overlap", s.max_overlap, 1, "1");
 }
 
 Series read_series_from(hid_t g, const std::string& file) {
@@ -51,8 +52,10 @@ Series read_series_from(hid_t g, const std::string& file) {
     s.force_z = h5::read_doubles(g, "force_z");
     s.kinetic_energy = h5::read_doubles(g, "kinetic_energy");
     s.contact_count = h5::read_ints(g, "contact_count");
+    if (h5::exists(g, "max_overlap")) s.max_overlap = h5::read_doubles(g, "max_overlap");
     const size_t n = s.time.size();
-    if (s.step.size() != n || s.force_z.size() != n || s.tip_depth.size() != n)
+    if (s.step.size() != n || s.force_z.size() != n || s.tip_depth.size() != n ||
+        (!s.max_overlap.empty() && s.max_overlap.size() != n))
         throw InputError({file, 0, "/series"}, "", "series datasets differ in length");
     return s;
 }

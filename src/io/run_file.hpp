@@ -44,6 +44,9 @@ struct Series {
     std::vector<std::int64_t> step;
     std::vector<double> time, tip_z, tip_depth, force_x, force_y, force_z, kinetic_energy;
     std::vector<std::int64_t> contact_count;
+    // Peak contact overlap delta / min(r_i, r_j) since the previous sample [-]; empty when the
+    // source does not record it (a LIGGGHTS import, a run file older than this dataset).
+    std::vector<double> max_overlap;
     std::size_t size() const { return time.size(); }
 };
 

@@ -99,6 +99,12 @@ TEST(Scene, OutOfRangeValuesSayTheAllowedRange) {
                     {"bed.width", "> 0 m"});
     expect_contains(error_of(replace(base_scene(), "radius = \"15 mm\"", "radius = \"0 mm\"")),
                     {"intruder.radius", "> 0 m"});
+    // The overlap guard: 5 % by default, raised up to 25 % on request, never off.
+    EXPECT_DOUBLE_EQ(load(base_scene()).numerics.max_overlap, 0.05);
+    EXPECT_DOUBLE_EQ(load(base_scene() + "max_overlap = 0.15\n").numerics.max_overlap, 0.15);
+    expect_contains(error_of(base_scene() + "max_overlap = 0.3\n"),
+                    {"numerics.max_overlap", "0.3", "(0, 0.25]"});
+    expect_contains(error_of(base_scene() + "max_overlap = 0\n"), {"numerics.max_overlap"});
 }
 
 TEST(Scene, HalfAngleOutsideZeroToNinetyDegrees) {

@@ -26,6 +26,7 @@ struct Outcome {
     double final_depth = 0;    // z_p reached [m]
     double peak_force_z = 0;   // largest F_z over the push [N]
     double final_force_z = 0;  // F_z of the last sample [N]
+    double peak_overlap = 0;   // largest sampled delta / r_min over the push [-]
     bool all_finite = true;    // every sample's force and KE finite
     std::int64_t samples = 0, steps = 0;
 };
@@ -43,6 +44,7 @@ Outcome push(const SmallBed& spec) {
         o.peak_force_z = std::max(o.peak_force_z, p.force.z);
         o.final_force_z = p.force.z;
         o.final_depth = p.tip_depth;
+        o.peak_overlap = std::max(o.peak_overlap, p.max_overlap);
     };
     try {
         o.steps = run_penetration(s, sc, o.bed, hooks).steps;
@@ -109,6 +111,41 @@ TEST(HardCases, TypeDFrictionRunsOrStopsAtTheOverlapLimitAndEachHalfRuns) {
     const double final_depth = 8e-3 / std::tan(M_PI / 3) + 2e-3;
     expect_healthy(push(sliding), final_depth);
     expect_healthy(push(rolling), final_depth);
+}
+
+// The samples carry the largest overlap of every step since the one before (not just the
+// overlap at the sampled step), and the scene's numerics.max_overlap is the guard: the same
+// push with the guard set below its measured peak stops, naming the limit.
+TEST(HardCases, SampledPeakOverlapIsTheGuardsMeasure) {
+    SmallBed b;
+    const Outcome free_run = push(b);
+    expect_healthy(free_run, 8e-3 / std::tan(M_PI / 3) + 2e-3);
+    EXPECT_GT(free_run.peak_overlap, 0.0);
+    EXPECT_LE(free_run.peak_overlap, 0.05);
+
+    SmallBed guarded = b;
+    const double limit = 0.5 * free_run.peak_overlap;
+    guarded.numerics_extra = fmt::format("max_overlap = {}", limit);
+    const Scene sc = guarded.scene();
+    System s = system_for_scene(sc, 1);
+    EXPECT_EQ(s.max_overlap_ratio, limit);
+    // The same bed (the deposition's own overlaps are not the point here), then the guard.
+    s.max_overlap_ratio = 0.05;
+    const BedReport bed = prepare_bed(s, sc);
+    s.max_overlap_ratio = limit;
+    double sampled = 0;
+    PenetrationHooks hooks;
+    hooks.sample = [&](const PenetrationSample& p) { sampled = std::max(sampled, p.max_overlap); };
+    try {
+        run_penetration(s, sc, bed, hooks);
+        ADD_FAILURE() << "the push did not stop at the overlap limit " << limit;
+    } catch (const RuntimeFailure& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("overlap of grain"), std::string::npos) << msg;
+        EXPECT_NE(msg.find(fmt::format("limit {:.3g} %", 100 * limit)), std::string::npos) << msg;
+    }
+    // Before it stopped, no sample exceeded the guard.
+    EXPECT_LE(sampled, limit);
 }
 
 // One grain (packing_fraction sized for a single grain in the box): it settles on the floor;

@@ -24,6 +24,7 @@ struct SmallBed {
     std::string depth = "margin = \"2 mm\"";  // or stop_depth = "..."
     std::string intruder_extra;               // more [intruder] lines (half_angle, speed, ...)
     double dt_rayleigh = 0.4;
+    std::string numerics_extra;  // more [numerics] lines (max_overlap, ...)
 
     std::string text() const {
         return fmt::format(
@@ -32,9 +33,9 @@ struct SmallBed {
             "[bed]\nwidth = \"{}\"\nheight = \"{}\"\ngrain_scale = {}\n{}\n"
             "[bed.preparation]\nkinetic_energy_per_grain = \"1e-8 J\"\n"
             "[intruder]\nfrom = \"../cones/{}.toml\"\nradius = \"{}\"\n{}\n{}\n"
-            "[numerics]\ndt_rayleigh = {}\nforce_every = 20\nthreads = 1\n",
+            "[numerics]\ndt_rayleigh = {}\nforce_every = 20\nthreads = 1\n{}\n",
             material, youngs_modulus, material_extra, width, height, grain_scale, bed_extra, cone,
-            radius, depth, intruder_extra, dt_rayleigh);
+            radius, depth, intruder_extra, dt_rayleigh, numerics_extra);
     }
     // Loaded as if it were data/scenes/test.toml, so the `from` paths resolve.
     Scene scene() const {
