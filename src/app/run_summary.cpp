@@ -1,8 +1,10 @@
 #include "app/run_summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/scene.hpp"
@@ -10,6 +12,7 @@
 #include "io/run_analysis.hpp"
 #include "io/run_file.hpp"
 #include "models/deviation_ratios.hpp"
+#include "models/fit_window.hpp"
 #include "models/k_phi.hpp"
 #include "models/loglog_slope.hpp"
 #include "models/penetration_volume.hpp"
@@ -75,6 +78,18 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
     j["particle_steps_per_s"] =
         prov.wall_s > 0 ? r.scalar("bed", "grains") * static_cast<double>(steps) / prov.wall_s : 0.0;
     j["status"] = r.status();
+    // The stiffness check of a softened run: the largest contact overlap of the push.
+    double peak = -1;
+    for (double v : s.max_overlap)
+        if (std::isfinite(v)) peak = std::max(peak, v);
+    j["peak_overlap"] = peak >= 0 ? nlohmann::json(peak) : nlohmann::json();
+
+    // The paper's fits end at base burial (its runs stop there); a run pushed on past it (a
+    // margin, to let a stagnant zone grow under a blunt cone) is fitted up to burial only.
+    const double z_burial = radius / std::tan(theta);
+    const models::ForceSamples fit =
+        models::samples_up_to_depth(s.tip_depth, s.force_z, z_burial * (1 + 1e-9));
+    j["fit_depth_max_m"] = z_burial;
 
     if (std::isfinite(phi)) {
         MaterialSpec m;  // the run's material, for its K_phi_override; else K_phi from phi
@@ -98,13 +113,13 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
         pm.f_theta = tip.f;
         pm.bed.grain_density = rho;
         pm.bed.packing_fraction = psi;
-        const auto d = models::deviation_ratios(s.tip_depth, s.force_z, pm);
+        const auto d = models::deviation_ratios(fit.z_p, fit.F_z, pm);
         j["D_MALT"] = number(d.D_MALT.value);
         j["D_TS"] = number(d.D_TS.value);
         j["K_DEM"] = number(d.K_DEM.value);
         j["D_MALT_se"] = number(d.D_MALT.standard_error);
     }
-    const auto slope = models::loglog_slope(s.tip_depth, s.force_z);
+    const auto slope = models::loglog_slope(fit.z_p, fit.F_z);
     j["loglog_slope"] = number(slope.slope);
     j["loglog_slope_se"] = number(slope.standard_error);
 

@@ -62,4 +62,19 @@ FitWindow select_fit_window(std::span<const double> z_p, std::span<const double>
     return w;
 }
 
+ForceSamples samples_up_to_depth(std::span<const double> z_p, std::span<const double> F_z,
+                                 double z_max) {
+    check_force_series(z_p, F_z);
+    if (std::isnan(z_max))
+        throw InputError(InputLocation{"", 0, "z_max"}, "nan", "depth limit is not a number",
+                         "a depth [m] or +inf");
+    ForceSamples out;
+    for (std::size_t i = 0; i < z_p.size(); ++i)
+        if (z_p[i] <= z_max) {
+            out.z_p.push_back(z_p[i]);
+            out.F_z.push_back(F_z[i]);
+        }
+    return out;
+}
+
 }  // namespace conepen::models

@@ -36,4 +36,13 @@ struct FitWindow {
 FitWindow select_fit_window(std::span<const double> z_p, std::span<const double> F_z,
                             double keep_fraction = kPaperFitFraction);
 
+// The samples with z_p <= z_max (in recording order): the paper's runs stop at base burial, so
+// a run pushed on past it (a margin) is fitted on its samples up to burial. z_max = +inf keeps
+// every sample. The arrays are validated as above; z_max must not be NaN.
+struct ForceSamples {
+    std::vector<double> z_p, F_z;  // [m], [N]
+};
+ForceSamples samples_up_to_depth(std::span<const double> z_p, std::span<const double> F_z,
+                                 double z_max);
+
 }  // namespace conepen::models

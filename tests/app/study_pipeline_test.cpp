@@ -170,6 +170,10 @@ void expect_study_json_follows_the_contract(const fs::path& dir) {
         for (const char* key : kRunKeys) EXPECT_TRUE(r.contains(key)) << r["run"] << ": " << key;
         EXPECT_EQ(r["status"], "complete");
         EXPECT_TRUE(r["D_MALT"].is_number()) << r["run"];
+        // The push's largest overlap, in (0, the 5 % guard]: else the run would have stopped.
+        ASSERT_TRUE(r["peak_overlap"].is_number()) << r["run"];
+        EXPECT_GT(r["peak_overlap"].get<double>(), 0.0);
+        EXPECT_LE(r["peak_overlap"].get<double>(), 0.05);
         EXPECT_TRUE(fs::exists(dir / r["path"].get<std::string>()));
         EXPECT_EQ(json_of(dir / r["run"].get<std::string>() / "summary.json")["D_MALT"],
                   r["D_MALT"]);

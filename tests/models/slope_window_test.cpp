@@ -1,10 +1,12 @@
-// loglog_slope_between and continuum_window (models/loglog_slope.hpp).
+// loglog_slope_between and continuum_window (models/loglog_slope.hpp); samples_up_to_depth
+// (models/fit_window.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
 #include "core/error.hpp"
+#include "models/fit_window.hpp"
 #include "models/loglog_slope.hpp"
 
 namespace conepen::models {
@@ -40,6 +42,25 @@ TEST(SlopeWindow, ContinuumWindowOfACone) {
     EXPECT_FALSE(continuum_window(theta, 0.003, d).usable);  // R < 2 d
     EXPECT_THROW(continuum_window(M_PI / 2, R, d), InputError);
     EXPECT_THROW(continuum_window(theta, R, 0.0), InputError);
+}
+
+}  // namespace
+}  // namespace conepen::models
+
+namespace conepen::models {
+namespace {
+
+TEST(FitWindow, SamplesPastBurialAreLeftOutOfTheFits) {
+    // A push 2 mm past the burial depth z_b = 5 mm: the fits see the samples up to z_b only.
+    const std::vector<double> z{-1e-3, 0.0, 2e-3, 4e-3, 5e-3, 6e-3, 7e-3};
+    const std::vector<double> F{0.0, 0.0, 1.0, 2.0, 3.0, 9.0, 12.0};
+    const ForceSamples kept = samples_up_to_depth(z, F, 5e-3);
+    EXPECT_EQ(kept.z_p, (std::vector<double>{-1e-3, 0.0, 2e-3, 4e-3, 5e-3}));
+    EXPECT_EQ(kept.F_z, (std::vector<double>{0.0, 0.0, 1.0, 2.0, 3.0}));
+    EXPECT_EQ(samples_up_to_depth(z, F, INFINITY).z_p, z);
+    EXPECT_TRUE(samples_up_to_depth(z, F, -2e-3).z_p.empty());
+    EXPECT_THROW(samples_up_to_depth(z, F, NAN), InputError);
+    EXPECT_THROW(samples_up_to_depth(z, std::vector<double>{1.0}, 5e-3), InputError);
 }
 
 }  // namespace
