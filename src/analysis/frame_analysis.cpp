@@ -81,7 +81,9 @@ AnalysisResult analyze_frames(std::span<const Frame> frames, const ConeGeometry&
     for (const Frame& f : frames) validate(f);
     // The SZ is found on per-grain window means; one frame stands for itself (no copy).
     Frame averaged;
-    if (frames.size() > 1) averaged = window_mean_frame(frames);
+    if (frames.size() > 1)
+        averaged = options.displacement_velocity ? window_displacement_frame(frames, box)
+                                                 : window_mean_frame(frames);
     const Frame& mean = frames.size() > 1 ? averaged : frames.front();
 
     AnalysisResult res;

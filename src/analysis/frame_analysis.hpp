@@ -40,6 +40,9 @@ struct AnalysisOptions {
     std::optional<double> phi_measured;  // angle of repose measured for this material [rad]
     std::optional<double> phi_paper;     // the paper's angle of repose [rad]
     double window_travel_d = 1.5;        // tip travel of the averaging window [d] (run files)
+    // Grain velocities of a window of frames: its displacement over the window (true) or the
+    // mean of the frames' instantaneous velocities (false); see frame_window.hpp.
+    bool displacement_velocity = true;
 };
 
 struct BetaPrediction {

@@ -47,4 +47,26 @@ Frame window_mean_frame(std::span<const Frame> frames) {
     return out;
 }
 
+Frame window_displacement_frame(std::span<const Frame> frames, const PeriodicBox& box) {
+    Frame out = window_mean_frame(frames);
+    if (frames.size() < 2) return out;
+    const Frame& first = frames.front();
+    const double elapsed = out.time - first.time;
+    if (!(elapsed > 0)) return out;
+    std::unordered_map<std::int64_t, std::size_t> at_start;
+    at_start.reserve(first.size());
+    for (std::size_t k = 0; k < first.size(); ++k) at_start.emplace(first.id[k], k);
+    const double length[3] = {box.periodic_x ? box.lx : 0.0, box.periodic_y ? box.ly : 0.0, 0.0};
+    for (std::size_t k = 0; k < out.size(); ++k) {
+        const auto it = at_start.find(out.id[k]);
+        if (it == at_start.end()) continue;
+        for (int c = 0; c < 3; ++c) {
+            double dx = out.position[3 * k + c] - first.position[3 * it->second + c];
+            if (length[c] > 0) dx -= length[c] * std::round(dx / length[c]);
+            out.velocity[3 * k + c] = dx / elapsed;
+        }
+    }
+    return out;
+}
+
 }  // namespace conepen::analysis

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <vector>
 
 #include "analysis/analysis_json.hpp"
 #include "analysis/frame_window.hpp"
@@ -84,6 +85,50 @@ TEST(FrameAnalysis, WindowAveragesFramesByGrainId) {
     EXPECT_EQ(window_start(tip, 4, 0.0015), 2u);  // 0.047 - 0.046 = 1 mm <= 1.5 mm
     EXPECT_EQ(window_start(tip, 4, 0.0), 4u);
     EXPECT_THROW(window_mean_frame({}), InputError);
+}
+
+TEST(FrameAnalysis, WindowVelocityIsTheDisplacementOverTheWindow) {
+    // Three grains in a 10 mm periodic box, two frames 10 ms apart. Their instantaneous
+    // velocities are rattle (+-0.3 m/s); their displacements say what they did over the window.
+    const double lx = 0.01, ly = 0.01, dt = 0.01;
+    Frame a;
+    a.time = 0.20;
+    a.tip_z = 0.02;
+    a.tip_depth = 0.01;
+    a.id = {0, 1};
+    a.radius = {1e-3, 1e-3};
+    a.position = {0.005, 0.005, 0.010,   // grain 0: rides down with the cone
+                  0.0099, 0.005, 0.012};  // grain 1: crosses x = lx
+    a.velocity = {0.3, -0.3, 0.3, -0.3, 0.3, -0.3};
+    a.angular_velocity.assign(6, 0.0);
+    Frame b;
+    b.time = a.time + dt;
+    b.tip_z = 0.0195;
+    b.tip_depth = 0.0105;
+    b.id = {2, 1, 0};  // another order, and grain 2 is new
+    b.radius = {1e-3, 1e-3, 1e-3};
+    b.position = {0.002, 0.002, 0.015, 0.0001, 0.005, 0.012, 0.005, 0.005, 0.0095};
+    b.velocity = {0.1, 0.2, -0.4, 0.3, -0.3, 0.3, -0.3, 0.3, -0.3};
+    b.angular_velocity.assign(9, 0.0);
+    const std::vector<Frame> window{a, b};
+    const Frame v = window_displacement_frame(window, PeriodicBox{lx, ly, true, true});
+    ASSERT_EQ(v.id, b.id);
+    // grain 0: -0.5 mm in 10 ms = -0.05 m/s down, nothing sideways (to round-off).
+    EXPECT_NEAR(v.velocity[6], 0.0, 1e-12);
+    EXPECT_NEAR(v.velocity[7], 0.0, 1e-12);
+    EXPECT_NEAR(v.velocity[8], -0.05, 1e-12);
+    // grain 1: +0.2 mm across the periodic side (not -9.8 mm) = +0.02 m/s.
+    EXPECT_NEAR(v.velocity[3], 0.02, 1e-12);
+    EXPECT_NEAR(v.velocity[5], 0.0, 1e-12);
+    // grain 2 has no start position: the mean of its instantaneous velocities (one frame).
+    EXPECT_DOUBLE_EQ(v.velocity[2], -0.4);
+    // Without the periodic x side, grain 1 jumped -9.8 mm.
+    const Frame open = window_displacement_frame(window, PeriodicBox{lx, ly, false, true});
+    EXPECT_NEAR(open.velocity[3], -0.98, 1e-12);
+    // One frame, or no elapsed time: the instantaneous velocities.
+    EXPECT_EQ(window_displacement_frame(std::vector<Frame>{b}, PeriodicBox{lx, ly, true, true})
+                  .velocity,
+              b.velocity);
 }
 
 TEST(FrameAnalysis, DegenerateFramesGiveStatusesAndNoNaN) {
