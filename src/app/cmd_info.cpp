@@ -2,6 +2,8 @@
 // run: the fitted angle of repose phi +- SE next to the paper's phi (app/sandpile_run.hpp).
 #include <fmt/format.h>
 
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include <CLI/CLI.hpp>
@@ -20,7 +22,7 @@
 
 namespace conepen::app {
 
-int info(const std::string& run_path, bool json) {
+int info(const std::string& run_path, bool json, int series_rows) {
     RunReader r(run_path, /*allow_incomplete=*/true);
     const Series s = r.series();
     const auto frames = r.frame_names();
@@ -36,6 +38,26 @@ int info(const std::string& run_path, bool json) {
     if (s.size()) {
         j["final_tip_depth_m"] = s.tip_depth.back();
         j["final_force_z_N"] = s.force_z.back();
+    }
+    if (series_rows > 0 && s.size()) {
+        // Every k-th sample and the last, at most series_rows + 1 of them: a small copy of the
+        // force curve to keep beside a summary (data/reference/).
+        const std::size_t k = (s.size() + series_rows - 1) / static_cast<std::size_t>(series_rows);
+        std::vector<std::size_t> picks;
+        for (std::size_t i = 0; i < s.size(); i += k) picks.push_back(i);
+        if (picks.back() != s.size() - 1) picks.push_back(s.size() - 1);
+        nlohmann::json rows = nlohmann::json::array();
+        for (std::size_t i : picks) {
+            nlohmann::json row = {s.time[i], s.tip_depth[i], s.force_z[i]};
+            if (!s.max_overlap.empty()) row.push_back(s.max_overlap[i]);
+            rows.push_back(row);
+        }
+        j["series"] = {{"columns", s.max_overlap.empty()
+                                       ? nlohmann::json{"time_s", "tip_depth_m", "force_z_N"}
+                                       : nlohmann::json{"time_s", "tip_depth_m", "force_z_N",
+                                                        "max_overlap"}},
+                       {"every", k},
+                       {"rows", rows}};
     }
     std::optional<SandpileRecord> pile;
     if (r.status() == "complete" && is_sandpile_run(run_path)) {
@@ -105,11 +127,14 @@ int info(const std::string& run_path, bool json) {
 }
 
 void register_info(CLI::App& cli, const GlobalOptions&, CommandAction& action) {
-    struct Args { std::string run; bool json = false; };
+    struct Args { std::string run; bool json = false; int series = 0; };
     auto a = std::make_shared<Args>();
     auto* sub = cli.add_subcommand("info", "summarise a run file");
     sub->add_option("run", a->run, "run file (HDF5)")->required();
     sub->add_flag("--json", a->json, "machine-readable output");
-    sub->callback([a, &action] { action = [a] { return info(a->run, a->json); }; });
+    sub->add_option("--series", a->series,
+                    "with --json: the force series too, thinned to at most about this many rows")
+        ->check(CLI::Range(0, 1000000));
+    sub->callback([a, &action] { action = [a] { return info(a->run, a->json, a->series); }; });
 }
 }  // namespace conepen::app

@@ -87,7 +87,7 @@ struct AnalyzeArgs {
     double window_depth_mm = NAN;   // tip travel of the window [mm]; NaN: the default
 };
 int analyze(const AnalyzeArgs& args, const GlobalOptions& g);
-int info(const std::string& run_path, bool json);
+int info(const std::string& run_path, bool json, int series_rows = 0);
 int kphi(double phi_deg, const std::string& cones_dir, bool json);
 int bench(const std::string& scene_path, int steps, double skin, const std::string& cache_dir,
           const GlobalOptions& g);
