@@ -18,7 +18,7 @@ stderr names the file and the key); 3 jinja2 or weasyprint missing.
 Input contract: STUDY_DIR/study.json, one JSON object. "num" is a finite number or null (null
 is shown as a dash), "str?" a string or null, "path" a path relative to STUDY_DIR (or null;
 a listed file that is missing or not a PNG/JPEG becomes a visible placeholder). Keys not
-named here are ignored; every named key is required.
+named here are ignored; every named key is required unless marked with "?".
 
   name: str                  the scene name, user input (escaped in the report)
   description: str
@@ -35,9 +35,10 @@ named here are ignored; every named key is required.
   fidelity: {name: str, grain_scale: num, domain: str, youngs_modulus_Pa: num, dt_s: num,
              notes: str}
   runs: [ RUN ]
-  speed_error: null | {reference: str, figure: path,
+  speed_error: null | {reference: str, figure: path, command: str?,
                        rows: [ {setting: str, wall_s: num, particle_steps: num,
-                                err_D_MALT: num, err_slope: num, err_beta_deg: num} ]}
+                                err_D_MALT: num, err_slope: num, err_beta_deg: num,
+                                description: str?, against: str?, peak_overlap: num?} ]}
   figures: {force_depth: {<material name>: path}, deviation: path, sandpiles: path,
             sections: {<run name>: path}, axisymmetric: {<run name>: path},
             bed_view: {<run name>: path}}
@@ -52,7 +53,8 @@ copy in study.json). SI units, angles in degrees:
    theta_deg, R_m, phi_deg, phi_measured_deg, K_phi, beta_pred_deg, D_MALT, D_TS, K_DEM,
    loglog_slope, loglog_slope_se, psi_bulk, n_particles, n_steps, wall_s,
    particle_steps_per_s, beta_meas_deg, sz_depth_m, sz_volume_m3, eps: num,
-   beta_ci_deg: null | [num, num], sz_found: true | false | null, status: str}
+   beta_ci_deg: null | [num, num], sz_found: true | false | null, status: str,
+   peak_overlap: num? (largest contact overlap of the push / smaller radius)}
 """
 
 import os

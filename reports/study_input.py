@@ -104,8 +104,15 @@ def mapping_of(item):
     return check
 
 
+class optional:
+    """A record field that may be absent: then it takes `default`."""
+
+    def __init__(self, item, default=None):
+        self.item, self.default = item, default
+
+
 def record(**fields):
-    """An object with exactly these required keys (extra keys are dropped)."""
+    """An object with these keys, required unless wrapped in optional (extra keys are dropped)."""
 
     def check(value, key):
         if not isinstance(value, dict):
@@ -113,6 +120,9 @@ def record(**fields):
         out = {}
         for name, item in fields.items():
             path = f"{key}.{name}" if key else name
+            if isinstance(item, optional):
+                out[name] = item.item(value[name], path) if name in value else item.default
+                continue
             if name not in value:
                 raise _Bad(path, "missing")
             out[name] = item(value[name], path)
@@ -146,12 +156,16 @@ RUN_NUMBERS = ("theta_deg", "R_m", "phi_deg", "phi_measured_deg", "K_phi", "beta
                "sz_depth_m", "sz_volume_m3", "eps")
 
 RUN = record(run=text, material=text, cone=text, beta_ci_deg=or_null(list_of(number, 2)),
-             sz_found=flag, status=text, **{k: number for k in RUN_NUMBERS})
+             sz_found=flag, status=text, peak_overlap=optional(number),
+             **{k: number for k in RUN_NUMBERS})
 
 SPEED_ERROR_ROW = record(setting=text, wall_s=number, particle_steps=number, err_D_MALT=number,
-                         err_slope=number, err_beta_deg=number)
+                         err_slope=number, err_beta_deg=number,
+                         description=optional(text, ""), against=optional(text_or_null),
+                         peak_overlap=optional(number))
 
-SPEED_ERROR = record(reference=text, rows=list_of(SPEED_ERROR_ROW), figure=text_or_null)
+SPEED_ERROR = record(reference=text, rows=list_of(SPEED_ERROR_ROW), figure=text_or_null,
+                     command=optional(text_or_null))
 
 FIGURES = record(force_depth=mapping_of(text_or_null), deviation=text_or_null,
                  sandpiles=text_or_null, sections=mapping_of(text_or_null),

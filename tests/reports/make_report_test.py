@@ -140,6 +140,12 @@ class HtmlReport(ReportFixture):
     def test_speed_error_table_present(self):
         row = self.sections["speed-against-error"].row("Setting", "E = 10 MPa")
         self.assertEqual(row["Error of DMALT [–]"], "0.0613")
+        self.assertEqual(row["Peak overlap [–]"], "0.0412")
+        self.assertEqual(row["Against"], "reference")
+        # Optional keys: a row without peak_overlap shows a dash; "against" names the setting.
+        other = self.sections["speed-against-error"].row("Setting", "grain scale 2.5grains 2.5x larger")
+        self.assertEqual(other["Against"], "E = 10 MPa")
+        self.assertEqual(other["Peak overlap [–]"], "—")
 
     def test_no_temporary_files_are_left(self):
         leftovers = [p.name for p in self.study_dir.iterdir() if p.name.startswith(".report-")]
