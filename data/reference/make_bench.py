@@ -1,0 +1,72 @@
+#!/usr/bin/env python3
+"""Engine throughput against LIGGGHTS, one run of each on this machine: data/reference/bench.json.
+
+    python3 data/reference/make_bench.py [--build build] [--work out/bench]
+
+Runs `conepen bench` (the reference scene of data/scenes/bench_reference.toml, 1 and 2
+threads, from one settled bed) and tests/liggghts/bench_liggghts.sh (the same scene in the
+Debian LIGGGHTS 3.8 on one rank), one after the other, and writes their particle-steps per
+second, the ratio and conepen's bytes per grain into data/reference/bench.json, the `bench`
+object of every study report. Run it on an otherwise idle machine: the figures are absolute.
+"""
+
+import argparse
+import json
+import pathlib
+import re
+import subprocess
+import sys
+import time
+
+HERE = pathlib.Path(__file__).resolve().parent
+ROOT = HERE.parent.parent
+
+
+def run(cmd):
+    print("+", " ".join(cmd), flush=True)
+    out = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    sys.stdout.write(out.stdout)
+    if out.returncode != 0:
+        sys.exit(f"{cmd[0]} exited {out.returncode}")
+    return out.stdout
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--build", default=str(ROOT / "build"))
+    ap.add_argument("--work", default=str(ROOT / "out" / "bench"))
+    a = ap.parse_args()
+    work = pathlib.Path(a.work)
+    work.mkdir(parents=True, exist_ok=True)
+    conepen = str(pathlib.Path(a.build) / "conepen")
+
+    text = run([conepen, "bench", "--bed-cache", str(work / "beds")])
+    rates = {int(t): float(r) for t, r in
+             re.findall(r"threads (\d+): \d+ steps in [0-9.]+ s = ([0-9.e+]+) particle-steps/s", text)}
+    sizes = {int(t): float(b) for t, b in re.findall(r"threads (\d+):.*?; (\d+) bytes/grain", text)}
+    if 1 not in rates or 2 not in rates:
+        sys.exit("could not read the 1- and 2-thread throughputs from conepen bench")
+    lig = run([str(ROOT / "tests" / "liggghts" / "bench_liggghts.sh"), a.build,
+               str(work / "liggghts"), "1"])
+    m = re.search(r"LIGGGHTS penetration: .* = ([0-9.e+]+) particle-steps/s", lig)
+    if not m:
+        sys.exit("could not read the LIGGGHTS throughput")
+    lig_rate = float(m.group(1))
+    bench = {
+        "particle_steps_per_s_1t": rates[1],
+        "particle_steps_per_s_2t": rates[2],
+        "liggghts_particle_steps_per_s": lig_rate,
+        "bytes_per_grain": sizes.get(1),
+        "ratio_1t_vs_liggghts": rates[1] / lig_rate,
+        "speedup_2t": rates[2] / rates[1],
+        "scene": "data/scenes/bench_reference.toml",
+        "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        "command": "python3 data/reference/make_bench.py",
+    }
+    (HERE / "bench.json").write_text(json.dumps(bench, indent=1) + "\n")
+    print(f"conepen 1 thread {rates[1]:.3g}, 2 threads {rates[2]:.3g} ({rates[2] / rates[1]:.2f}x); "
+          f"LIGGGHTS {lig_rate:.3g}; ratio {rates[1] / lig_rate:.2f}x; {sizes.get(1)} bytes/grain")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,186 @@
+#!/usr/bin/env python3
+"""Speed against error: run the ladder of data/reference/ladder/ and write its results.
+
+    python3 data/reference/make_speed_error.py [--conepen build/conepen] [--work out/ladder]
+                                               [--rungs ref,grains15,...] [--reuse]
+
+Every rung is a study of the same scenes (Types B and C x the 30 and 60 deg cones, R = 0.25
+R_paper, a 64 x 64 x 40 mm periodic bed) that changes one knob against the rung before it:
+grain scale, Young's modulus with dt, push speed. The finest, `ref`, is the reference. For
+each rung the script records the wall time and particle-steps of its pushes (beds are
+prepared once and cached, and a rung may find its beds in the cache of another: the pushes are
+what each rung pays alike; a push's wall time is its run's wall time times the push's share of
+the run's steps) and its error against the reference:
+
+    err_D_MALT   = mean over the scenes of |D_MALT / D_MALT,ref - 1|        [-]
+    err_slope    = mean over the scenes of |slope - slope_ref|             [-]
+    err_beta_deg = mean over the scenes of |beta_meas - beta_meas,ref|     [deg], null when no
+                   scene has a fitted beta in both runs
+
+and the rung `quick_seed2`, which repeats `quick` on another bed, gives the noise floor: the
+error that two equally good runs of the quick settings show against each other.
+
+It writes data/reference/speed_error.json (the report's `speed_error` table and Pareto plot)
+and data/reference/speed_error/<rung>/<run>.json (each run's summary.json with a thinned copy
+of its force series), so that the plot is reproducible without rerunning the simulations.
+"""
+
+import argparse
+import json
+import math
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = pathlib.Path(__file__).resolve().parent
+ROOT = HERE.parent.parent
+RUNGS = ["ref", "grains15", "soft", "quick", "quick_seed2", "grains20", "softer"]
+REFERENCE = "ref"
+NOISE = ("quick_seed2", "quick")  # this rung against that one: the noise floor
+SERIES_ROWS = 300
+
+
+def run_rung(conepen, rung, work, reuse):
+    out = work / rung
+    study = HERE / "ladder" / f"{rung}.toml"
+    if reuse and (out / "study.json").is_file():
+        return out
+    out.mkdir(parents=True, exist_ok=True)
+    beds = work / "beds"
+    beds.mkdir(parents=True, exist_ok=True)
+    link = out / "beds"
+    if not link.exists():
+        link.symlink_to(beds.resolve(), target_is_directory=True)
+    t0 = time.monotonic()
+    rc = subprocess.call([conepen, "-q", "study", str(study), "-o", str(out)])
+    print(f"rung {rung}: conepen study exited {rc} after {time.monotonic() - t0:.0f} s",
+          flush=True)
+    if not (out / "study.json").is_file():
+        sys.exit(f"rung {rung}: no study.json in {out}")
+    return out
+
+
+def summaries(conepen, out):
+    study = json.loads((out / "study.json").read_text())
+    runs = {}
+    for r in study["runs"]:
+        info = json.loads(subprocess.check_output(
+            [conepen, "info", "--json", "--series", str(SERIES_ROWS), str(out / r["run"] / "run.h5")]))
+        r = dict(r)
+        r["series"] = info.get("series")
+        rows = (r["series"] or {}).get("rows", [])
+        dt = info["scene"]["numerics/dt"]["value"]
+        push = round((rows[-1][0] - rows[0][0]) / dt) if len(rows) > 1 else 0
+        r["push_steps"] = push
+        r["push_wall_s"] = r["wall_s"] * push / r["n_steps"] if r["n_steps"] else 0.0
+        runs[r["run"]] = r
+    failed = {f["run"]: f["reason"] for f in study.get("failed_runs", [])}
+    return runs, failed
+
+
+def finite(x):
+    return isinstance(x, (int, float)) and math.isfinite(x)
+
+
+def mean(xs):
+    xs = [x for x in xs if finite(x)]
+    return sum(xs) / len(xs) if xs else None
+
+
+def errors(runs, ref):
+    per = {}
+    for name, r in runs.items():
+        q = ref.get(name)
+        if q is None:
+            continue
+        e = {}
+        if finite(r.get("D_MALT")) and finite(q.get("D_MALT")) and q["D_MALT"] != 0:
+            e["err_D_MALT"] = abs(r["D_MALT"] / q["D_MALT"] - 1)
+        if finite(r.get("loglog_slope")) and finite(q.get("loglog_slope")):
+            e["err_slope"] = abs(r["loglog_slope"] - q["loglog_slope"])
+        if finite(r.get("beta_meas_deg")) and finite(q.get("beta_meas_deg")):
+            e["err_beta_deg"] = abs(r["beta_meas_deg"] - q["beta_meas_deg"])
+        per[name] = e
+    return {
+        "err_D_MALT": mean(e.get("err_D_MALT") for e in per.values()),
+        "err_slope": mean(e.get("err_slope") for e in per.values()),
+        "err_beta_deg": mean(e.get("err_beta_deg") for e in per.values()),
+        "per_run": per,
+    }
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--conepen", default=str(ROOT / "build" / "conepen"))
+    ap.add_argument("--work", default=str(ROOT / "out" / "ladder"))
+    ap.add_argument("--rungs", default=",".join(RUNGS))
+    ap.add_argument("--reuse", action="store_true", help="keep rungs that already have a study.json")
+    a = ap.parse_args()
+    rungs = a.rungs.split(",")
+    if REFERENCE not in rungs:
+        sys.exit(f"the rungs must include the reference '{REFERENCE}'")
+    work = pathlib.Path(a.work)
+    data = {}
+    for rung in rungs:
+        out = run_rung(a.conepen, rung, work, a.reuse)
+        study = json.loads((out / "study.json").read_text())
+        runs, failed = summaries(a.conepen, out)
+        data[rung] = {"study": study, "runs": runs, "failed": failed}
+
+    ref = data[REFERENCE]["runs"]
+    rows = []
+    for rung in rungs:
+        d = data[rung]
+        fid = d["study"]["fidelity"]
+        runs = d["runs"]
+        base = data[NOISE[1]]["runs"] if rung == NOISE[0] and NOISE[1] in data else ref
+        e = errors(runs, base)
+        wall = sum(r["push_wall_s"] for r in runs.values())
+        steps = sum(r["push_steps"] * r["n_particles"] for r in runs.values())
+        rows.append({
+            "setting": rung,
+            "description": d["study"].get("description", ""),
+            "against": NOISE[1] if base is not ref else REFERENCE,
+            "grain_scale": fid.get("grain_scale"),
+            "youngs_modulus_Pa": fid.get("youngs_modulus_Pa"),
+            "dt_s": fid.get("dt_s"),
+            "runs": len(runs),
+            "failed_runs": d["failed"],
+            "wall_s": wall,
+            "particle_steps": steps,
+            "peak_overlap": max((r["peak_overlap"] for r in runs.values()
+                                 if finite(r.get("peak_overlap"))), default=None),
+            "err_D_MALT": e["err_D_MALT"],
+            "err_slope": e["err_slope"],
+            "err_beta_deg": e["err_beta_deg"],
+            "per_run": e["per_run"],
+        })
+
+    keep = HERE / "speed_error"
+    if keep.exists():
+        shutil.rmtree(keep)
+    for rung in rungs:
+        (keep / rung).mkdir(parents=True)
+        for name, r in data[rung]["runs"].items():
+            (keep / rung / f"{name}.json").write_text(json.dumps(r, separators=(",", ":")) + "\n")
+    result = {
+        "reference": f"{REFERENCE}: " + data[REFERENCE]["study"].get("description", ""),
+        "scenes": sorted(ref),
+        "noise_floor": {"setting": NOISE[0], "against": NOISE[1]},
+        "command": "python3 data/reference/make_speed_error.py",
+        "conepen": data[REFERENCE]["study"].get("provenance", {}),
+        "rows": rows,
+    }
+    (HERE / "speed_error.json").write_text(json.dumps(result, indent=1) + "\n")
+    for r in rows:
+        f = lambda x, p: "-" if x is None else f"{x:.{p}f}"
+        print(f"{r['setting']:12s} wall {r['wall_s']:7.1f} s  {r['particle_steps']:.3g} p-s  "
+              f"err D_MALT {f(r['err_D_MALT'], 3)}  err slope {f(r['err_slope'], 2)}  "
+              f"peak overlap {f(r['peak_overlap'], 3)}  vs {r['against']}")
+
+
+if __name__ == "__main__":
+    main()
