@@ -25,7 +25,8 @@
 
 namespace conepen::app {
 
-inline constexpr int kCheckpointFormatVersion = 1;
+// 2: the push state keeps the running peak overlap (overlap_since_sample).
+inline constexpr int kCheckpointFormatVersion = 2;
 
 // Everything of a run in progress but the System (which travels beside it).
 struct Checkpoint {

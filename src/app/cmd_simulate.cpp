@@ -69,7 +69,18 @@ bool decide_resume(const Scene& sc, int threads, const std::string& dir,
                          "a checkpoint of an unfinished run of " + out_path +
                              " exists and is not reused without --resume",
                          "add --resume to continue it, or delete " + dir + " to start over");
-    const Checkpoint c = read_checkpoint_header(dir);
+    Checkpoint c;
+    try {
+        c = read_checkpoint_header(dir);
+    } catch (const InputError& e) {
+        // Another conepen's format, or a damaged file: only an explicit --resume insists.
+        if (use == CheckpointUse::resume) throw;
+        if (!quiet)
+            fmt::print(stderr, "conepen: the checkpoint in {} is not used ({}); starting over\n",
+                       dir, e.what());
+        remove_checkpoint(dir);
+        return false;
+    }
     const std::string why = mismatch(c, sc, threads);
     if (why.empty()) {
         if (c.git_commit != kGitCommit && !quiet)

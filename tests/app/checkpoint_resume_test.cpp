@@ -94,6 +94,8 @@ void expect_identical_runs(const fs::path& a_path, const fs::path& b_path) {
     EXPECT_TRUE(same_bits(sa.force_z, sb.force_z));
     EXPECT_TRUE(same_bits(sa.kinetic_energy, sb.kinetic_energy));
     EXPECT_TRUE(same_bits(sa.contact_count, sb.contact_count));
+    EXPECT_TRUE(same_bits(sa.max_overlap, sb.max_overlap));
+    EXPECT_EQ(sa.max_overlap.size(), sa.size());
     const auto fa = a.frame_names(), fb = b.frame_names();
     ASSERT_EQ(fa, fb);
     EXPECT_EQ(fa.size(), 3u);  // frames at z_p = 2 and 4 mm, and the end state
@@ -205,6 +207,50 @@ TEST(Checkpoint, ResumeWithoutACheckpointIsRefused) {
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("nothing to resume"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(d / "run.h5"));
+    fs::remove_all(d);
+}
+
+// A checkpoint folder left by a conepen of another checkpoint format (here: format_version 1,
+// whose push state lacks the running peak overlap).
+void plant_old_checkpoint(const fs::path& dir) {
+    fs::create_directories(dir);
+    const std::string state = (dir / "state.h5").string();
+    h5::Handle f(H5Fcreate(state.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+    ASSERT_TRUE(f.valid());
+    h5::write_attr(f.get(), "format", std::string("conepen-checkpoint"));
+    h5::write_attr(f.get(), "format_version", std::int64_t{1});
+}
+
+TEST(Checkpoint, CheckpointOfAnotherFormatIsRefusedByResumeAndReplacedByAStudy) {
+    const fs::path d = temp_dir("format");
+    plant_old_checkpoint(d / "run.h5.checkpoint");
+    const auto r = run("--quiet simulate " + kScene + " -o " + (d / "run.h5").string() + " --resume");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("another conepen format"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("format_version = 2"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(d / "run.h5.checkpoint" / "state.h5"));  // nothing lost
+
+    // A study does not insist: it notes why and runs the scene afresh.
+    std::ofstream(d / "one.toml") << R"(name = "one"
+materials = ["B"]
+cones = ["cone60"]
+[fidelity]
+grain_scale = 2.5
+cone_scale = 0.19
+width = "40 mm"
+height = "20 mm"
+youngs_modulus = "0.1 GPa"
+speed = "0.1 m/s"
+dt_rayleigh = 0.4
+frames_per_run = 1
+)";
+    const fs::path study = d / "study";
+    plant_old_checkpoint(study / "B_cone60" / "run.h5.checkpoint");
+    const auto s = run("--threads 1 study " + (d / "one.toml").string() + " -o " + study.string());
+    ASSERT_EQ(s.status, 0) << s.output;
+    EXPECT_NE(s.output.find("is not used"), std::string::npos) << s.output;
+    EXPECT_TRUE(fs::exists(study / "B_cone60" / "summary.json"));
+    EXPECT_FALSE(fs::exists(study / "B_cone60" / "run.h5.checkpoint"));
     fs::remove_all(d);
 }
 
