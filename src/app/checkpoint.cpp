@@ -153,7 +153,7 @@ Checkpoint read_header(hid_t f, const std::string& path) {
                          "not a conepen checkpoint (no format = \"conepen-checkpoint\")");
     const auto version = h5::read_attr_int(f, "format_version");
     if (version != kCheckpointFormatVersion)
-        throw InputError(where, std::to_string(version),
+        throw InputError({path, 0, "format_version"}, std::to_string(version),
                          "checkpoint written by another conepen format",
                          fmt::format("format_version = {}", kCheckpointFormatVersion));
     Checkpoint c;

@@ -45,13 +45,15 @@ TEST(AnalyzeRun, WindowOfTheLastFramesGivesTheSz) {
                                       {"axis_y", {bed.cone.axis_y, "m"}},
                                       {"surface_z", {bed.surface_z, "m"}},
                                       {"mean_diameter", {spec.d, "m"}}});
-        // Tip 20 mm higher (outside the 3 mm window), then three frames 1 mm apart whose grains
-        // move with the tip, ending at the synthetic bed.
+        // Tip 20 mm higher (outside the 3 mm window), then three frames 1 mm apart whose SZ
+        // grains (those moving at the cone's speed) ride with the tip while the rest stay,
+        // ending at the synthetic bed.
         for (double up : {0.02, 0.002, 0.001, 0.0}) {
             Frame f = bed.frame;
             f.tip_z += up;
             f.time = 0.1 - up / -spec.velocity_z;
-            for (std::size_t k = 0; k < f.size(); ++k) f.position[3 * k + 2] += up;
+            for (std::size_t k = 0; k < f.size(); ++k)
+                if (f.velocity[3 * k + 2] < 0.5 * spec.velocity_z) f.position[3 * k + 2] += up;
             w.write_frame(f);
         }
         w.finish();
