@@ -25,7 +25,7 @@
 
 namespace conepen::app {
 
-// 2: the push state keeps the running peak overlap (overlap_since_sample).
+// 2: the push state keeps the running peak overlap and the count of frozen grains.
 inline constexpr int kCheckpointFormatVersion = 2;
 
 // Everything of a run in progress but the System (which travels beside it).

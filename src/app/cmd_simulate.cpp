@@ -110,7 +110,9 @@ void write_run_file(const std::string& out_path, const std::string& dir, const S
                     double wall) {
     RunWriter w(out_path);
     w.write_scene(sc.source_text, sc.resolved_toml, scene_scalars(sc, s.dt, t_r));
-    w.write_group_scalars("bed", bed_scalars(ck.bed));
+    ScalarTable bed = bed_scalars(ck.bed);
+    bed["frozen_grains"] = {static_cast<double>(ck.penetration.frozen_grains), "1"};
+    w.write_group_scalars("bed", bed);
     w.write_series(ck.series);
     for (std::int64_t k = 0; k < ck.frames; ++k) w.write_frame(load_checkpoint_frame(dir, k));
     w.write_frame(frame_of(s, ck.bed.surface_z, sc.outputs));  // the end state

@@ -163,6 +163,10 @@ NumericsSpec numerics_from_table(const ConfigTable& t) {
     n.force_every = static_cast<int>(t.integer_or("force_every", 1, 1000000, 25));
     n.skin = t.quantity_or("skin", dim::none, Range::left_open(0.0, 2.0), 0.25);
     n.max_overlap = t.quantity_or("max_overlap", dim::none, Range::left_open(0.0, 0.25), 0.05);
+    n.freeze_beyond = t.quantity_or("freeze_beyond", dim::none, Range::closed(0.0, 100.0), 0.0);
+    if (n.freeze_beyond > 0 && n.freeze_beyond < 1)
+        throw t.error("freeze_beyond", "the active zone would not hold the cone itself",
+                      "0 (no freezing) or 1 .. 100 (x R)");
     t.reject_unknown();
     return n;
 }

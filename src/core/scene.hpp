@@ -108,6 +108,10 @@ struct NumericsSpec {
     // A contact overlap delta / min(r_i, r_j) beyond this stops the run [-]. Hertz stays a fair
     // law to ~10 %; the default guards against a dt too large for the stiffness.
     double max_overlap = 0.05;
+    // Far-field freezing (dem/far_field.hpp): grains farther than this many R from the cone's
+    // axis, or deeper than the final tip depth + this many R, are held still during the push.
+    // 0: off. At least 1 when on.
+    double freeze_beyond = 0.0;
 };
 
 struct OutputSpec {

@@ -34,7 +34,7 @@ MechanicalEnergy mechanical_energy(const System& s) {
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec3& x = p.position[i];
         const double r = p.radius[i];
-        e.gravitational -= p.mass(i) * dot(s.gravity, x);
+        if (!p.frozen(i)) e.gravitational -= p.mass(i) * dot(s.gravity, x);
         if (listed) {
             for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
                 const int j = nl.partner[k];
@@ -68,7 +68,7 @@ void EnergyWatch::start(const System& s) {
     double weight_radius = 0;  // sum m |g| r [J]
     const double g = norm(s.gravity);
     for (std::size_t i = 0; i < s.particles.size(); ++i)
-        weight_radius += s.particles.mass(i) * g * s.particles.radius[i];
+        if (!s.particles.frozen(i)) weight_radius += s.particles.mass(i) * g * s.particles.radius[i];
     floor_ = settings_.absolute_floor * weight_radius;
     last_step_ = s.step;
     started_ = true;

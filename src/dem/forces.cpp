@@ -82,6 +82,13 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally) {
     for (std::size_t i = lo; i < hi; ++i) {
         const Vec3& x = p.position[i];
         const double r = p.radius[i];
+        if (p.frozen(i)) {
+            // Held still: no floor contact needed. The cone must not reach it (the zone was too
+            // small): reported like a grain inside the cone, as the run's failure.
+            if (s.cone.active && cone_contact(s.cone, shape, s.box, x, r).touching)
+                tally.frozen_hit_id = p.id[i];
+            continue;
+        }
         if (s.box.floor) {
             ContactHistory& h = p.floor_history[i];
             if (x.z < r) {
@@ -131,7 +138,7 @@ void local_impl(System& s, int t, int nt) {
     me.tally = ForceTally{};
     // Gravity initialises this thread's block.
     for (std::size_t i = lo; i < hi; ++i) {
-        p.force[i] = (1.0 / p.inv_mass[i]) * s.gravity;
+        p.force[i] = p.frozen(i) ? Vec3{} : (1.0 / p.inv_mass[i]) * s.gravity;
         p.torque[i] = {};
     }
     pair_forces<kRolling>(s, lo, hi, me.cross, me.tally);
@@ -175,7 +182,8 @@ void force_pass_apply_cross(System& s, int t, int nt) {
 bool force_pass_failed(const System& s, int nt) {
     for (int t = 0; t < nt; ++t) {
         const ForceTally& f = s.scratch[static_cast<std::size_t>(t)].tally;
-        if (f.inside_id >= 0 || f.worst.ratio > s.max_overlap_ratio) return true;
+        if (f.inside_id >= 0 || f.frozen_hit_id >= 0 || f.worst.ratio > s.max_overlap_ratio)
+            return true;
     }
     return false;
 }
@@ -194,6 +202,11 @@ void force_pass_publish(System& s, int nt) {
                 "unstable at step {} (t = {:.6g} s): grain {} has its centre inside the cone; "
                 "reduce dt or the cone speed",
                 s.step, s.time, f.inside_id));
+        if (f.frozen_hit_id >= 0)
+            throw RuntimeFailure(fmt::format(
+                "step {} (t = {:.6g} s): the cone touches grain {}, which far-field freezing "
+                "holds still; raise numerics.freeze_beyond (or set it to 0)",
+                s.step, s.time, f.frozen_hit_id));
     }
     obs.max_overlap_ratio = w.ratio;
     s.last = obs;

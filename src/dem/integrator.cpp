@@ -181,7 +181,8 @@ double kinetic_energy(const System& s) {
     const Particles& p = s.particles;
     double e = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
-        e += 0.5 * (norm2(p.velocity[i]) / p.inv_mass[i] + norm2(p.omega[i]) / p.inv_inertia[i]);
+        if (!p.frozen(i))
+            e += 0.5 * (norm2(p.velocity[i]) / p.inv_mass[i] + norm2(p.omega[i]) / p.inv_inertia[i]);
     return e;
 }
 

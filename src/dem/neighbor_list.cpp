@@ -110,11 +110,13 @@ void build_neighbor_list(NeighborList& nl, const Particles& p, const Box& box, i
         for (std::size_t i = lo; i < hi; ++i) {
             const int k = stencil(g, box, g.cell_of[i], cells);
             const std::int32_t idi = p.id[i];
+            const bool frozen_i = p.frozen(i);
             const std::size_t before = out.size();
             for (int c = 0; c < k; ++c) {
                 for (int m = g.cell_start[cells[c]]; m < g.cell_start[cells[c] + 1]; ++m) {
                     const int j = g.members[m];
                     if (p.id[j] <= idi) continue;
+                    if (frozen_i && p.frozen(j)) continue;  // two grains held still
                     // Per pair: r_i + r_j + skin (the grid cell uses the largest pair).
                     const double reach = p.radius[i] + p.radius[j] + skin;
                     const Vec3 d = box.delta(p.position[i], p.position[j]);

@@ -28,7 +28,9 @@ struct Particles {
     std::size_t size() const { return id.size(); }
     // Appends a grain of density rho at rest; returns its index.
     std::size_t add(double r, double rho, const Vec3& x, const Vec3& v = {});
-    double mass(std::size_t i) const { return 1.0 / inv_mass[i]; }
+    double mass(std::size_t i) const { return 1.0 / inv_mass[i]; }  // inf when frozen
+    // Held still by far-field freezing (dem/far_field.hpp): inv_mass = inv_inertia = 0.
+    bool frozen(std::size_t i) const { return inv_mass[i] == 0.0; }
     // Applies a permutation: new index k takes the grain at old index order[k].
     void permute(const std::vector<std::int32_t>& order);
 };

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/time_step.hpp"
+#include "dem/far_field.hpp"
 #include "dem/integrator.hpp"
 
 namespace conepen::dem {
@@ -181,7 +182,11 @@ PenetrationState begin_penetration(System& s, const Scene& sc, const BedReport& 
                                          s.dt));
     st.total_steps = static_cast<std::int64_t>(steps);
     st.start_time = s.time;
-    initialize(s);  // forces with the cone in place
+    if (sc.numerics.freeze_beyond > 0)
+        st.frozen_grains = freeze_far_field(
+            s, bed.surface_z,
+            freeze_zone(sc.numerics.freeze_beyond, sc.intruder.radius, st.final_depth));
+    initialize(s);  // forces with the cone in place (and without the frozen pairs)
     emit_sample(s, bed, st, hooks);
     return st;
 }

@@ -43,6 +43,7 @@ struct ForceTally {
     std::int64_t contacts = 0;
     OverlapRecord worst;
     std::int32_t inside_id = -1;  // a grain whose centre is inside the cone, or -1
+    std::int32_t frozen_hit_id = -1;  // a frozen grain the cone touches, or -1
 };
 
 // A force and torque that a thread adds to a grain of another thread's block: a pair across

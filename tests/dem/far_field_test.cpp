@@ -1,0 +1,116 @@
+// Far-field freezing (dem/far_field.hpp) on the small bed of tests/dem/small_bed.hpp: the
+// grains outside the zone do not move at all, the rest runs as usual, the pairs of two frozen
+// grains leave the neighbour list, and a cone that reaches a frozen grain stops the run.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "core/error.hpp"
+#include "dem/far_field.hpp"
+#include "dem/integrator.hpp"
+#include "dem/scene_setup.hpp"
+#include "small_bed.hpp"
+
+namespace conepen::dem {
+namespace {
+
+using testing::SmallBed;
+
+TEST(FarField, FrozenGrainsStayPutWhileTheConeRuns) {
+    // 40 mm box, R = 8 mm: the zone of 2.5 R = 20 mm freezes what lies outside the box's
+    // inscribed circle. A narrower zone jams this shallow bed (a rigid ring around the cone).
+    SmallBed b;
+    b.numerics_extra = "freeze_beyond = 2.5\nmax_overlap = 0.15";
+    const Scene sc = b.scene();
+    System s = system_for_scene(sc, 1);
+    const BedReport bed = prepare_bed(s, sc);
+    bool finite_samples = true;
+    double peak_force = 0;
+    PenetrationHooks hooks;
+    hooks.sample = [&](const PenetrationSample& p) {
+        finite_samples = finite_samples && std::isfinite(p.force.z) && std::isfinite(p.kinetic_energy);
+        peak_force = std::max(peak_force, p.force.z);
+    };
+    PenetrationState st = begin_penetration(s, sc, bed, hooks);
+    const Particles& p = s.particles;
+    ASSERT_GT(st.frozen_grains, 0);
+    ASSERT_LT(st.frozen_grains, static_cast<std::int64_t>(p.size()));
+    std::map<std::int32_t, Vec3> held;  // id -> position of each frozen grain
+    std::int64_t counted = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.frozen(i)) {
+            held[p.id[i]] = p.position[i];
+            ++counted;
+            EXPECT_EQ(p.inv_inertia[i], 0.0);
+        }
+    EXPECT_EQ(counted, st.frozen_grains);
+    // No listed pair joins two frozen grains.
+    const NeighborList& nl = s.neighbors;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k)
+            EXPECT_FALSE(p.frozen(i) && p.frozen(static_cast<std::size_t>(nl.partner[k])));
+
+    ASSERT_TRUE(continue_penetration(s, sc, bed, st, hooks));
+    EXPECT_TRUE(finite_samples);
+    EXPECT_GT(peak_force, 0.0);
+    EXPECT_TRUE(std::isfinite(kinetic_energy(s)));
+    double moved = 0;  // the active grains did move
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const auto it = held.find(p.id[i]);
+        if (it == held.end()) {
+            moved = std::max(moved, norm2(p.velocity[i]));
+            continue;
+        }
+        // Bit for bit where they were, at rest.
+        EXPECT_EQ(p.position[i].x, it->second.x);
+        EXPECT_EQ(p.position[i].y, it->second.y);
+        EXPECT_EQ(p.position[i].z, it->second.z);
+        EXPECT_EQ(norm2(p.velocity[i]), 0.0);
+        EXPECT_EQ(norm2(p.omega[i]), 0.0);
+    }
+    EXPECT_GT(moved, 0.0);
+}
+
+TEST(FarField, TheConeReachingAFrozenGrainStopsTheRun) {
+    // The zone of freeze_beyond >= 1 holds the cone; a zone of nothing, set by hand after the
+    // start, shows the guard: the first grain the cone touches is frozen.
+    SmallBed b;
+    const Scene sc = b.scene();
+    System s = system_for_scene(sc, 1);
+    const BedReport bed = prepare_bed(s, sc);
+    PenetrationState st = begin_penetration(s, sc, bed, {});
+    EXPECT_EQ(st.frozen_grains, 0);
+    EXPECT_EQ(freeze_far_field(s, bed.surface_z, FreezeZone{-1.0, -1.0}),
+              static_cast<std::int64_t>(s.particles.size()));
+    initialize(s);
+    try {
+        continue_penetration(s, sc, bed, st, {});
+        FAIL() << "the cone went through frozen grains";
+    } catch (const RuntimeFailure& e) {
+        EXPECT_NE(std::string(e.what()).find("far-field freezing holds still"), std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(FarField, ZoneFollowsTheConeAndTheSetting) {
+    const FreezeZone z = freeze_zone(2.0, 0.01, 0.005);
+    EXPECT_DOUBLE_EQ(z.radius, 0.02);
+    EXPECT_DOUBLE_EQ(z.depth, 0.025);
+    SmallBed b;
+    b.numerics_extra = "freeze_beyond = 0.5";
+    try {
+        b.scene();
+        FAIL() << "freeze_beyond = 0.5 accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("numerics.freeze_beyond"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("0 (no freezing) or 1 .. 100"), std::string::npos);
+    }
+    b.numerics_extra = "freeze_beyond = 2";
+    EXPECT_DOUBLE_EQ(b.scene().numerics.freeze_beyond, 2.0);
+    EXPECT_DOUBLE_EQ(SmallBed{}.scene().numerics.freeze_beyond, 0.0);
+}
+
+}  // namespace
+}  // namespace conepen::dem
