@@ -18,7 +18,9 @@ the run's steps) and its error against the reference:
                    scene has a fitted beta in both runs
 
 and the rung `quick_seed2`, which repeats `quick` on another bed, gives the noise floor: the
-error that two equally good runs of the quick settings show against each other.
+error that two equally good runs of the quick settings show against each other. The frozen*
+rungs are `quick` with far-field freezing (numerics.freeze_beyond = 3, 2, 1.5 R); they are
+also compared with `quick` itself, on the same bed (`same_bed_*` keys).
 
 It writes data/reference/speed_error.json (the report's `speed_error` table and Pareto plot)
 and data/reference/speed_error/<rung>/<run>.json (each run's summary.json with a thinned copy
@@ -37,9 +39,13 @@ import time
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
-RUNGS = ["ref", "grains15", "soft", "quick", "quick_seed2", "grains20", "softer"]
+RUNGS = ["ref", "grains15", "soft", "quick", "quick_seed2", "grains20", "softer", "frozen3",
+         "frozen2", "frozen15"]
 REFERENCE = "ref"
 NOISE = ("quick_seed2", "quick")  # this rung against that one: the noise floor
+# Rungs that differ from another by one shortcut on the same bed: their error against that
+# rung is that shortcut's own cost (reported beside the error against the reference).
+SAME_BED = {"frozen3": "quick", "frozen2": "quick", "frozen15": "quick"}
 SERIES_ROWS = 300
 
 
@@ -140,6 +146,14 @@ def main():
         e = errors(runs, base)
         wall = sum(r["push_wall_s"] for r in runs.values())
         steps = sum(r["push_steps"] * r["n_particles"] for r in runs.values())
+        same = {}
+        if rung in SAME_BED and SAME_BED[rung] in data:
+            e2 = errors(runs, data[SAME_BED[rung]]["runs"])
+            same = {"same_bed_against": SAME_BED[rung],
+                    "same_bed_err_D_MALT": e2["err_D_MALT"],
+                    "same_bed_err_slope": e2["err_slope"],
+                    "same_bed_per_run": e2["per_run"]}
+        frozen = [r.get("frozen_grains", 0) / r["n_particles"] for r in runs.values()]
         rows.append({
             "setting": rung,
             "description": d["study"].get("description", ""),
@@ -157,6 +171,8 @@ def main():
             "err_slope": e["err_slope"],
             "err_beta_deg": e["err_beta_deg"],
             "per_run": e["per_run"],
+            "frozen_fraction": mean(frozen),
+            **same,
         })
 
     keep = HERE / "speed_error"
@@ -179,7 +195,11 @@ def main():
         f = lambda x, p: "-" if x is None else f"{x:.{p}f}"
         print(f"{r['setting']:12s} wall {r['wall_s']:7.1f} s  {r['particle_steps']:.3g} p-s  "
               f"err D_MALT {f(r['err_D_MALT'], 3)}  err slope {f(r['err_slope'], 2)}  "
-              f"peak overlap {f(r['peak_overlap'], 3)}  vs {r['against']}")
+              f"peak overlap {f(r['peak_overlap'], 3)}  vs {r['against']}"
+              + (f"; vs {r['same_bed_against']} (same bed): D_MALT "
+                 f"{f(r['same_bed_err_D_MALT'], 3)}, slope {f(r['same_bed_err_slope'], 2)}"
+                 if "same_bed_against" in r else "")
+              + (f"; frozen {100 * r['frozen_fraction']:.0f} %" if r["frozen_fraction"] else ""))
 
 
 if __name__ == "__main__":
