@@ -40,12 +40,13 @@ import time
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
 RUNGS = ["ref", "grains15", "soft", "quick", "quick_seed2", "grains20", "softer", "frozen3",
-         "frozen2", "frozen15"]
+         "frozen2", "frozen15", "release2_10", "release2_100"]
 REFERENCE = "ref"
 NOISE = ("quick_seed2", "quick")  # this rung against that one: the noise floor
 # Rungs that differ from another by one shortcut on the same bed: their error against that
 # rung is that shortcut's own cost (reported beside the error against the reference).
-SAME_BED = {"frozen3": "quick", "frozen2": "quick", "frozen15": "quick"}
+SAME_BED = {"frozen3": "quick", "frozen2": "quick", "frozen15": "quick", "release2_10": "quick",
+            "release2_100": "quick"}
 SERIES_ROWS = 300
 
 

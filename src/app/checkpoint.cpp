@@ -102,6 +102,7 @@ void write_penetration(hid_t g, const dem::PenetrationState& p) {
     h5::write_attr(g, "next_time", p.next_time);
     h5::write_attr(g, "overlap_since_sample", p.overlap_since_sample);
     h5::write_attr(g, "frozen_grains", p.frozen_grains);
+    h5::write_attr(g, "released_grains", p.released_grains);
 }
 dem::PenetrationState read_penetration(hid_t g) {
     dem::PenetrationState p;
@@ -114,6 +115,7 @@ dem::PenetrationState read_penetration(hid_t g) {
     p.next_time = h5::read_attr_int(g, "next_time");
     p.overlap_since_sample = h5::read_attr_double(g, "overlap_since_sample");
     p.frozen_grains = h5::read_attr_int(g, "frozen_grains");
+    p.released_grains = h5::read_attr_int(g, "released_grains");
     return p;
 }
 

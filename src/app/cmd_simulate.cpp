@@ -112,6 +112,7 @@ void write_run_file(const std::string& out_path, const std::string& dir, const S
     w.write_scene(sc.source_text, sc.resolved_toml, scene_scalars(sc, s.dt, t_r));
     ScalarTable bed = bed_scalars(ck.bed);
     bed["frozen_grains"] = {static_cast<double>(ck.penetration.frozen_grains), "1"};
+    bed["released_grains"] = {static_cast<double>(ck.penetration.released_grains), "1"};
     w.write_group_scalars("bed", bed);
     w.write_series(ck.series);
     for (std::int64_t k = 0; k < ck.frames; ++k) w.write_frame(load_checkpoint_frame(dir, k));

@@ -41,6 +41,7 @@ ScalarTable scene_scalars(const Scene& sc, double dt, double rayleigh_time) {
     put("numerics/skin", sc.numerics.skin, "1");
     put("numerics/max_overlap", sc.numerics.max_overlap, "1");
     put("numerics/freeze_beyond", sc.numerics.freeze_beyond, "1");
+    put("numerics/freeze_release", sc.numerics.freeze_release, "1");
     put("numerics/force_every", sc.numerics.force_every, "1");
     put("numerics/seed", static_cast<double>(sc.numerics.seed), "1");
     return t;

@@ -80,6 +80,10 @@ void write_state(hid_t g, const dem::System& s, bool compress) {
                                               s.last.floor_force.z}, 1, "N");
     h5::write_attr(g, "last_contact_count", s.last.contact_count);
     h5::write_attr(g, "last_max_overlap_ratio", s.last.max_overlap_ratio);
+    if (!s.frozen_load.empty()) {  // far-field freezing, by grain id
+        h5::write_doubles(g, "frozen_load", flat(s.frozen_load), 3, "N", compress);
+        h5::write_ints(g, "frozen_rebase", widen(s.frozen_rebase), "1", compress);
+    }
 }
 
 void read_state(hid_t g, dem::System& s) {
@@ -134,6 +138,14 @@ void read_state(hid_t g, dem::System& s) {
         s.last.floor_force = {f[0], f[1], f[2]};
         s.last.contact_count = h5::read_attr_int(g, "last_contact_count");
         s.last.max_overlap_ratio = h5::read_attr_double(g, "last_max_overlap_ratio");
+    }
+    s.frozen_load.clear();
+    s.frozen_rebase.clear();
+    if (h5::exists(g, "frozen_load")) {
+        unflat(h5::read_doubles(g, "frozen_load"), s.frozen_load);
+        narrow(h5::read_ints(g, "frozen_rebase"), s.frozen_rebase);
+        if (s.frozen_load.size() != n || s.frozen_rebase.size() != n)
+            throw RuntimeFailure("state: frozen_load / frozen_rebase do not match the grains");
     }
 }
 

@@ -60,6 +60,7 @@ StudySpec load_study(const std::string& path) {
     const double max_overlap = f.quantity_or("max_overlap", dim::none, Range::left_open(0.0, 0.25),
                                              NumericsSpec{}.max_overlap);
     const double freeze = f.quantity_or("freeze_beyond", dim::none, Range::closed(0.0, 100.0), 0.0);
+    const double release = f.quantity_or("freeze_release", dim::none, Range::closed(0.0, 1e6), 0.0);
     const auto force_every = f.integer_or("force_every", 1, 1000000, 25);
     const auto frames = f.integer_or("frames_per_run", 0, 1000, 3);
     const double skin = f.quantity_or("skin", dim::none, Range::left_open(0.0, 2.0), 0.25);
@@ -120,8 +121,9 @@ StudySpec load_study(const std::string& path) {
                              "margin = {:.17g}\nshaft_height = {:.17g}\n",
                              toml_string(cfile), radius, speed, margin, shaft);
             s += fmt::format("\n[numerics]\ndt_rayleigh = {:.17g}\nforce_every = {}\nskin = {:.17g}\n"
-                             "seed = {}\nmax_overlap = {:.17g}\nfreeze_beyond = {:.17g}\n",
-                             dt_r, force_every, skin, seed, max_overlap, freeze);
+                             "seed = {}\nmax_overlap = {:.17g}\nfreeze_beyond = {:.17g}\n"
+                             "freeze_release = {:.17g}\n",
+                             dt_r, force_every, skin, seed, max_overlap, freeze, release);
             s += fmt::format("\n[outputs]\nframes_per_run = {}\n", frames);
             run.scene_toml = s;
             st.runs.push_back(std::move(run));

@@ -164,6 +164,7 @@ NumericsSpec numerics_from_table(const ConfigTable& t) {
     n.skin = t.quantity_or("skin", dim::none, Range::left_open(0.0, 2.0), 0.25);
     n.max_overlap = t.quantity_or("max_overlap", dim::none, Range::left_open(0.0, 0.25), 0.05);
     n.freeze_beyond = t.quantity_or("freeze_beyond", dim::none, Range::closed(0.0, 100.0), 0.0);
+    n.freeze_release = t.quantity_or("freeze_release", dim::none, Range::closed(0.0, 1e6), 0.0);
     if (n.freeze_beyond > 0 && n.freeze_beyond < 1)
         throw t.error("freeze_beyond", "the active zone would not hold the cone itself",
                       "0 (no freezing) or 1 .. 100 (x R)");

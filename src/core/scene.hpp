@@ -112,6 +112,9 @@ struct NumericsSpec {
     // axis, or deeper than the final tip depth + this many R, are held still during the push.
     // 0: off. At least 1 when on.
     double freeze_beyond = 0.0;
+    // Release a frozen grain once its neighbours' load on it changed by more than this many
+    // times its weight; 0: the zone stays as it was frozen.
+    double freeze_release = 0.0;
 };
 
 struct OutputSpec {

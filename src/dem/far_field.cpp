@@ -4,6 +4,12 @@
 
 namespace conepen::dem {
 
+namespace {
+// Checks during which a frozen grain next to a released one takes its current load as its
+// baseline: the released grain settles onto its fresh contacts meanwhile.
+constexpr std::uint8_t kRebaseChecks = 20;
+}  // namespace
+
 FreezeZone freeze_zone(double k, double cone_radius, double final_depth) {
     return {k * cone_radius, final_depth + k * cone_radius};
 }
@@ -25,6 +31,49 @@ std::int64_t freeze_far_field(System& s, double surface_z, const FreezeZone& zon
         ++frozen;
     }
     return frozen;
+}
+
+void record_frozen_loads(System& s) {
+    const Particles& p = s.particles;
+    s.frozen_load.assign(p.size(), Vec3{});
+    s.frozen_rebase.assign(p.size(), 0);
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.frozen(i)) s.frozen_load[static_cast<std::size_t>(p.id[i])] = p.force[i];
+}
+
+std::int64_t release_disturbed(System& s, double release, double density) {
+    Particles& p = s.particles;
+    if (s.frozen_load.size() != p.size()) return 0;
+    const double g = norm(s.gravity);
+    std::vector<std::size_t> released;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!p.frozen(i)) continue;
+        const auto id = static_cast<std::size_t>(p.id[i]);
+        if (s.frozen_rebase[id] > 0) {  // a neighbour was released and is settling in
+            s.frozen_load[id] = p.force[i];
+            --s.frozen_rebase[id];
+            continue;
+        }
+        const double r = p.radius[i];
+        const double m = density * 4.0 / 3.0 * M_PI * r * r * r;  // as Particles::add
+        if (norm(p.force[i] - s.frozen_load[id]) <= release * m * g) continue;
+        p.inv_mass[i] = 1.0 / m;
+        p.inv_inertia[i] = 1.0 / (0.4 * m * r * r);
+        released.push_back(i);
+    }
+    if (released.empty()) return 0;
+    // Frozen grains within reach of a released one get a new active neighbour: re-base them.
+    const double reach = s.neighbors.cutoff;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!p.frozen(i)) continue;
+        for (std::size_t k : released)
+            if (norm2(s.box.delta(p.position[i], p.position[k])) < reach * reach) {
+                s.frozen_rebase[static_cast<std::size_t>(p.id[i])] = kRebaseChecks;
+                break;
+            }
+    }
+    s.neighbors.reference_position.clear();  // rebuild at the next step: list the new pairs
+    return static_cast<std::int64_t>(released.size());
 }
 
 }  // namespace conepen::dem

@@ -5,6 +5,13 @@
 // of two frozen grains are not listed, so their cost is gone; their contact histories are
 // dropped, which does not matter while neither moves.
 //
+// "Until disturbed": with release = numerics.freeze_release > 0, a frozen grain is released
+// (its mass restored, its pairs with frozen grains listed again with fresh histories) once the
+// load its active neighbours put on it has changed by more than release x its weight since it
+// was frozen. A release re-bases the load of the frozen grains around the released one for a
+// while (their new active neighbour settling onto its fresh contacts is not a disturbance), so
+// the zone grows with the loading front rather than in a cascade. Checked every 10 steps.
+//
 // The zone kept active, with k = Scene::numerics.freeze_beyond (x R, 0: no freezing):
 //   horizontal distance from the cone axis  r_h - r_i <= k R, and
 //   depth below the free surface            z_s - z - r_i <= z_final + k R,
@@ -31,5 +38,13 @@ FreezeZone freeze_zone(double k, double cone_radius, double final_depth);
 // many. Call before the neighbour list is rebuilt (dem::initialize), so that the pairs of two
 // frozen grains leave the list.
 std::int64_t freeze_far_field(System& s, double surface_z, const FreezeZone& zone);
+
+// After the forces of the frozen state are known (dem::initialize): their loads at freezing.
+void record_frozen_loads(System& s);
+
+// Releases the frozen grains whose load changed by more than `release` x their weight (grains
+// of density [kg/m^3]); returns how many. A release forces a neighbour-list rebuild at the
+// next step. Call between steps, with the forces of the last step in place.
+std::int64_t release_disturbed(System& s, double release, double density);
 
 }  // namespace conepen::dem

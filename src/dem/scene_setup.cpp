@@ -117,6 +117,8 @@ BedReport prepare_bed(System& s, const Scene& sc, const BedProgress& progress) {
 
 namespace {
 
+constexpr std::int64_t kReleaseCheckEvery = 10;  // steps between far-field release checks
+
 std::vector<double> sorted_frame_depths(const Scene& sc, double final_depth) {
     std::vector<double> depths = sc.outputs.frame_depths;
     for (int k = 1; k <= sc.outputs.frames_per_run; ++k)
@@ -187,6 +189,7 @@ PenetrationState begin_penetration(System& s, const Scene& sc, const BedReport& 
             s, bed.surface_z,
             freeze_zone(sc.numerics.freeze_beyond, sc.intruder.radius, st.final_depth));
     initialize(s);  // forces with the cone in place (and without the frozen pairs)
+    if (st.frozen_grains > 0) record_frozen_loads(s);
     emit_sample(s, bed, st, hooks);
     return st;
 }
@@ -204,9 +207,22 @@ bool continue_penetration(System& s, const Scene& sc, const BedReport& bed,
     const std::int64_t progress_every = std::max<std::int64_t>(every, total / 200);
     EnergyWatch watch(watch_settings);
     watch.start(s);
+    const double release = st.frozen_grains > 0 ? sc.numerics.freeze_release : 0.0;
+    bool rebase_watch = false;
     while (st.steps_done < total) {
         advance(s, 1);
+        if (rebase_watch) {
+            // Released grains bring their weight's potential energy and the springs of their
+            // newly listed pairs into the sum: a new baseline, not a gain.
+            watch.start(s);
+            rebase_watch = false;
+        }
         watch.after_step(s);
+        if (release > 0 && (st.steps_done + 1) % kReleaseCheckEvery == 0) {
+            const std::int64_t n = release_disturbed(s, release, s.materials.density);
+            st.released_grains += n;
+            rebase_watch = n > 0;
+        }
         st.overlap_since_sample = std::max(st.overlap_since_sample, s.last.max_overlap_ratio);
         const std::int64_t k1 = ++st.steps_done;
         const double depth = bed.surface_z - s.cone.tip_z;

@@ -90,6 +90,7 @@ struct PenetrationState {
     std::int64_t next_time = 0;    // next frame time to write
     double overlap_since_sample = 0;  // peak delta / r_min since the last sample [-]
     std::int64_t frozen_grains = 0;   // held still by far-field freezing (dem/far_field.hpp)
+    std::int64_t released_grains = 0;  // of those, released when disturbed
     bool finished() const { return steps_done >= total_steps; }
 };
 

@@ -76,6 +76,12 @@ struct System {
     double max_overlap_ratio = 0.05;   // delta / min(r_i, r_j) beyond this stops the run
     StepObservables last;
 
+    // Far-field freezing (dem/far_field.hpp), by grain id: the load the active neighbours put on
+    // each frozen grain when it was frozen (or last re-based) [N], and a flag for frozen grains
+    // whose load must be re-based because a neighbour was released. Empty without freezing.
+    std::vector<Vec3> frozen_load;
+    std::vector<std::uint8_t> frozen_rebase;
+
     // Per-thread scratch of the force pass and the drift (sized on demand, kept between steps
     // so that a step allocates nothing).
     std::vector<ThreadScratch> scratch;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
 
@@ -71,6 +72,45 @@ TEST(FarField, FrozenGrainsStayPutWhileTheConeRuns) {
         EXPECT_EQ(norm2(p.omega[i]), 0.0);
     }
     EXPECT_GT(moved, 0.0);
+}
+
+// With freeze_release, the grains the push loads are released and move; the others stay put
+// bit for bit.
+TEST(FarField, DisturbedGrainsAreReleasedAndTheRestStaysPut) {
+    SmallBed b;
+    b.numerics_extra = "freeze_beyond = 1.5\nfreeze_release = 100\nmax_overlap = 0.15";
+    const Scene sc = b.scene();
+    System s = system_for_scene(sc, 1);
+    const BedReport bed = prepare_bed(s, sc);
+    PenetrationState st = begin_penetration(s, sc, bed, {});
+    ASSERT_GT(st.frozen_grains, 0);
+    const Particles& p = s.particles;
+    std::map<std::int32_t, Vec3> start;  // id -> position at freezing, of the frozen grains
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.frozen(i)) start[p.id[i]] = p.position[i];
+    ASSERT_TRUE(continue_penetration(s, sc, bed, st, {}));
+    std::printf("%lld of %lld frozen grains released\n", static_cast<long long>(st.released_grains),
+                static_cast<long long>(st.frozen_grains));
+    // The push loads this shallow bed nearly everywhere: at 100 x their weight 144 of the 169
+    // frozen grains were released in this build, at 1-10 x all but one. Only "some" is asserted.
+    EXPECT_GT(st.released_grains, 0);
+    std::int64_t still = 0, released_moved = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const auto it = start.find(p.id[i]);
+        if (it == start.end()) continue;
+        const bool moved = p.position[i].x != it->second.x || p.position[i].y != it->second.y ||
+                           p.position[i].z != it->second.z;
+        if (p.frozen(i)) {
+            EXPECT_FALSE(moved) << "frozen grain " << p.id[i] << " moved";
+            ++still;
+        } else {
+            EXPECT_GT(p.inv_mass[i], 0.0);
+            released_moved += moved;
+        }
+    }
+    EXPECT_EQ(still, st.frozen_grains - st.released_grains);
+    EXPECT_GT(released_moved, 0);
+    EXPECT_TRUE(std::isfinite(kinetic_energy(s)));
 }
 
 TEST(FarField, TheConeReachingAFrozenGrainStopsTheRun) {
