@@ -20,7 +20,7 @@ namespace conepen::render {
 
 ChartImage render_speed_error_chart(const SpeedErrorPlot& plot, const std::filesystem::path& png) {
     auto chart =
-        make_chart(plot.title, "wall time (s)", plot.error_title, true, false, plot.height);
+        make_chart(plot.title, "wall time (s)", plot.error_title, true, plot.log_error, plot.height);
     chart->SetShowLegend(false);  // every point carries its own label
     std::vector<double> t, e;
     std::vector<std::string> labels;
@@ -28,6 +28,7 @@ ChartImage render_speed_error_chart(const SpeedErrorPlot& plot, const std::files
         if (!(p.wall_time > 0.0) || !std::isfinite(p.wall_time) || !std::isfinite(p.error)) {
             continue;
         }
+        if (plot.log_error && !(p.error > 0.0)) continue;
         t.push_back(p.wall_time);
         e.push_back(p.error);
         labels.push_back(p.label);
@@ -38,7 +39,7 @@ ChartImage render_speed_error_chart(const SpeedErrorPlot& plot, const std::files
             "no point with a positive wall time and a finite error", "wall_time > 0 s");
     }
     auto* dots = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
-    dots->SetInputData(xy_table("error", t, e, 1.0, 1.0, true, false), 0, 1);
+    dots->SetInputData(xy_table("error", t, e, 1.0, 1.0, true, plot.log_error), 0, 1);
     dots->SetColor(static_cast<unsigned char>(255 * material_colour(0)[0]),
                    static_cast<unsigned char>(255 * material_colour(0)[1]),
                    static_cast<unsigned char>(255 * material_colour(0)[2]), 255);
@@ -47,12 +48,16 @@ ChartImage render_speed_error_chart(const SpeedErrorPlot& plot, const std::files
     const auto [t_lo, t_hi] = std::minmax_element(t.begin(), t.end());
     const auto [e_lo, e_hi] = std::minmax_element(e.begin(), e.end());
     set_range(*chart->GetAxis(vtkAxis::BOTTOM), *t_lo, *t_hi * 1.0, true);
-    // From 0 (or the lowest error, if negative) to 10 % above the highest, room for labels.
-    const double e_min = std::min(0.0, *e_lo);
-    const double e_max = *e_hi > e_min ? *e_hi + 0.1 * (*e_hi - e_min) : e_min + 1.0;
     vtkAxis* e_axis = chart->GetAxis(vtkAxis::LEFT);
-    e_axis->SetBehavior(vtkAxis::FIXED);
-    e_axis->SetUnscaledRange(e_min, e_max);
+    if (plot.log_error) {
+        set_range(*e_axis, *e_lo, *e_hi, true);
+    } else {
+        // From 0 (or the lowest error, if negative) to 10 % above the highest, room for labels.
+        const double e_min = std::min(0.0, *e_lo);
+        const double e_max = *e_hi > e_min ? *e_hi + 0.1 * (*e_hi - e_min) : e_min + 1.0;
+        e_axis->SetBehavior(vtkAxis::FIXED);
+        e_axis->SetUnscaledRange(e_min, e_max);
+    }
 
     const double font = font_px(plot.height, 0.022);  // [px]
     const LayoutHook labels_at_points = [&](vtkChartXY&, vtkRenderer& renderer,

@@ -20,6 +20,9 @@ struct SpeedErrorPlot {
     std::string title;
     std::string error_title = "relative error of D_TS (%)";  // y-axis title, with its unit
     std::vector<SpeedErrorPoint> points;
+    // Error on a log axis (for errors spanning decades); points with error <= 0, such as the
+    // reference itself, are then left out.
+    bool log_error = false;
     int width = 1800, height = 1200;  // [px]
 };
 

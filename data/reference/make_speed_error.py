@@ -36,6 +36,7 @@ import shutil
 import subprocess
 import sys
 import time
+import tomllib
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
@@ -86,6 +87,11 @@ def summaries(conepen, out):
         runs[r["run"]] = r
     failed = {f["run"]: f["reason"] for f in study.get("failed_runs", [])}
     return runs, failed
+
+
+def description(rung):
+    with open(HERE / "ladder" / f"{rung}.toml", "rb") as f:
+        return tomllib.load(f).get("description", "")
 
 
 def finite(x):
@@ -157,7 +163,7 @@ def main():
         frozen = [r.get("frozen_grains", 0) / r["n_particles"] for r in runs.values()]
         rows.append({
             "setting": rung,
-            "description": d["study"].get("description", ""),
+            "description": description(rung),
             "against": NOISE[1] if base is not ref else REFERENCE,
             "grain_scale": fid.get("grain_scale"),
             "youngs_modulus_Pa": fid.get("youngs_modulus_Pa"),
@@ -184,7 +190,7 @@ def main():
         for name, r in data[rung]["runs"].items():
             (keep / rung / f"{name}.json").write_text(json.dumps(r, separators=(",", ":")) + "\n")
     result = {
-        "reference": f"{REFERENCE}: " + data[REFERENCE]["study"].get("description", ""),
+        "reference": f"the rung '{REFERENCE}' ({description(REFERENCE)})",
         "scenes": sorted(ref),
         "noise_floor": {"setting": NOISE[0], "against": NOISE[1]},
         "command": "python3 data/reference/make_speed_error.py",

@@ -180,11 +180,19 @@ std::vector<std::string> render_study_figures(const json& index, const std::stri
     if (speed.is_object()) {
         attempt("speed_error.png", [&](const fs::path& png) {
             render::SpeedErrorPlot plot;
-            plot.title = "Speed against error, reference: " + text_or(speed, "reference", "?");
+            // The reference is named in the report's text; a title holds the measure only.
+            plot.title = "Speed against error of D_MALT";
             plot.error_title = "error of D_MALT against the reference (-)";
-            for (const json& row : speed.value("rows", json::array()))
+            double lo = INFINITY, hi = 0;
+            for (const json& row : speed.value("rows", json::array())) {
                 plot.points.push_back({text_or(row, "setting", ""), number_or_nan(row, "wall_s"),
                                        number_or_nan(row, "err_D_MALT")});
+                const double e = plot.points.back().error;
+                if (e > 0 && std::isfinite(e)) lo = std::min(lo, e), hi = std::max(hi, e);
+            }
+            // Errors over more than a decade: a log axis, on which the reference (0) is left
+            // out, as it is the point the others are measured from.
+            plot.log_error = hi > 10 * lo;
             return render::render_speed_error_chart(plot, png).image.seconds;
         });
     } else {

@@ -51,5 +51,29 @@ TEST(SpeedErrorChart, PointsAndLabelsWhereTheMappingPutsThem) {
     EXPECT_THROW(render_speed_error_chart(plot, dir / "t.png"), InputError);
 }
 
+TEST(SpeedErrorChart, LogErrorAxisSpreadsDecadesAndLeavesTheReferenceOut) {
+    const auto dir = make_test_dir("speed_error_log");
+    SpeedErrorPlot plot;
+    plot.title = "Synthetic, errors over three decades";
+    plot.log_error = true;
+    plot.points = {{"reference", 400.0, 0.0}, {"a", 10.0, 40.0}, {"b", 60.0, 0.4}, {"c", 100.0, 0.05}};
+    const ChartImage out = render_speed_error_chart(plot, dir / "l.png");
+    const RgbImage image = read_png(dir / "l.png");
+    const ChartMapping& m = out.mapping;
+    EXPECT_TRUE(m.log_y);
+    // The points a decade apart sit visibly apart, each where the mapping puts it.
+    for (std::size_t k = 1; k < plot.points.size(); ++k) {
+        const auto& p = plot.points[k];
+        EXPECT_TRUE(colour_near(image, m.column(p.wall_time), m.row(p.error), material_colour(0), 2))
+            << p.label;
+    }
+    EXPECT_GT(m.row(0.4) - m.row(0.05), 0.2 * (m.box[3] - m.box[1]));
+    // The zero-error reference is not drawn (a log axis has no 0) and the axis starts near c.
+    EXPECT_GT(m.y_min, 0.0);
+    EXPECT_LE(m.y_min, 0.05);
+    plot.points = {{"reference", 400.0, 0.0}};
+    EXPECT_THROW(render_speed_error_chart(plot, dir / "z.png"), InputError);
+}
+
 }  // namespace
 }  // namespace conepen::render
