@@ -143,7 +143,7 @@ class HtmlReport(ReportFixture):
         self.assertEqual(row["Peak overlap [–]"], "0.0412")
         self.assertEqual(row["Against"], "reference")
         # Optional keys: a row without peak_overlap shows a dash; "against" names the setting.
-        other = self.sections["speed-against-error"].row("Setting", "grain scale 2.5grains 2.5x larger")
+        other = self.sections["speed-against-error"].row("Setting", "grain scale 2.5")
         self.assertEqual(other["Against"], "E = 10 MPa")
         self.assertEqual(other["Peak overlap [–]"], "—")
 
