@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <thread>
 
@@ -124,17 +125,20 @@ std::string read_text(const fs::path& p) {
     return {std::istreambuf_iterator<char>(in), {}};
 }
 
-TEST(Checkpoint, KillNineAfterACheckpointThenResumeEqualsAnUninterruptedRun) {
-    const fs::path d = temp_dir("kill");
+// Killed once a checkpoint holds part of the push, then resumed: the run equals an
+// uninterrupted one bit for bit.
+void kill_nine_then_resume(const std::string& scene, const std::string& tag,
+                           const std::function<void(const RunReader&)>& check = {}) {
+    const fs::path d = temp_dir(tag);
     const fs::path ref = d / "ref.h5", out = d / "run.h5", ck = d / "run.h5.checkpoint";
     const auto r0 =
-        run("--quiet --threads 1 --checkpoint-every 0 simulate " + kScene + " -o " + ref.string());
+        run("--quiet --threads 1 --checkpoint-every 0 simulate " + scene + " -o " + ref.string());
     ASSERT_EQ(r0.status, 0) << r0.output;
     EXPECT_FALSE(fs::exists(d / "ref.h5.checkpoint"));  // a finished run removes its checkpoint
 
     // A checkpoint every 0.1 s of wall time; killed once one holds part of the push.
     const pid_t pid = spawn(
-        {"--threads", "1", "--checkpoint-every", "0.1", "simulate", kScene, "-o", out.string()},
+        {"--threads", "1", "--checkpoint-every", "0.1", "simulate", scene, "-o", out.string()},
         d / "killed.log");
     const bool ready = wait_for(pid, [&] { return checkpointed_push_steps(ck) > 0; });
     kill(pid, SIGKILL);
@@ -148,13 +152,33 @@ TEST(Checkpoint, KillNineAfterACheckpointThenResumeEqualsAnUninterruptedRun) {
     const std::int64_t saved = checkpointed_push_steps(ck);
     std::printf("killed with %lld push steps checkpointed\n", static_cast<long long>(saved));
 
-    const auto r1 = run("--threads 1 --checkpoint-every 0.1 simulate " + kScene + " -o " +
+    const auto r1 = run("--threads 1 --checkpoint-every 0.1 simulate " + scene + " -o " +
                         out.string() + " --resume");
     ASSERT_EQ(r1.status, 0) << r1.output;
     EXPECT_NE(r1.output.find("resuming from the checkpoint"), std::string::npos) << r1.output;
     EXPECT_FALSE(fs::exists(ck));
     expect_identical_runs(ref, out);
+    if (check) check(RunReader(out.string()));
     fs::remove_all(d);
+}
+
+TEST(Checkpoint, KillNineAfterACheckpointThenResumeEqualsAnUninterruptedRun) {
+    kill_nine_then_resume(kScene, "kill");
+}
+
+// The same with far-field freezing and release: the frozen grains' load baselines and the
+// release schedule are part of the checkpoint.
+TEST(Checkpoint, KillNineWithFarFieldFreezingResumesToTheSameRun) {
+    kill_nine_then_resume(
+        std::string(CONEPEN_SOURCE_DIR) + "/tests/app/checkpoint_frozen_scene.toml", "kill_frozen",
+        [](const RunReader& r) {
+            // The scene does freeze grains and release some of them (169 and 135 here).
+            const double frozen = r.scalar("bed", "frozen_grains");
+            const double released = r.scalar("bed", "released_grains");
+            EXPECT_GT(frozen, 0.0);
+            EXPECT_GT(released, 0.0);
+            EXPECT_LT(released, frozen);
+        });
 }
 
 TEST(Checkpoint, SigintSavesExitsWith130AndResumesToTheSameRun) {
