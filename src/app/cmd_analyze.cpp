@@ -241,6 +241,7 @@ int analyze(const AnalyzeArgs& args, const GlobalOptions& g) {
     }
     for (auto& [key, value] : fresh.items()) summary[key] = value;
     write_summary(summary_path, summary);
+    if (!args.print_result) return 0;
 
     fmt::print("run file   {}\n", args.run);
     fmt::print(

@@ -143,6 +143,7 @@ int study(const std::string& study_path, const std::string& out_dir, const Globa
                 AnalyzeArgs a;
                 a.run = path;
                 if (phi) a.phi_measured_deg = rad_to_deg(*phi);
+                a.print_result = !g.quiet;
                 analyze(a, g);
                 summary = read_json(summary_path);
             }

@@ -85,6 +85,7 @@ struct AnalyzeArgs {
     double eps = 0.10;              // [1]
     double phi_measured_deg = NAN;  // [deg]; NaN: not given
     double window_depth_mm = NAN;   // tip travel of the window [mm]; NaN: the default
+    bool print_result = true;       // the result lines on stdout (a quiet study: none)
 };
 int analyze(const AnalyzeArgs& args, const GlobalOptions& g);
 int info(const std::string& run_path, bool json, int series_rows = 0);
