@@ -19,14 +19,36 @@ namespace {
 
 using testing::SmallBed;
 
+// The small bed's scene, its system on one thread and the prepared bed.
+struct Prepared {
+    Scene sc;
+    System s;
+    BedReport bed;
+};
+Prepared prepared(const SmallBed& b) {
+    Prepared out{b.scene(), {}, {}};
+    out.s = system_for_scene(out.sc, 1);
+    out.bed = prepare_bed(out.s, out.sc);
+    return out;
+}
+
+// id -> position of every frozen grain.
+std::map<std::int32_t, Vec3> frozen_positions(const Particles& p) {
+    std::map<std::int32_t, Vec3> held;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.frozen(i)) held[p.id[i]] = p.position[i];
+    return held;
+}
+
 TEST(FarField, FrozenGrainsStayPutWhileTheConeRuns) {
     // 40 mm box, R = 8 mm: the zone of 2.5 R = 20 mm freezes what lies outside the box's
     // inscribed circle. A narrower zone jams this shallow bed (a rigid ring around the cone).
     SmallBed b;
     b.numerics_extra = "freeze_beyond = 2.5\nmax_overlap = 0.15";
-    const Scene sc = b.scene();
-    System s = system_for_scene(sc, 1);
-    const BedReport bed = prepare_bed(s, sc);
+    Prepared pb = prepared(b);
+    const Scene& sc = pb.sc;
+    System& s = pb.s;
+    const BedReport& bed = pb.bed;
     bool finite_samples = true;
     double peak_force = 0;
     PenetrationHooks hooks;
@@ -38,15 +60,10 @@ TEST(FarField, FrozenGrainsStayPutWhileTheConeRuns) {
     const Particles& p = s.particles;
     ASSERT_GT(st.frozen_grains, 0);
     ASSERT_LT(st.frozen_grains, static_cast<std::int64_t>(p.size()));
-    std::map<std::int32_t, Vec3> held;  // id -> position of each frozen grain
-    std::int64_t counted = 0;
+    const std::map<std::int32_t, Vec3> held = frozen_positions(p);
+    EXPECT_EQ(static_cast<std::int64_t>(held.size()), st.frozen_grains);
     for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.frozen(i)) {
-            held[p.id[i]] = p.position[i];
-            ++counted;
-            EXPECT_EQ(p.inv_inertia[i], 0.0);
-        }
-    EXPECT_EQ(counted, st.frozen_grains);
+        if (p.frozen(i)) EXPECT_EQ(p.inv_inertia[i], 0.0);
     // No listed pair joins two frozen grains.
     const NeighborList& nl = s.neighbors;
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -79,15 +96,14 @@ TEST(FarField, FrozenGrainsStayPutWhileTheConeRuns) {
 TEST(FarField, DisturbedGrainsAreReleasedAndTheRestStaysPut) {
     SmallBed b;
     b.numerics_extra = "freeze_beyond = 1.5\nfreeze_release = 100\nmax_overlap = 0.15";
-    const Scene sc = b.scene();
-    System s = system_for_scene(sc, 1);
-    const BedReport bed = prepare_bed(s, sc);
+    Prepared pb = prepared(b);
+    const Scene& sc = pb.sc;
+    System& s = pb.s;
+    const BedReport& bed = pb.bed;
     PenetrationState st = begin_penetration(s, sc, bed, {});
     ASSERT_GT(st.frozen_grains, 0);
     const Particles& p = s.particles;
-    std::map<std::int32_t, Vec3> start;  // id -> position at freezing, of the frozen grains
-    for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.frozen(i)) start[p.id[i]] = p.position[i];
+    const std::map<std::int32_t, Vec3> start = frozen_positions(p);
     ASSERT_TRUE(continue_penetration(s, sc, bed, st, {}));
     std::printf("%lld of %lld frozen grains released\n", static_cast<long long>(st.released_grains),
                 static_cast<long long>(st.frozen_grains));
@@ -117,9 +133,10 @@ TEST(FarField, TheConeReachingAFrozenGrainStopsTheRun) {
     // The zone of freeze_beyond >= 1 holds the cone; a zone of nothing, set by hand after the
     // start, shows the guard: the first grain the cone touches is frozen.
     SmallBed b;
-    const Scene sc = b.scene();
-    System s = system_for_scene(sc, 1);
-    const BedReport bed = prepare_bed(s, sc);
+    Prepared pb = prepared(b);
+    const Scene& sc = pb.sc;
+    System& s = pb.s;
+    const BedReport& bed = pb.bed;
     PenetrationState st = begin_penetration(s, sc, bed, {});
     EXPECT_EQ(st.frozen_grains, 0);
     EXPECT_EQ(freeze_far_field(s, bed.surface_z, FreezeZone{-1.0, -1.0}),
