@@ -22,20 +22,9 @@
 namespace conepen::dem {
 namespace {
 
+using testing::Prepared;
+using testing::prepared;
 using testing::SmallBed;
-
-struct Prepared {
-    Scene scene;
-    System system;
-    BedReport bed;
-};
-
-Prepared prepared(const SmallBed& spec) {
-    Prepared p{spec.scene(), {}, {}};
-    p.system = system_for_scene(p.scene, 1);
-    p.bed = prepare_bed(p.system, p.scene);
-    return p;
-}
 
 double rayleigh_of(const Scene& sc) {
     const auto d = sc.scaled_diameters();

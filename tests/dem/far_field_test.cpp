@@ -17,20 +17,9 @@
 namespace conepen::dem {
 namespace {
 
+using testing::Prepared;
+using testing::prepared;
 using testing::SmallBed;
-
-// The small bed's scene, its system on one thread and the prepared bed.
-struct Prepared {
-    Scene sc;
-    System s;
-    BedReport bed;
-};
-Prepared prepared(const SmallBed& b) {
-    Prepared out{b.scene(), {}, {}};
-    out.s = system_for_scene(out.sc, 1);
-    out.bed = prepare_bed(out.s, out.sc);
-    return out;
-}
 
 // id -> position of every frozen grain.
 std::map<std::int32_t, Vec3> frozen_positions(const Particles& p) {
@@ -46,8 +35,8 @@ TEST(FarField, FrozenGrainsStayPutWhileTheConeRuns) {
     SmallBed b;
     b.numerics_extra = "freeze_beyond = 2.5\nmax_overlap = 0.15";
     Prepared pb = prepared(b);
-    const Scene& sc = pb.sc;
-    System& s = pb.s;
+    const Scene& sc = pb.scene;
+    System& s = pb.system;
     const BedReport& bed = pb.bed;
     bool finite_samples = true;
     double peak_force = 0;
@@ -97,8 +86,8 @@ TEST(FarField, DisturbedGrainsAreReleasedAndTheRestStaysPut) {
     SmallBed b;
     b.numerics_extra = "freeze_beyond = 1.5\nfreeze_release = 100\nmax_overlap = 0.15";
     Prepared pb = prepared(b);
-    const Scene& sc = pb.sc;
-    System& s = pb.s;
+    const Scene& sc = pb.scene;
+    System& s = pb.system;
     const BedReport& bed = pb.bed;
     PenetrationState st = begin_penetration(s, sc, bed, {});
     ASSERT_GT(st.frozen_grains, 0);
@@ -134,8 +123,8 @@ TEST(FarField, TheConeReachingAFrozenGrainStopsTheRun) {
     // start, shows the guard: the first grain the cone touches is frozen.
     SmallBed b;
     Prepared pb = prepared(b);
-    const Scene& sc = pb.sc;
-    System& s = pb.s;
+    const Scene& sc = pb.scene;
+    System& s = pb.system;
     const BedReport& bed = pb.bed;
     PenetrationState st = begin_penetration(s, sc, bed, {});
     EXPECT_EQ(st.frozen_grains, 0);

@@ -9,6 +9,8 @@
 #include <string>
 
 #include "core/scene.hpp"
+#include "dem/scene_setup.hpp"
+#include "dem/system.hpp"
 
 namespace conepen::dem::testing {
 
@@ -43,5 +45,19 @@ struct SmallBed {
                                  std::string(CONEPEN_SOURCE_DIR) + "/data/scenes/test.toml");
     }
 };
+
+// A small bed's scene, its system on one thread and its prepared bed.
+struct Prepared {
+    Scene scene;
+    System system;
+    BedReport bed;
+};
+
+inline Prepared prepared(const SmallBed& spec) {
+    Prepared p{spec.scene(), {}, {}};
+    p.system = system_for_scene(p.scene, 1);
+    p.bed = prepare_bed(p.system, p.scene);
+    return p;
+}
 
 }  // namespace conepen::dem::testing
