@@ -22,7 +22,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     set(CONEPEN_ARCH_FLAGS -march=x86-64-v2)
   endif()
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# -fno-math-errno: sqrt compiles to one instruction (no errno branch); results are unchanged.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno")
 
 add_library(conepen_warnings INTERFACE)
 target_compile_options(conepen_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-restrict

@@ -41,9 +41,9 @@ double bytes_per_grain(const dem::System& s) {
     const dem::NeighborList& nl = s.neighbors;
     b += bytes(nl.offset) + bytes(nl.partner) + bytes(nl.partner_id) + bytes(nl.owner_id) +
          bytes(nl.history) + bytes(nl.reference_position) + bytes(nl.r_eff) +
-         bytes(nl.sqrt_m_eff) + bytes(nl.inv_r_min);
+         bytes(nl.sqrt_m_eff) + bytes(nl.inv_r_min) + bytes(nl.maybe_active);
     b += bytes(s.scratch);
-    for (const auto& t : s.scratch) b += bytes(t.cross);
+    for (const auto& t : s.scratch) b += bytes(t.cross) + bytes(t.touching);
     return static_cast<double>(b) / std::max<std::size_t>(1, p.size());
 }
 

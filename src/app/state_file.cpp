@@ -109,6 +109,7 @@ void read_state(hid_t g, dem::System& s) {
     narrow(h5::read_ints(g, "list_partner_id"), nl.partner_id);
     narrow(h5::read_ints(g, "list_owner_id"), nl.owner_id);
     unflat(h5::read_doubles(g, "list_history"), nl.history);
+    nl.refresh_maybe_active();
     unflat(h5::read_doubles(g, "list_reference_position"), nl.reference_position);
     // Absent from bed-cache files of earlier versions: empty, and the next build fills them.
     auto optional = [g](const char* name) {

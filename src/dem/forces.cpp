@@ -16,11 +16,43 @@ void keep_worst(OverlapRecord& w, double ratio, std::int32_t a, std::int32_t b) 
     if (ratio > w.ratio) w = {ratio, a, b};
 }
 
+// Grains screened per chunk: their touching pairs (a few hundred) stay in the L1 cache
+// between the screening pass and the contact pass.
+constexpr std::size_t kScreenChunk = 64;
+
+// First pass over the pairs of grains [lo, hi): which touch. Branch-free append (about a third
+// of the listed pairs touch, so a branch on it would be mispredicted often); a pair that
+// stopped touching has its history cleared, and the 56-byte history of the others is not read.
+std::size_t screen_pairs(const System& s, NeighborList& nl, std::size_t lo, std::size_t hi,
+                         TouchingPair* out) {
+    const Particles& p = s.particles;
+    const Vec3* const x = p.position.data();
+    const double* const radius = p.radius.data();
+    std::uint8_t* const maybe = nl.maybe_active.data();
+    std::size_t n = 0;
+    for (std::size_t i = lo; i < hi; ++i) {
+        const Vec3 xi = x[i];
+        const double ri = radius[i];
+        for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+            const auto j = static_cast<std::size_t>(nl.partner[k]);
+            const Vec3 d = s.box.delta(xi, x[j]);
+            const double rsum = ri + radius[j];
+            const double d2 = norm2(d);
+            const bool touching = d2 < rsum * rsum;
+            if (maybe[k] && !touching) nl.history[k].reset();
+            maybe[k] = touching;
+            out[n] = {k, static_cast<std::int32_t>(i), d, d2};
+            n += touching;
+        }
+    }
+    return n;
+}
+
 // The pairs listed under the grains [lo, hi): partners inside the block are written directly,
 // the others go to `cross`.
 template <bool kRolling>
-void pair_forces(System& s, std::size_t lo, std::size_t hi, std::vector<CrossContribution>& cross,
-                 ForceTally& tally) {
+void pair_forces(System& s, std::size_t lo, std::size_t hi, std::vector<TouchingPair>& buffer,
+                 std::vector<CrossContribution>& cross, ForceTally& tally) {
     Particles& p = s.particles;
     NeighborList& nl = s.neighbors;
     const PairMaterial& mat = s.materials.grain;
@@ -28,44 +60,38 @@ void pair_forces(System& s, std::size_t lo, std::size_t hi, std::vector<CrossCon
     Vec3* const torque = p.torque.data();
     std::int64_t contacts = 0;
     OverlapRecord worst = tally.worst;
-    for (std::size_t i = lo; i < hi; ++i) {
-        const Vec3 xi = p.position[i];
-        const double ri = p.radius[i];
-        Vec3 fi{}, ti{};
-        for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-            const auto j = static_cast<std::size_t>(nl.partner[k]);
-            const Vec3 d = s.box.delta(xi, p.position[j]);
-            const double rj = p.radius[j];
-            const double rsum = ri + rj;
-            const double d2 = norm2(d);
-            ContactHistory& h = nl.history[k];
-            if (d2 >= rsum * rsum) {
-                if (h.active()) h.reset();
-                continue;
-            }
-            const double dist = std::sqrt(d2);
+    for (std::size_t a = lo; a < hi; a += kScreenChunk) {
+        const std::size_t b = std::min(hi, a + kScreenChunk);
+        const auto listed = static_cast<std::size_t>(nl.offset[b] - nl.offset[a]);
+        if (buffer.size() < listed) buffer.resize(listed);
+        const std::size_t touching = screen_pairs(s, nl, a, b, buffer.data());
+        for (std::size_t c = 0; c < touching; ++c) {
+            const TouchingPair& tp = buffer[c];
+            const auto i = static_cast<std::size_t>(tp.i);
+            const auto j = static_cast<std::size_t>(nl.partner[tp.k]);
+            const double ri = p.radius[i], rj = p.radius[j];
+            const double dist = std::sqrt(tp.d2);
             ContactGeometry g;
-            g.normal = (1.0 / dist) * d;
-            g.overlap = rsum - dist;
+            g.normal = (1.0 / dist) * tp.d;
+            g.overlap = ri + rj - dist;
             g.r_i = ri;
             g.r_j = rj;
-            g.r_eff = nl.r_eff[k];
-            g.sqrt_m_eff = nl.sqrt_m_eff[k];
+            g.r_eff = nl.r_eff[tp.k];
+            g.sqrt_m_eff = nl.sqrt_m_eff[tp.k];
             const ContactMotion mo{p.velocity[i], p.velocity[j], p.omega[i], p.omega[j]};
-            const ContactResult r = evaluate_contact<kRolling>(g, mo, mat, h, s.dt);
-            fi += r.force_i;
-            ti += r.torque_i;
+            const ContactResult r =
+                evaluate_contact<kRolling>(g, mo, mat, nl.history[tp.k], s.dt);
+            force[i] += r.force_i;
+            torque[i] += r.torque_i;
             if (j >= lo && j < hi) {
                 force[j] -= r.force_i;
                 torque[j] += r.torque_j;
             } else {
                 cross.push_back({static_cast<std::int32_t>(j), -r.force_i, r.torque_j});
             }
-            ++contacts;
-            keep_worst(worst, g.overlap * nl.inv_r_min[k], p.id[i], p.id[j]);
+            keep_worst(worst, g.overlap * nl.inv_r_min[tp.k], p.id[i], p.id[j]);
         }
-        force[i] += fi;
-        torque[i] += ti;
+        contacts += static_cast<std::int64_t>(touching);
     }
     tally.contacts += contacts;
     tally.worst = worst;
@@ -141,7 +167,7 @@ void local_impl(System& s, int t, int nt) {
         p.force[i] = p.frozen(i) ? Vec3{} : (1.0 / p.inv_mass[i]) * s.gravity;
         p.torque[i] = {};
     }
-    pair_forces<kRolling>(s, lo, hi, me.cross, me.tally);
+    pair_forces<kRolling>(s, lo, hi, me.touching, me.cross, me.tally);
     wall_forces<kRolling>(s, lo, hi, me.tally);
 }
 

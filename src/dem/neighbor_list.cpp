@@ -182,6 +182,7 @@ void build_neighbor_list(NeighborList& nl, const Particles& p, const Box& box, i
     nl.partner = std::move(partner);
     nl.partner_id = std::move(partner_id);
     nl.history = std::move(history);
+    nl.refresh_maybe_active();
     nl.owner_id.assign(p.id.begin(), p.id.end());
     nl.reference_position = p.position;
     ++nl.builds;

@@ -25,12 +25,21 @@ struct NeighborList {
     std::vector<std::int32_t> partner_id;  // id of the partner (for history transfer)
     std::vector<std::int32_t> owner_id;    // id of each owner at build time
     std::vector<ContactHistory> history;
+    // 1 where history[k] may be non-zero (the pair touched at the last force pass), 0 where it
+    // is zero: lets the force pass skip the 56-byte history of the pairs that are not touching.
+    // Invariant: maybe_active[k] == 0 implies history[k] is all zero. refresh_maybe_active()
+    // restores it after anyone writes `history` directly (a list build, a state file).
+    std::vector<std::uint8_t> maybe_active;
     // Constants of each listed pair, computed at the build: R*, sqrt(m*), 1 / min(r_i, r_j).
     std::vector<double> r_eff, sqrt_m_eff, inv_r_min;
     std::vector<Vec3> reference_position;  // positions at the last build
     std::int64_t builds = 0;
 
     std::size_t pairs() const { return partner.size(); }
+    void refresh_maybe_active() {
+        maybe_active.resize(history.size());
+        for (std::size_t k = 0; k < history.size(); ++k) maybe_active[k] = history[k].active();
+    }
 };
 
 // Orders grains by cell (z, then y, then x) for memory locality; returns the permutation

@@ -54,8 +54,18 @@ struct CrossContribution {
     Vec3 torque;         // [N m]
 };
 
+// A listed pair that the force pass's screening found touching, with what the screening
+// already computed (forces.cpp).
+struct TouchingPair {
+    std::int32_t k;  // list entry
+    std::int32_t i;  // owner grain
+    Vec3 d;          // x_i - x_j, minimum image [m]
+    double d2;       // |d|^2 [m^2]
+};
+
 struct alignas(64) ThreadScratch {
     std::vector<CrossContribution> cross;  // this thread's contributions to other blocks
+    std::vector<TouchingPair> touching;    // the force pass's screened pairs, one chunk
     ForceTally tally;
     double moved2 = 0;        // largest squared displacement since the list build [m^2]
     std::int64_t bad = -1;    // lowest index of a grain with a bad state after the drift

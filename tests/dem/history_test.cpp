@@ -119,5 +119,62 @@ TEST(History, TwoThreadRunsAreBitwiseReproducible) {
     EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)));
 }
 
+// A glancing collision: the grains touch for a few hundred steps with the tangential and
+// rolling springs loaded, separate, and meet again after a periodic lap. The force pass reads
+// a pair's history only while it touches (NeighborList::maybe_active), so a broken contact
+// must be cleared the step it breaks, or the second contact would start pre-loaded. Checked
+// every step: a pair not touching has a zero history and a zero flag, and a touching pair has
+// its flag set; so each contact starts from a zero history.
+TEST(History, ABrokenContactIsClearedTheStepItBreaks) {
+    TestMaterial m;
+    m.E = 1e7;
+    m.e = 0.9;
+    m.mu = 0.5;
+    m.chi = 0.3;
+    System s = testing::make_system(m, 0.012, 0.012);
+    s.box.floor = false;
+    const double r = 1e-3, v = 0.05;
+    // Grain 1 (radius 1.5 r) rests; grain 0 moves in +x at v, offset in y by 1.5 r: a glancing
+    // hit that spins the two differently (rolling spring loaded). After the hit both drift
+    // apart; the box is 12 r wide, so they meet again after a lap.
+    s.particles.add(r, m.rho, {0.002, 0.006 - 0.75 * r, 0.5}, {v, 0, 0});
+    s.particles.add(1.5 * r, m.rho, {0.002 + 3 * r, 0.006 + 0.75 * r, 0.5});
+    s.dt = 0.05 * testing::rayleigh(m, r);
+    prepare_neighbors(s, 0.5 * r);
+    initialize(s);
+    int contacts_started = 0;
+    bool touching_before = false;
+    double peak_shear = 0, peak_roll = 0;
+    for (int step = 0; step < 200000 && contacts_started < 2; ++step) {
+        advance(s, 1);
+        const NeighborList& nl = s.neighbors;
+        ASSERT_EQ(nl.maybe_active.size(), nl.history.size());
+        bool touching = false;
+        for (std::size_t i = 0; i < s.particles.size(); ++i) {
+            for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+                const std::size_t j = nl.partner[k];
+                const double rsum = s.particles.radius[i] + s.particles.radius[j];
+                const bool t = norm2(s.box.delta(s.particles.position[i],
+                                                 s.particles.position[j])) < rsum * rsum;
+                touching = touching || t;
+                if (t) {
+                    EXPECT_EQ(nl.maybe_active[k], 1);
+                    peak_shear = std::max(peak_shear, norm(nl.history[k].shear));
+                    peak_roll = std::max(peak_roll, norm(nl.history[k].roll));
+                } else {
+                    EXPECT_EQ(nl.maybe_active[k], 0);
+                    EXPECT_FALSE(nl.history[k].active()) << "step " << step;
+                }
+            }
+        }
+        if (touching && !touching_before) ++contacts_started;
+        touching_before = touching;
+    }
+    EXPECT_EQ(contacts_started, 2);
+    // The springs were loaded: a lost reset would have had something to leave behind.
+    EXPECT_GT(peak_shear, 1e-3 * r);
+    EXPECT_GT(peak_roll, 0.0);
+}
+
 }  // namespace
 }  // namespace conepen::dem
