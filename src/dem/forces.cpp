@@ -157,8 +157,8 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally) {
 template <bool kRolling>
 void local_impl(System& s, int t, int nt) {
     Particles& p = s.particles;
-    const std::size_t n = p.size();
-    const std::size_t lo = block_begin(n, t, nt), hi = block_begin(n, t + 1, nt);
+    const BlockRange b = thread_block(s, t, nt);
+    const std::size_t lo = b.first, hi = b.last;
     ThreadScratch& me = s.scratch[static_cast<std::size_t>(t)];
     me.cross.clear();
     me.tally = ForceTally{};
@@ -192,9 +192,9 @@ void force_pass_local(System& s, int t, int nt) {
 void force_pass_apply_cross(System& s, int t, int nt) {
     if (nt == 1) return;
     Particles& p = s.particles;
-    const std::size_t n = p.size();
-    const auto lo = static_cast<std::int32_t>(block_begin(n, t, nt));
-    const auto hi = static_cast<std::int32_t>(block_begin(n, t + 1, nt));
+    const BlockRange b = thread_block(s, t, nt);
+    const auto lo = static_cast<std::int32_t>(b.first);
+    const auto hi = static_cast<std::int32_t>(b.last);
     for (int u = 0; u < nt; ++u) {
         if (u == t) continue;
         for (const CrossContribution& c : s.scratch[static_cast<std::size_t>(u)].cross) {
@@ -250,6 +250,7 @@ void force_pass_publish(System& s, int nt) {
 void compute_forces(System& s) {
     const int nt = worker_threads(s);
     ensure_scratch(s, nt);
+    ensure_blocks(s);
     if (nt == 1) {
         force_pass_local(s, 0, 1);
     } else {

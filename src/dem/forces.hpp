@@ -2,7 +2,7 @@
 // cone. Stops the run (RuntimeFailure naming step and grain ids) when an overlap exceeds
 // System::max_overlap_ratio of the smaller radius or a grain enters the cone.
 //
-// Threads: thread t of nt owns the grains of block t (system.hpp, block_begin) and the pairs
+// Threads: thread t of nt owns the grains of block t (system.hpp, thread_block) and the pairs
 // listed under them. It writes the forces of its own grains directly and puts those on other
 // blocks' grains into its ThreadScratch::cross buffer; after a barrier each thread adds the
 // buffered contributions to its block in thread order. Every sum is therefore grouped the same

@@ -19,6 +19,30 @@ void prepare_neighbors(System& s, double skin) {
     s.neighbors.reference_position.clear();
 }
 
+void balance_blocks(System& s) {
+    const int nt = worker_threads(s);
+    const std::size_t n = s.particles.size();
+    const NeighborList& nl = s.neighbors;
+    s.block_start.assign(static_cast<std::size_t>(nt) + 1, n);
+    s.block_start[0] = 0;
+    if (nt == 1 || nl.offset.size() != n + 1) return;
+    // A grain's own work (drift, kick, walls) costs about three listed pairs' screening plus
+    // their share of contacts (a profile of the bench scene, forces.cpp).
+    constexpr std::int64_t kPerGrain = 3;
+    const std::int64_t total = static_cast<std::int64_t>(n) * kPerGrain + nl.offset[n];
+    int t = 1;
+    for (std::size_t i = 0; i < n && t < nt; ++i) {
+        const std::int64_t done = static_cast<std::int64_t>(i + 1) * kPerGrain + nl.offset[i + 1];
+        while (t < nt && done * nt >= total * t) s.block_start[static_cast<std::size_t>(t++)] = i + 1;
+    }
+}
+
+void ensure_blocks(System& s) {
+    const auto nt = static_cast<std::size_t>(worker_threads(s));
+    if (s.block_start.size() != nt + 1 || s.block_start.back() != s.particles.size())
+        balance_blocks(s);
+}
+
 namespace {
 
 void rebuild(System& s) {
@@ -28,6 +52,7 @@ void rebuild(System& s) {
     if (nl.builds % std::max(1, s.sort_every_builds) == 0)
         sort_by_cell(s.particles, s.box, nl.cutoff - nl.skin);
     build_neighbor_list(nl, s.particles, s.box, worker_threads(s));
+    balance_blocks(s);
 }
 
 [[noreturn]] void report_bad_grain(const System& s, std::size_t i) {
@@ -102,9 +127,8 @@ AfterDrift after_drift(const System& s, int nt, double lim2, std::int64_t& bad) 
 
 // Phase 1 of a step for thread t of nt: kick and drift its block, then the team's decision.
 AfterDrift drift_phase(System& s, int t, int nt, double lim2, std::int64_t& bad) {
-    const std::size_t n = s.particles.size();
-    kick_drift(s, block_begin(n, t, nt), block_begin(n, t + 1, nt),
-               s.scratch[static_cast<std::size_t>(t)]);
+    const BlockRange b = thread_block(s, t, nt);
+    kick_drift(s, b.first, b.last, s.scratch[static_cast<std::size_t>(t)]);
     team_barrier(nt);
     return after_drift(s, nt, lim2, bad);
 }
@@ -112,12 +136,12 @@ AfterDrift drift_phase(System& s, int t, int nt, double lim2, std::int64_t& bad)
 // Phase 2: forces, the cross-block contributions, and the closing half kick (skipped when the
 // force pass failed: the run stops there).
 void force_phase(System& s, int t, int nt) {
-    const std::size_t n = s.particles.size();
     force_pass_local(s, t, nt);
     team_barrier(nt);
     force_pass_apply_cross(s, t, nt);
     if (force_pass_failed(s, nt)) return;
-    kick(s, block_begin(n, t, nt), block_begin(n, t + 1, nt));
+    const BlockRange b = thread_block(s, t, nt);
+    kick(s, b.first, b.last);
 }
 
 // One step; the threads stay in one parallel region for it unless the list is rebuilt.
@@ -174,6 +198,7 @@ void advance(System& s, std::int64_t steps) {
     const double lim2 = 0.25 * s.neighbors.skin * s.neighbors.skin;
     const int nt = worker_threads(s);
     ensure_scratch(s, nt);
+    ensure_blocks(s);
     for (std::int64_t k = 0; k < steps; ++k) step(s, nt, lim2);
 }
 

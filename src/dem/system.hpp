@@ -95,6 +95,8 @@ struct System {
     // Per-thread scratch of the force pass and the drift (sized on demand, kept between steps
     // so that a step allocates nothing).
     std::vector<ThreadScratch> scratch;
+    // First grain of each thread's block, plus N at the end (balance_blocks); empty: equal split.
+    std::vector<std::size_t> block_start;
 };
 
 // Threads actually used: the requested count, but at most one per kMinGrainsPerThread grains,
@@ -106,12 +108,33 @@ inline int worker_threads(const System& s) {
     return static_cast<int>(std::min<std::size_t>(std::max(1, s.threads), cap));
 }
 
-// The grains of thread t of nt: the contiguous block [block_begin(n, t, nt), block_begin(n,
-// t + 1, nt)). The grains are sorted by cell, so a block is a compact region of the bed and
-// only the pairs across its boundary touch another thread's grains.
+// The grains of thread t of nt when nothing better is known: the contiguous block
+// [block_begin(n, t, nt), block_begin(n, t + 1, nt)) of equal grain counts.
 inline std::size_t block_begin(std::size_t n, int t, int nt) {
     return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
 }
+
+// The grains of thread t of nt: the contiguous block [first, last) of System::block_start,
+// which each list build balances by work (balance_blocks), or the equal split while it is
+// absent or sized for another team. The grains are sorted by cell, so a block is a compact
+// region of the bed and only the pairs across its boundary touch another thread's grains.
+struct BlockRange {
+    std::size_t first, last;
+};
+inline BlockRange thread_block(const System& s, int t, int nt) {
+    const std::size_t n = s.particles.size();
+    const auto& b = s.block_start;
+    if (b.size() == static_cast<std::size_t>(nt) + 1 && b.back() == n)
+        return {b[static_cast<std::size_t>(t)], b[static_cast<std::size_t>(t) + 1]};
+    return {block_begin(n, t, nt), block_begin(n, t + 1, nt)};
+}
+
+// Splits the grains into worker_threads(s) contiguous blocks of equal estimated work: a
+// constant per grain plus its listed pairs. A function of the list and the thread count only,
+// so a run resumed from a state file gets the blocks it had. Called after each list build;
+// ensure_blocks redoes it when the thread count or the grains changed since.
+void balance_blocks(System& s);
+void ensure_blocks(System& s);
 
 // Sets up the neighbour list skin/cutoff for the current grains (call after adding grains).
 void prepare_neighbors(System& s, double skin);

@@ -51,8 +51,11 @@ TEST(FarField, FrozenGrainsStayPutWhileTheConeRuns) {
     ASSERT_LT(st.frozen_grains, static_cast<std::int64_t>(p.size()));
     const std::map<std::int32_t, Vec3> held = frozen_positions(p);
     EXPECT_EQ(static_cast<std::int64_t>(held.size()), st.frozen_grains);
-    for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.frozen(i)) EXPECT_EQ(p.inv_inertia[i], 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.frozen(i)) {
+            EXPECT_EQ(p.inv_inertia[i], 0.0);
+        }
+    }
     // No listed pair joins two frozen grains.
     const NeighborList& nl = s.neighbors;
     for (std::size_t i = 0; i < p.size(); ++i)

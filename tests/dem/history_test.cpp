@@ -94,11 +94,12 @@ TEST(History, RebuildsCarryHistoriesExactly) {
     EXPECT_EQ(0, std::memcmp(pa.data(), pb.data(), pa.size() * sizeof(Vec3)));
 }
 
-// Two threads, twice: identical to the last bit. (1 and 2 threads differ at round-off, since
-// the force sums are grouped differently.) 2000 grains, the fewest that get two threads,
-// falling onto the floor and onto each other: contacts form and break within 2500 steps.
+// Two threads, twice, and once more resumed halfway from its state alone: identical to the
+// last bit. (1 and 2 threads differ at round-off, since the force sums are grouped
+// differently.) 2000 grains, the fewest that get two threads, falling onto the floor and onto
+// each other: contacts form and break within 2500 steps.
 TEST(History, TwoThreadRunsAreBitwiseReproducible) {
-    auto run = [] {
+    auto start = [] {
         TestMaterial m;
         m.E = 1e7;
         m.mu = 0.5;
@@ -110,13 +111,25 @@ TEST(History, TwoThreadRunsAreBitwiseReproducible) {
         s.dt = 0.3 * testing::rayleigh(m, 0.85e-3);
         prepare_neighbors(s, 0.4e-3);
         initialize(s);
-        advance(s, 2500);
-        EXPECT_EQ(worker_threads(s), 2);
-        EXPECT_GT(s.last.contact_count, 200);
-        return by_id(s, s.particles.velocity);
+        return s;
     };
-    const auto a = run(), b = run();
-    EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)));
+    System a = start(), b = start();
+    advance(a, 1250);
+    advance(b, 1250);
+    // A resumed run: the state without the thread blocks and scratch, as a state file holds it.
+    System c = b;
+    c.block_start.clear();
+    c.scratch.clear();
+    for (System* s : {&a, &b, &c}) advance(*s, 1250);
+    EXPECT_EQ(worker_threads(a), 2);
+    EXPECT_GT(a.last.contact_count, 200);
+    ASSERT_EQ(a.block_start.size(), 3u);
+    EXPECT_GT(a.block_start[1], 0u);
+    EXPECT_LT(a.block_start[1], a.particles.size());
+    const auto va = by_id(a, a.particles.velocity), vb = by_id(b, b.particles.velocity),
+               vc = by_id(c, c.particles.velocity);
+    EXPECT_EQ(0, std::memcmp(va.data(), vb.data(), va.size() * sizeof(Vec3)));
+    EXPECT_EQ(0, std::memcmp(va.data(), vc.data(), va.size() * sizeof(Vec3)));
 }
 
 // A glancing collision: the grains touch for a few hundred steps with the tangential and

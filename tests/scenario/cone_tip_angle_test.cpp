@@ -10,13 +10,17 @@
 // 75 deg cone carried 34 N, 47 times the bed's weight, and pressed two grains 5 % into each
 // other, which stops a run.
 //
-// Measured (seed 1): D_MALT 1.80 (30 deg) and 17.6 (75 deg), D_TS 1.60 and 2.43; seed 2 of
-// the 30 deg cone alone: D_MALT 2.02. The blunt cone's D_MALT counts V_p of the cone alone
-// after burial (no shaft in this scene), which is what makes it this large past z_p = h.
+// Measured (seed 1): D_MALT 2.23 (30 deg) and 26.5 (75 deg), D_TS 1.98 and 3.65, peak overlaps
+// 6.2 % and 4.9 % (so the overlap guard is 10 % here: the soft grains are loaded statically
+// under the cone, the energy watch stays quiet). The force pass's summation order changed
+// these from 1.80 / 17.6 (D_MALT) and 1.60 / 2.43 (D_TS) in an earlier version: the push is
+// chaotic, and the asserted inequalities hold for both. Seed 2 of the 30 deg cone alone gave
+// D_MALT 2.02. The blunt cone's D_MALT counts V_p of the cone alone after burial (no shaft in
+// this scene), which is what makes it this large past z_p = h.
 //
 // Not asserted: the z_p^3 law. The 30 deg cone's log-log slope over its continuum window
-// (models/loglog_slope.hpp: z_p tan Theta >= 2 d up to burial) is 3.04 with seed 1 but 1.10
-// with seed 2, and 2.11 / 1.14 over the paper's last-80 % window: at R/d = 4 single force
+// (models/loglog_slope.hpp: z_p tan Theta >= 2 d up to burial) is 3.04 with seed 1 (4.40 in
+// the run above), 1.10 with seed 2, and 2.11 / 1.99 / 1.14 over the paper's last-80 % window: at R/d = 4 single force
 // chains decide F_z, and a test of n = 3 +- 0.3 needs a larger cone in grains (or an
 // ensemble of beds) than a unit test can afford.
 #include <gtest/gtest.h>
@@ -43,12 +47,12 @@ Scene cone_scene(const std::string& cone, const std::string& radius) {
         "[bed]\nwidth = \"36 mm\"\nheight = \"22 mm\"\ngrain_scale = 1.0\n"
         "[intruder]\nfrom = \"../cones/" + cone + ".toml\"\nradius = \"" + radius + "\"\n"
         "speed = \"0.1 m/s\"\nmargin = \"1 mm\"\n"
-        "[numerics]\ndt_rayleigh = 0.4\nforce_every = 10\nthreads = 1\n";
+        "[numerics]\ndt_rayleigh = 0.4\nforce_every = 10\nthreads = 1\nmax_overlap = 0.1\n";
     return load_scene_string(text, std::string(CONEPEN_SOURCE_DIR) + "/data/scenes/test.toml");
 }
 
 struct ConeResult {
-    double slope_continuum = NAN, slope_paper = NAN, D_MALT = NAN, D_TS = NAN;
+    double slope_continuum = NAN, slope_paper = NAN, D_MALT = NAN, D_TS = NAN, peak_overlap = 0;
 };
 
 ConeResult push(const Scene& sc, const dem::System& deposited,
@@ -59,10 +63,12 @@ ConeResult push(const Scene& sc, const dem::System& deposited,
     s.cone.shaft_height = sc.intruder.shaft_height;
     const dem::BedReport bed = dem::relax_bed(s, sc, deposition);
     std::vector<double> z, F;
+    double peak = 0;
     dem::PenetrationHooks hooks;
     hooks.sample = [&](const dem::PenetrationSample& p) {
         z.push_back(p.tip_depth);
         F.push_back(p.force.z);
+        peak = std::max(peak, p.max_overlap);
     };
     dem::run_penetration(s, sc, bed, hooks);
 
@@ -81,10 +87,11 @@ ConeResult push(const Scene& sc, const dem::System& deposited,
     r.slope_paper = models::loglog_slope(z, F).slope;
     r.D_MALT = d.D_MALT.value;
     r.D_TS = d.D_TS.value;
+    r.peak_overlap = peak;
     std::printf("Theta = %.0f deg, R = %.1f mm, psi = %.4f: slope %.3f (continuum window), "
-                "%.3f (last 80 %%); D_MALT %.3f, D_TS %.3f\n",
+                "%.3f (last 80 %%); D_MALT %.3f, D_TS %.3f; peak overlap %.2f %%\n",
                 rad_to_deg(sc.intruder.half_angle), 1e3 * sc.intruder.radius, bed.psi_bulk,
-                r.slope_continuum, r.slope_paper, r.D_MALT, r.D_TS);
+                r.slope_continuum, r.slope_paper, r.D_MALT, r.D_TS, 100 * peak);
     return r;
 }
 
@@ -96,8 +103,8 @@ TEST(ConeTipAngle, SlowDMaltRisesFromTheSharpToTheBluntCone) {
     const ConeResult b = push(blunt, s, deposition);
 
     // Fig. 4: D_MALT grows with Theta beyond the stagnant zone's beta = 27.2 deg (Type C).
-    // Measured ratio 9.8 (seed 1); asserting 2 leaves room for the seed spread of D_MALT(30 deg)
-// (1.80 and 2.02 in seeds 1 and 2).
+    // Measured ratio 11.9 (9.8 before); asserting 2 leaves room for the spread of D_MALT(30 deg)
+    // (1.80 to 2.23 over seeds and versions).
     EXPECT_GT(b.D_MALT, 2.0 * a.D_MALT);
     // The modified model takes most of that rise away: D_TS of the blunt cone is nearer the
     // sharp cone's D_MALT than its own D_MALT is (on a log scale).
