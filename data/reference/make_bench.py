@@ -3,11 +3,13 @@
 
     python3 data/reference/make_bench.py [--build build] [--work out/bench]
 
-Runs `conepen bench` --repeat times (the reference scene of data/scenes/bench_reference.toml,
-1 and 2 threads, from one settled bed; the medians are kept) and then
-tests/liggghts/bench_liggghts.sh once (the same scene in the Debian LIGGGHTS 3.8 on one rank), and writes their particle-steps per
-second, the ratio and conepen's bytes per grain into data/reference/bench.json, the `bench`
-object of every study report. Run it on an otherwise idle machine: the figures are absolute.
+Runs, --repeat times in turn, `conepen bench` (the reference scene of
+data/scenes/bench_reference.toml, 1 and 2 threads, from one settled bed) and
+tests/liggghts/bench_liggghts.sh (the same scene in the Debian LIGGGHTS 3.8 on one rank), so
+that both engines see the same load on a shared machine, and writes the medians of their
+particle-steps per second, the ratio of the medians and conepen's bytes per grain into
+data/reference/bench.json, the `bench` object of every study report. Run it on an otherwise
+idle machine: the figures are absolute.
 """
 
 import argparse
@@ -36,29 +38,31 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--build", default=str(ROOT / "build"))
     ap.add_argument("--work", default=str(ROOT / "out" / "bench"))
-    ap.add_argument("--repeat", type=int, default=3, help="conepen bench runs; medians are kept")
+    ap.add_argument("--repeat", type=int, default=3, help="runs of each engine, in turn; medians are kept")
     a = ap.parse_args()
     work = pathlib.Path(a.work)
     work.mkdir(parents=True, exist_ok=True)
     conepen = str(pathlib.Path(a.build) / "conepen")
 
     samples = {1: [], 2: []}
+    lig_samples = []
     sizes = {}
+    (work / "liggghts").mkdir(parents=True, exist_ok=True)
     for _ in range(max(1, a.repeat)):
         text = run([conepen, "bench", "--bed-cache", str(work / "beds")])
         for t, r in re.findall(r"threads (\d+): \d+ steps in [0-9.]+ s = ([0-9.e+]+) particle-steps/s", text):
             samples.setdefault(int(t), []).append(float(r))
         sizes.update({int(t): float(b) for t, b in re.findall(r"threads (\d+):.*?; (\d+) bytes/grain", text)})
+        lig = run([str(ROOT / "tests" / "liggghts" / "bench_liggghts.sh"), a.build,
+                   str(work / "liggghts"), "1"])
+        m = re.search(r"LIGGGHTS penetration: .* = ([0-9.e+]+) particle-steps/s", lig)
+        if not m:
+            sys.exit("could not read the LIGGGHTS throughput")
+        lig_samples.append(float(m.group(1)))
     if not samples[1] or not samples[2]:
         sys.exit("could not read the 1- and 2-thread throughputs from conepen bench")
     rates = {t: statistics.median(v) for t, v in samples.items() if v}
-    (work / "liggghts").mkdir(parents=True, exist_ok=True)
-    lig = run([str(ROOT / "tests" / "liggghts" / "bench_liggghts.sh"), a.build,
-               str(work / "liggghts"), "1"])
-    m = re.search(r"LIGGGHTS penetration: .* = ([0-9.e+]+) particle-steps/s", lig)
-    if not m:
-        sys.exit("could not read the LIGGGHTS throughput")
-    lig_rate = float(m.group(1))
+    lig_rate = statistics.median(lig_samples)
     bench = {
         "particle_steps_per_s_1t": rates[1],
         "particle_steps_per_s_2t": rates[2],
@@ -67,6 +71,7 @@ def main():
         "ratio_1t_vs_liggghts": rates[1] / lig_rate,
         "samples_1t": samples[1],
         "samples_2t": samples[2],
+        "samples_liggghts": lig_samples,
         "speedup_2t": rates[2] / rates[1],
         "scene": "data/scenes/bench_reference.toml",
         "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),

@@ -4,15 +4,17 @@
 # LIGGGHTS 3.8 on RANKS ranks (default 1) and prints the particle-steps per second of the
 # penetration phase only, from LIGGGHTS's "Loop time of T on P procs for S steps with N atoms"
 # lines after the deck's "conepen: penetration start" marker: sum(S N) / sum(T).
-# Usage: tests/liggghts/bench_liggghts.sh BUILD_DIR [WORK_DIR] [RANKS]
+# Usage: tests/liggghts/bench_liggghts.sh BUILD_DIR [WORK_DIR] [RANKS] [SCENE]
+# SCENE (default data/scenes/bench_reference.toml) sets, among the rest, the neighbour skin.
 set -eu
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
-driver="$("$here/build_driver.sh" "${1:?usage: bench_liggghts.sh BUILD_DIR [WORK_DIR] [RANKS]}")"
+driver="$("$here/build_driver.sh" "${1:?usage: bench_liggghts.sh BUILD_DIR [WORK_DIR] [RANKS] [SCENE]}")"
 work="${2:-$(mktemp -d)}"
 ranks="${3:-1}"
+scene="${4:-$root/data/scenes/bench_reference.toml}"
 deck="$work/bench_deck"
-"$driver" export "$root/data/scenes/bench_reference.toml" "$deck" --box-height 0.12 \
+"$driver" export "$scene" "$deck" --box-height 0.12 \
     --ranks "$ranks" --overwrite
 start=$(date +%s)
 if ! "$deck/run.sh" "$ranks"; then
