@@ -162,7 +162,8 @@ RUN = record(run=text, material=text, cone=text, beta_ci_deg=or_null(list_of(num
 SPEED_ERROR_ROW = record(setting=text, wall_s=number, particle_steps=number, err_D_MALT=number,
                          err_slope=number, err_beta_deg=number,
                          description=optional(text, ""), against=optional(text_or_null),
-                         peak_overlap=optional(number))
+                         peak_overlap=optional(number), runs=optional(number),
+                         failed_runs=optional(mapping_of(text), {}))
 
 SPEED_ERROR = record(reference=text, rows=list_of(SPEED_ERROR_ROW), figure=text_or_null,
                      command=optional(text_or_null))

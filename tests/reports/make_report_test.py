@@ -146,6 +146,11 @@ class HtmlReport(ReportFixture):
         other = self.sections["speed-against-error"].row("Setting", "grain scale 2.5")
         self.assertEqual(other["Against"], "E = 10 MPa")
         self.assertEqual(other["Peak overlap [–]"], "—")
+        # A setting with a stopped run counts its finished runs and names the stopped one.
+        self.assertEqual(row["Runs [–]"], "4")
+        self.assertEqual(other["Runs [–]"], "3 of 4")
+        self.assertIn("grain scale 2.5, C-75: unstable at step 900: overlap 15 %",
+                      self.sections["speed-against-error"].text)
 
     def test_no_temporary_files_are_left(self):
         leftovers = [p.name for p in self.study_dir.iterdir() if p.name.startswith(".report-")]

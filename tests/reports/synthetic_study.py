@@ -76,10 +76,11 @@ def study_document():
             "reference": "run A-45 at paper fidelity",
             "rows": [{"setting": "E = 10 MPa", "wall_s": 750.0, "particle_steps": 5.864e9,
                       "err_D_MALT": 0.0613, "err_slope": 0.021, "err_beta_deg": 1.7,
-                      "peak_overlap": 0.0412},
+                      "peak_overlap": 0.0412, "runs": 4, "failed_runs": {}},
                      {"setting": "grain scale 2.5", "wall_s": 95.0, "particle_steps": 3.2e8,
                       "err_D_MALT": 0.1428, "err_slope": None, "err_beta_deg": 3.4,
-                      "against": "E = 10 MPa", "description": "grains 2.5x larger"}],
+                      "against": "E = 10 MPa", "description": "grains 2.5x larger", "runs": 3,
+                      "failed_runs": {"C-75": "unstable at step 900: overlap 15 %"}}],
             "figure": "figures/speed_error.png"},
         "figures": {
             "force_depth": {"A": "figures/force_depth_A.png", "B": "figures/force_depth_B.png"},
