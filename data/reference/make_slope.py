@@ -1,0 +1,85 @@
+#!/usr/bin/env python3
+"""The z_p^3 law against the cone's size in grains: data/reference/slope/results.json.
+
+    python3 data/reference/make_slope.py [--build build] [--work out/slope] [--reuse]
+
+Pushes the 30 deg cone of every scene in data/reference/slope/ (R/d = 4 at three speeds and
+two seeds, R/d = 10 once; about 15 minutes on 2 cores, most of it the R/d = 10 bed) with
+`conepen simulate`, reads each force series with `conepen info --json --series`, and fits
+ln F_z = ln c + n ln(z_p + z_0) by least squares over z_p tan(Theta) >= d up to base burial:
+n with z_0 = 0 (the log-log slope on conepen's surface z_s) and, with z_0 free (a grid of
+0.05 d steps up to 4 d), the origin that makes the curve straightest and its n. MALT predicts
+n = 3 (Eq. 5 of Iikawa & Katsuragi). --reuse keeps run files already in the work folder.
+"""
+
+import argparse
+import json
+import math
+import pathlib
+import subprocess
+import sys
+
+HERE = pathlib.Path(__file__).resolve().parent
+ROOT = HERE.parent.parent
+
+
+def series(conepen, run):
+    out = subprocess.run([conepen, "info", "--json", "--series", "100000", str(run)],
+                         capture_output=True, text=True, check=True).stdout
+    j = json.loads(out)
+    cols, rows = j["series"]["columns"], j["series"]["rows"]
+    z = [r[cols.index("tip_depth_m")] for r in rows]
+    F = [r[cols.index("force_z_N")] for r in rows]
+    sc = j["scene"]
+    return (z, F, sc["intruder/half_angle"]["value"], sc["intruder/radius"]["value"],
+            sc["intruder/speed"]["value"], j["bed"]["mean_diameter"]["value"],
+            int(j["bed"]["grains"]["value"]))
+
+
+def fit(z, F, lo, hi, z0):
+    """Slope and residual sum of squares of ln F against ln(z + z0) over lo <= z <= hi."""
+    pts = [(math.log(a + z0), math.log(b)) for a, b in zip(z, F) if lo <= a <= hi and b > 0]
+    if len(pts) < 10:
+        return float("nan"), float("inf")
+    mx = sum(p[0] for p in pts) / len(pts)
+    my = sum(p[1] for p in pts) / len(pts)
+    sxx = sum((p[0] - mx) ** 2 for p in pts)
+    n = sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx
+    return n, sum((p[1] - my - n * (p[0] - mx)) ** 2 for p in pts)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--build", default=str(ROOT / "build"))
+    ap.add_argument("--work", default=str(ROOT / "out" / "slope"))
+    ap.add_argument("--reuse", action="store_true")
+    a = ap.parse_args()
+    conepen = str(pathlib.Path(a.build) / "conepen")
+    work = pathlib.Path(a.work)
+    work.mkdir(parents=True, exist_ok=True)
+    results = []
+    for scene in sorted(HERE.glob("slope/*.toml")):
+        run = work / (scene.stem + ".h5")
+        if not (a.reuse and run.exists()):
+            print("+ conepen simulate", scene.relative_to(ROOT), flush=True)
+            if subprocess.run([conepen, "--quiet", "simulate", str(scene), "-o", str(run)]).returncode:
+                sys.exit(f"conepen simulate {scene} failed")
+        z, F, theta, R, v, d, grains = series(conepen, run)
+        lo, hi = d / math.tan(theta), R / math.tan(theta)
+        n0, _ = fit(z, F, lo, hi, 0.0)
+        best = min((fit(z, F, lo, hi, k * 0.05 * d)[1], k * 0.05 * d) for k in range(81))
+        n1, _ = fit(z, F, lo, hi, best[1])
+        row = {"scene": scene.stem, "R_over_d": R / d, "speed_m_s": v, "grains": grains,
+               "window_m": [lo, hi], "slope": n0, "offset_d": best[1] / d,
+               "slope_with_offset": n1, "offset_at_grid_end": best[1] >= 4 * d - 1e-12}
+        results.append(row)
+        print(f"{scene.stem}: R/d = {R / d:.1f}, {v:g} m/s, window {1e3 * lo:.1f}-{1e3 * hi:.1f} mm: "
+              f"n = {n0:.2f}; straightest with z_0 = {best[1] / d:.2f} d: n = {n1:.2f}"
+              f"{' (z_0 at the end of the grid: not determined)' if row['offset_at_grid_end'] else ''}",
+              flush=True)
+    (HERE / "slope" / "results.json").write_text(
+        json.dumps({"command": "python3 data/reference/make_slope.py", "runs": results}, indent=1) + "\n")
+
+
+if __name__ == "__main__":
+    main()
