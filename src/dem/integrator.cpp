@@ -23,9 +23,9 @@ void balance_blocks(System& s) {
     const int nt = worker_threads(s);
     const std::size_t n = s.particles.size();
     const NeighborList& nl = s.neighbors;
-    s.block_start.assign(static_cast<std::size_t>(nt) + 1, n);
-    s.block_start[0] = 0;
-    if (nt == 1 || nl.offset.size() != n + 1) return;
+    s.block_start.resize(static_cast<std::size_t>(nt) + 1);
+    for (int t = 0; t <= nt; ++t) s.block_start[static_cast<std::size_t>(t)] = block_begin(n, t, nt);
+    if (nt == 1 || nl.offset.size() != n + 1) return;  // no list for these grains: equal counts
     // A grain's own work (drift, kick, walls) costs about three listed pairs' screening plus
     // their share of contacts (a profile of the bench scene, forces.cpp).
     constexpr std::int64_t kPerGrain = 3;
