@@ -12,7 +12,8 @@ std::string format_input_error(const InputLocation& w, const std::string& value,
     if (w.line > 0) s += std::to_string(w.line) + ":";
     if (!s.empty()) s += " ";
     if (!w.key.empty()) s += fmt::format("key '{}'", w.key);
-    if (!value.empty()) s += fmt::format(" = {}", value);
+    // A value without a key (a path, a folder) stands on its own.
+    if (!value.empty()) s += w.key.empty() ? value : fmt::format(" = {}", value);
     if (!w.key.empty() || !value.empty()) s += ": ";
     s += problem;
     if (!allowed.empty()) s += fmt::format(" (allowed: {})", allowed);

@@ -165,3 +165,22 @@ TEST(TimeStep, RayleighTimeOfThePapersGrainsAndDt) {
 
 }  // namespace
 }  // namespace conepen
+
+namespace conepen {
+namespace {
+
+// The message names what it has: file and line, key and value, the problem, the allowed range;
+// a value without a key (a path) is not printed as "= value".
+TEST(InputErrorText, NamesFileLineKeyValueAndRange) {
+    const InputError keyed({"scene.toml", 12, "numerics.dt"}, "-1 s", "must be positive",
+                           "(0, 1e-3] s");
+    EXPECT_STREQ(keyed.what(),
+                 "scene.toml:12: key 'numerics.dt' = -1 s: must be positive (allowed: (0, 1e-3] s)");
+    const InputError path({"out/deck", 0, ""}, "/no/such", "parent directory does not exist");
+    EXPECT_STREQ(path.what(), "out/deck: /no/such: parent directory does not exist");
+    const InputError bare({"out/run.h5", 0, ""}, "", "no such run file");
+    EXPECT_STREQ(bare.what(), "out/run.h5: no such run file");
+}
+
+}  // namespace
+}  // namespace conepen
