@@ -55,10 +55,10 @@ std::int64_t release_disturbed(System& s, double release, double density) {
             continue;
         }
         const double r = p.radius[i];
-        const double m = density * 4.0 / 3.0 * M_PI * r * r * r;  // as Particles::add
+        const double m = Particles::sphere_mass(r, density);
         if (norm(p.force[i] - s.frozen_load[id]) <= release * m * g) continue;
         p.inv_mass[i] = 1.0 / m;
-        p.inv_inertia[i] = 1.0 / (0.4 * m * r * r);
+        p.inv_inertia[i] = Particles::sphere_inv_inertia(m, r);
         released.push_back(i);
     }
     if (released.empty()) return 0;

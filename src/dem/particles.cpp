@@ -5,11 +5,11 @@
 namespace conepen::dem {
 
 std::size_t Particles::add(double r, double rho, const Vec3& x, const Vec3& v) {
-    const double m = rho * 4.0 / 3.0 * M_PI * r * r * r;
+    const double m = sphere_mass(r, rho);
     id.push_back(static_cast<std::int32_t>(id.size()));
     radius.push_back(r);
     inv_mass.push_back(1.0 / m);
-    inv_inertia.push_back(1.0 / (0.4 * m * r * r));
+    inv_inertia.push_back(sphere_inv_inertia(m, r));
     position.push_back(x);
     velocity.push_back(v);
     omega.push_back({});

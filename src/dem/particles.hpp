@@ -4,6 +4,7 @@
 // across re-sorts and neighbour-list rebuilds.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +27,10 @@ struct Particles {
     std::vector<ContactHistory> cone_history;   // one possible cone contact (the cone is convex)
 
     std::size_t size() const { return id.size(); }
+    // Mass of a sphere of radius r and density rho, and its 1 / (2/5 m r^2): what add() stores,
+    // and what far-field freezing restores on release (bit for bit the same expressions).
+    static double sphere_mass(double r, double rho) { return rho * 4.0 / 3.0 * M_PI * r * r * r; }
+    static double sphere_inv_inertia(double m, double r) { return 1.0 / (0.4 * m * r * r); }
     // Appends a grain of density rho at rest; returns its index.
     std::size_t add(double r, double rho, const Vec3& x, const Vec3& v = {});
     double mass(std::size_t i) const { return 1.0 / inv_mass[i]; }  // inf when frozen
