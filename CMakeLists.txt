@@ -23,7 +23,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   endif()
 endif()
 # -fno-math-errno: sqrt compiles to one instruction (no errno branch); results are unchanged.
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno")
+# -ffp-contract=off: no fused multiply-adds, so the kernels compiled for AVX2 and AVX-512
+# (contact_lanes.cpp) give the bits of the portable build: results do not depend on the CPU.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno -ffp-contract=off")
 
 add_library(conepen_warnings INTERFACE)
 target_compile_options(conepen_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-restrict

@@ -19,6 +19,9 @@ target_link_libraries(conepen_core PUBLIC fmt::fmt PRIVATE tomlplusplus::tomlplu
 
 conepen_module(conepen_dem dem)
 target_link_libraries(conepen_dem PUBLIC conepen_core OpenMP::OpenMP_CXX)
+# The contact law in SIMD lanes: without trapping math the compiler may compute both sides of
+# a select (it then keeps one), which is what turns the loop into vector code. No value changes.
+set_source_files_properties(dem/contact_lanes.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
 conepen_module(conepen_io io)
 target_link_libraries(conepen_io PUBLIC conepen_core HDF5::HDF5 nlohmann_json::nlohmann_json)

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "dem/contact/contact_kernel.hpp"
+#include "dem/contact_lanes.hpp"
 
 namespace conepen::dem {
 
@@ -41,60 +42,83 @@ std::size_t screen_pairs(const System& s, NeighborList& nl, std::size_t lo, std:
             const bool touching = d2 < rsum * rsum;
             if (maybe[k] && !touching) nl.history[k].reset();
             maybe[k] = touching;
-            out[n] = {k, static_cast<std::int32_t>(i), d, d2};
+            out[n] = {k, static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), d, d2};
             n += touching;
         }
     }
     return n;
 }
 
-// The pairs listed under the grains [lo, hi): partners inside the block are written directly,
-// the others go to `cross`.
-template <bool kRolling>
-void pair_forces(System& s, std::size_t lo, std::size_t hi, std::vector<TouchingPair>& buffer,
-                 std::vector<CrossContribution>& cross, ForceTally& tally) {
+// Copies what the law needs of the touching pairs tp[0, n) into the lanes.
+void gather_lanes(const System& s, const TouchingPair* tp, std::size_t n, ContactLanes& L) {
+    using F = ContactLanes;
+    const Particles& p = s.particles;
+    const NeighborList& nl = s.neighbors;
+    for (std::size_t c = 0; c < n; ++c) {
+        const auto i = static_cast<std::size_t>(tp[c].i);
+        const auto j = static_cast<std::size_t>(tp[c].j);
+        const auto k = static_cast<std::size_t>(tp[c].k);
+        const Vec3 &d = tp[c].d, &vi = p.velocity[i], &vj = p.velocity[j], &wi = p.omega[i],
+                   &wj = p.omega[j];
+        const ContactHistory& h = nl.history[k];
+        L[F::dx][c] = d.x, L[F::dy][c] = d.y, L[F::dz][c] = d.z, L[F::d2][c] = tp[c].d2;
+        L[F::r_i][c] = p.radius[i], L[F::r_j][c] = p.radius[j];
+        L[F::r_eff][c] = nl.r_eff[k], L[F::sqrt_m_eff][c] = nl.sqrt_m_eff[k];
+        L[F::v_ix][c] = vi.x, L[F::v_iy][c] = vi.y, L[F::v_iz][c] = vi.z;
+        L[F::v_jx][c] = vj.x, L[F::v_jy][c] = vj.y, L[F::v_jz][c] = vj.z;
+        L[F::w_ix][c] = wi.x, L[F::w_iy][c] = wi.y, L[F::w_iz][c] = wi.z;
+        L[F::w_jx][c] = wj.x, L[F::w_jy][c] = wj.y, L[F::w_jz][c] = wj.z;
+        L[F::shear_x][c] = h.shear.x, L[F::shear_y][c] = h.shear.y, L[F::shear_z][c] = h.shear.z;
+        L[F::roll_x][c] = h.roll.x, L[F::roll_y][c] = h.roll.y, L[F::roll_z][c] = h.roll.z;
+        L[F::twist][c] = h.twist;
+    }
+}
+
+// The pairs listed under the grains [lo, hi), a screened chunk at a time: gathered into SIMD
+// lanes, evaluated together, and scattered back in pair order (so the sums are those of a
+// pair-by-pair loop). Partners inside the block are written directly, the others go to `cross`.
+void pair_forces(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me, bool rolling) {
+    using F = ContactLanes;
     Particles& p = s.particles;
     NeighborList& nl = s.neighbors;
-    const PairMaterial& mat = s.materials.grain;
     Vec3* const force = p.force.data();
     Vec3* const torque = p.torque.data();
+    std::vector<TouchingPair>& buffer = me.touching;
+    ContactLanes& L = me.lanes;
     std::int64_t contacts = 0;
-    OverlapRecord worst = tally.worst;
+    OverlapRecord worst = me.tally.worst;
     for (std::size_t a = lo; a < hi; a += kScreenChunk) {
         const std::size_t b = std::min(hi, a + kScreenChunk);
         const auto listed = static_cast<std::size_t>(nl.offset[b] - nl.offset[a]);
         if (buffer.size() < listed) buffer.resize(listed);
         const std::size_t touching = screen_pairs(s, nl, a, b, buffer.data());
+        L.reserve(touching);
+        gather_lanes(s, buffer.data(), touching, L);
+        evaluate_contact_lanes(L, touching, s.materials.grain, s.dt, rolling);
         for (std::size_t c = 0; c < touching; ++c) {
             const TouchingPair& tp = buffer[c];
             const auto i = static_cast<std::size_t>(tp.i);
-            const auto j = static_cast<std::size_t>(nl.partner[tp.k]);
-            const double ri = p.radius[i], rj = p.radius[j];
-            const double dist = std::sqrt(tp.d2);
-            ContactGeometry g;
-            g.normal = (1.0 / dist) * tp.d;
-            g.overlap = ri + rj - dist;
-            g.r_i = ri;
-            g.r_j = rj;
-            g.r_eff = nl.r_eff[tp.k];
-            g.sqrt_m_eff = nl.sqrt_m_eff[tp.k];
-            const ContactMotion mo{p.velocity[i], p.velocity[j], p.omega[i], p.omega[j]};
-            const ContactResult r =
-                evaluate_contact<kRolling>(g, mo, mat, nl.history[tp.k], s.dt);
-            force[i] += r.force_i;
-            torque[i] += r.torque_i;
+            const auto j = static_cast<std::size_t>(tp.j);
+            const Vec3 f{L[F::f_x][c], L[F::f_y][c], L[F::f_z][c]};
+            const Vec3 tj{L[F::t_jx][c], L[F::t_jy][c], L[F::t_jz][c]};
+            ContactHistory& h = nl.history[tp.k];
+            h.shear = {L[F::shear_x][c], L[F::shear_y][c], L[F::shear_z][c]};
+            h.roll = {L[F::roll_x][c], L[F::roll_y][c], L[F::roll_z][c]};
+            h.twist = L[F::twist][c];
+            force[i] += f;
+            torque[i] += Vec3{L[F::t_ix][c], L[F::t_iy][c], L[F::t_iz][c]};
             if (j >= lo && j < hi) {
-                force[j] -= r.force_i;
-                torque[j] += r.torque_j;
+                force[j] -= f;
+                torque[j] += tj;
             } else {
-                cross.push_back({static_cast<std::int32_t>(j), -r.force_i, r.torque_j});
+                me.cross.push_back({static_cast<std::int32_t>(j), -f, tj});
             }
-            keep_worst(worst, g.overlap * nl.inv_r_min[tp.k], p.id[i], p.id[j]);
+            keep_worst(worst, L[F::overlap][c] * nl.inv_r_min[tp.k], p.id[i], p.id[j]);
         }
         contacts += static_cast<std::int64_t>(touching);
     }
-    tally.contacts += contacts;
-    tally.worst = worst;
+    me.tally.contacts += contacts;
+    me.tally.worst = worst;
 }
 
 // Floor and cone: one wall contact of each kind per grain, no write conflicts.
@@ -167,7 +191,7 @@ void local_impl(System& s, int t, int nt) {
         p.force[i] = p.frozen(i) ? Vec3{} : (1.0 / p.inv_mass[i]) * s.gravity;
         p.torque[i] = {};
     }
-    pair_forces<kRolling>(s, lo, hi, me.touching, me.cross, me.tally);
+    pair_forces(s, lo, hi, me, kRolling);
     wall_forces<kRolling>(s, lo, hi, me.tally);
 }
 

@@ -9,6 +9,7 @@
 
 #include "dem/box.hpp"
 #include "dem/cone.hpp"
+#include "dem/contact_lanes.hpp"
 #include "dem/contact/pair_material.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
@@ -59,6 +60,7 @@ struct CrossContribution {
 struct TouchingPair {
     std::int32_t k;  // list entry
     std::int32_t i;  // owner grain
+    std::int32_t j;  // partner grain
     Vec3 d;          // x_i - x_j, minimum image [m]
     double d2;       // |d|^2 [m^2]
 };
@@ -66,6 +68,7 @@ struct TouchingPair {
 struct alignas(64) ThreadScratch {
     std::vector<CrossContribution> cross;  // this thread's contributions to other blocks
     std::vector<TouchingPair> touching;    // the force pass's screened pairs, one chunk
+    ContactLanes lanes;                    // the same pairs in SIMD lanes
     ForceTally tally;
     double moved2 = 0;        // largest squared displacement since the list build [m^2]
     std::int64_t bad = -1;    // lowest index of a grain with a bad state after the drift

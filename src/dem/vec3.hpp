@@ -24,6 +24,10 @@ inline Vec3 cross(const Vec3& a, const Vec3& b) {
 }
 inline double norm2(const Vec3& a) { return dot(a, a); }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+// c ? a : b per component; a select, not a branch, inside SIMD loops.
+inline Vec3 select(bool c, const Vec3& a, const Vec3& b) {
+    return {c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z};
+}
 inline bool finite(const Vec3& a) {
     return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
 }

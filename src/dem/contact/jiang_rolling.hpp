@@ -6,6 +6,7 @@
 // accumulated rotations dtheta_r, dtheta_s kept per contact: rotated into the current tangent
 // plane each step and rescaled like the tangential spring when the moment is at its cap.
 // Both moments oppose the relative rotation. chi = 0 switches the model off (no work at all).
+// Branch-free (selects), like the tangential spring.
 #pragma once
 
 #include <cmath>
@@ -38,20 +39,20 @@ inline Vec3 jiang_rolling_twisting_moment(ContactHistory& hist, const Vec3& n,
     Vec3 m_r = -cr * (in.kn * hist.roll + in.gamma_n * w_r);
     const double cap_r = 0.525 * in.fn_abs * in.chi_r;
     const double mr2 = norm2(m_r);
-    if (mr2 > cap_r * cap_r && mr2 > 0.0) {
-        m_r *= cap_r / std::sqrt(mr2);
-        hist.roll = (-1.0 / in.kn) * ((1.0 / cr) * m_r + in.gamma_n * w_r);
-    }
+    const bool rolling_capped = (mr2 > cap_r * cap_r) & (mr2 > 0.0);
+    m_r *= rolling_capped ? cap_r / std::sqrt(mr2) : 1.0;
+    const Vec3 roll_at_cap = (-1.0 / in.kn) * ((1.0 / cr) * m_r + in.gamma_n * w_r);
+    hist.roll = select(rolling_capped, roll_at_cap, hist.roll);
 
     // Twisting, about n.
     hist.twist += dt * w_s;
     const double cs = 0.5 * chi_r2;
     double m_s = -cs * (in.kt * hist.twist + in.gamma_t * w_s);
     const double cap_s = 0.65 * in.friction * in.fn_abs * in.chi_r;
-    if (std::abs(m_s) > cap_s) {
-        m_s = std::copysign(cap_s, m_s);
-        hist.twist = -(m_s / cs + in.gamma_t * w_s) / in.kt;
-    }
+    const bool twist_capped = std::abs(m_s) > cap_s;
+    m_s = twist_capped ? std::copysign(cap_s, m_s) : m_s;
+    const double twist_at_cap = -(m_s / cs + in.gamma_t * w_s) / in.kt;
+    hist.twist = twist_capped ? twist_at_cap : hist.twist;
     return m_r + m_s * n;
 }
 

@@ -1,0 +1,83 @@
+#include "dem/contact_lanes.hpp"
+
+#include "dem/contact/contact_kernel.hpp"
+
+namespace conepen::dem {
+
+namespace {
+
+template <bool kRolling>
+[[gnu::always_inline]] inline void lanes_impl(ContactLanes& L, std::size_t n,
+                                              const PairMaterial& m, double dt) {
+    using F = ContactLanes;
+    const double* __restrict dx = L[F::dx];
+    const double* __restrict dy = L[F::dy];
+    const double* __restrict dz = L[F::dz];
+    const double* __restrict d2 = L[F::d2];
+    const double* __restrict ri = L[F::r_i];
+    const double* __restrict rj = L[F::r_j];
+    const double* __restrict reff = L[F::r_eff];
+    const double* __restrict sqm = L[F::sqrt_m_eff];
+    const double *__restrict vix = L[F::v_ix], *__restrict viy = L[F::v_iy],
+                 *__restrict viz = L[F::v_iz];
+    const double *__restrict vjx = L[F::v_jx], *__restrict vjy = L[F::v_jy],
+                 *__restrict vjz = L[F::v_jz];
+    const double *__restrict wix = L[F::w_ix], *__restrict wiy = L[F::w_iy],
+                 *__restrict wiz = L[F::w_iz];
+    const double *__restrict wjx = L[F::w_jx], *__restrict wjy = L[F::w_jy],
+                 *__restrict wjz = L[F::w_jz];
+    double *__restrict sx = L[F::shear_x], *__restrict sy = L[F::shear_y],
+           *__restrict sz = L[F::shear_z];
+    double *__restrict rx = L[F::roll_x], *__restrict ry = L[F::roll_y],
+           *__restrict rz = L[F::roll_z];
+    double* __restrict tw = L[F::twist];
+    double *__restrict fx = L[F::f_x], *__restrict fy = L[F::f_y], *__restrict fz = L[F::f_z];
+    double *__restrict tix = L[F::t_ix], *__restrict tiy = L[F::t_iy],
+           *__restrict tiz = L[F::t_iz];
+    double *__restrict tjx = L[F::t_jx], *__restrict tjy = L[F::t_jy],
+           *__restrict tjz = L[F::t_jz];
+    double* __restrict ov = L[F::overlap];
+    // No dependence between contacts; -fno-trapping-math (src/CMakeLists.txt) lets the compiler
+    // evaluate both sides of the law's selects, which changes no value.
+#pragma GCC ivdep
+    for (std::size_t c = 0; c < n; ++c) {
+        const double dist = std::sqrt(d2[c]);
+        ContactGeometry g;
+        g.normal = (1.0 / dist) * Vec3{dx[c], dy[c], dz[c]};
+        g.overlap = ri[c] + rj[c] - dist;
+        g.r_i = ri[c];
+        g.r_j = rj[c];
+        g.r_eff = reff[c];
+        g.sqrt_m_eff = sqm[c];
+        const ContactMotion mo{{vix[c], viy[c], viz[c]},
+                               {vjx[c], vjy[c], vjz[c]},
+                               {wix[c], wiy[c], wiz[c]},
+                               {wjx[c], wjy[c], wjz[c]}};
+        ContactHistory h;
+        h.shear = {sx[c], sy[c], sz[c]};
+        h.roll = {rx[c], ry[c], rz[c]};
+        h.twist = tw[c];
+        const ContactResult r = evaluate_contact<kRolling>(g, mo, m, h, dt);
+        sx[c] = h.shear.x, sy[c] = h.shear.y, sz[c] = h.shear.z;
+        rx[c] = h.roll.x, ry[c] = h.roll.y, rz[c] = h.roll.z;
+        tw[c] = h.twist;
+        fx[c] = r.force_i.x, fy[c] = r.force_i.y, fz[c] = r.force_i.z;
+        tix[c] = r.torque_i.x, tiy[c] = r.torque_i.y, tiz[c] = r.torque_i.z;
+        tjx[c] = r.torque_j.x, tjy[c] = r.torque_j.y, tjz[c] = r.torque_j.z;
+        ov[c] = g.overlap;
+    }
+}
+
+}  // namespace
+
+// One body, compiled three times; the loader picks the widest the CPU runs.
+[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]]
+void evaluate_contact_lanes(ContactLanes& lanes, std::size_t n, const PairMaterial& m, double dt,
+                            bool rolling) {
+    if (rolling)
+        lanes_impl<true>(lanes, n, m, dt);
+    else
+        lanes_impl<false>(lanes, n, m, dt);
+}
+
+}  // namespace conepen::dem

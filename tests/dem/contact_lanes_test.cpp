@@ -1,0 +1,108 @@
+// The contact law in SIMD lanes gives, contact for contact, the bits of a scalar call of the
+// same law: in every regime (elastic, sliding, rolling and twisting at their caps, a fresh
+// contact with no history), for a count that leaves a partial vector at the end, with and
+// without rolling resistance. This is what lets the force pass batch the grain-grain contacts
+// without changing any result.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "dem/contact/contact_kernel.hpp"
+#include "dem/contact_lanes.hpp"
+
+namespace conepen::dem {
+namespace {
+
+using F = ContactLanes;
+
+struct Case {
+    ContactGeometry g;
+    ContactMotion mo;
+    ContactHistory h;
+    Vec3 d;  // x_i - x_j
+};
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Random contacts of 2 mm grains: overlaps up to 2 % of a radius, velocities up to 0.5 m/s,
+// spins up to 300 rad/s; a third with no history, a third with springs far past their caps.
+std::vector<Case> random_cases(std::size_t n, unsigned seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
+    auto vec = [&](double s) { return Vec3{s * u(rng), s * u(rng), s * u(rng)}; };
+    std::vector<Case> out(n);
+    for (std::size_t c = 0; c < n; ++c) {
+        Case& k = out[c];
+        const double ri = 1e-3 * (0.85 + 0.3 * pos(rng)), rj = 1e-3 * (0.85 + 0.3 * pos(rng));
+        Vec3 dir = vec(1.0);
+        dir *= 1.0 / norm(dir);
+        const double dist = (ri + rj) * (1.0 - 0.02 * pos(rng) * std::min(ri, rj) / (ri + rj));
+        k.d = dist * dir;
+        k.g.r_i = ri;
+        k.g.r_j = rj;
+        k.g.r_eff = ri * rj / (ri + rj);
+        const double mi = 2500 * 4.18879 * ri * ri * ri, mj = 2500 * 4.18879 * rj * rj * rj;
+        k.g.sqrt_m_eff = std::sqrt(mi * mj / (mi + mj));
+        k.mo = {vec(0.5), vec(0.5), vec(300.0), vec(300.0)};
+        const int kind = static_cast<int>(c % 3);
+        if (kind == 1) k.h = {vec(1e-6), vec(1e-4), 1e-4 * u(rng)};
+        if (kind == 2) k.h = {vec(1e-3), vec(1.0), u(rng)};
+        if (c % 17 == 5) k.h.shear = 1e-5 * dir;  // purely normal spring: nothing to rotate
+    }
+    return out;
+}
+
+void check_lanes_match_scalar(bool rolling) {
+    const PairMaterial m = make_pair_material(1e9, 0.25, 1e9, 0.25, 0.9, 0.8, 0.6);
+    const double dt = 1e-5;
+    const std::size_t n = 301;  // not a multiple of any vector width
+    const std::vector<Case> cases = random_cases(n, rolling ? 7 : 8);
+    ContactLanes L;
+    L.reserve(n);
+    for (std::size_t c = 0; c < n; ++c) {
+        const Case& k = cases[c];
+        const double in[] = {k.d.x, k.d.y, k.d.z, norm2(k.d), k.g.r_i, k.g.r_j, k.g.r_eff,
+                             k.g.sqrt_m_eff, k.mo.v_i.x, k.mo.v_i.y, k.mo.v_i.z, k.mo.v_j.x,
+                             k.mo.v_j.y, k.mo.v_j.z, k.mo.omega_i.x, k.mo.omega_i.y,
+                             k.mo.omega_i.z, k.mo.omega_j.x, k.mo.omega_j.y, k.mo.omega_j.z,
+                             k.h.shear.x, k.h.shear.y, k.h.shear.z, k.h.roll.x, k.h.roll.y,
+                             k.h.roll.z, k.h.twist};
+        for (int f = 0; f <= F::twist; ++f) L[static_cast<F::Field>(f)][c] = in[f];
+    }
+    evaluate_contact_lanes(L, n, m, dt, rolling);
+
+    int sliding = 0, fresh = 0;
+    for (std::size_t c = 0; c < n; ++c) {
+        Case k = cases[c];
+        fresh += !k.h.active();
+        const double dist = std::sqrt(norm2(k.d));
+        k.g.normal = (1.0 / dist) * k.d;
+        k.g.overlap = k.g.r_i + k.g.r_j - dist;
+        const ContactResult r = rolling ? evaluate_contact<true>(k.g, k.mo, m, k.h, dt)
+                                        : evaluate_contact<false>(k.g, k.mo, m, k.h, dt);
+        const Vec3 ft = r.force_i - r.normal_force * k.g.normal;
+        sliding += std::abs(norm(ft) - m.friction * std::abs(r.normal_force)) <
+                   1e-9 * std::abs(r.normal_force);
+        const double want[] = {r.force_i.x,  r.force_i.y,  r.force_i.z,  r.torque_i.x,
+                               r.torque_i.y, r.torque_i.z, r.torque_j.x, r.torque_j.y,
+                               r.torque_j.z, k.g.overlap};
+        for (int f = F::f_x; f <= F::overlap; ++f)
+            ASSERT_TRUE(same_bits(L[static_cast<F::Field>(f)][c], want[f - F::f_x]))
+                << "contact " << c << ", output field " << f;
+        const double hist[] = {k.h.shear.x, k.h.shear.y, k.h.shear.z, k.h.roll.x,
+                               k.h.roll.y,  k.h.roll.z,  k.h.twist};
+        for (int f = F::shear_x; f <= F::twist; ++f)
+            ASSERT_TRUE(same_bits(L[static_cast<F::Field>(f)][c], hist[f - F::shear_x]))
+                << "contact " << c << ", history field " << f;
+    }
+    // The cases reach the law's branches: fresh contacts and sliding ones among them.
+    EXPECT_GE(fresh, 50);
+    EXPECT_GE(sliding, 50);
+}
+
+TEST(ContactLanes, GiveTheBitsOfTheScalarLawWithRolling) { check_lanes_match_scalar(true); }
+TEST(ContactLanes, GiveTheBitsOfTheScalarLawWithoutRolling) { check_lanes_match_scalar(false); }
+
+}  // namespace
+}  // namespace conepen::dem
