@@ -1,5 +1,6 @@
 #include "app/state_file.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 
@@ -80,6 +81,10 @@ void write_state(hid_t g, const dem::System& s, bool compress) {
                                               s.last.floor_force.z}, 1, "N");
     h5::write_attr(g, "last_contact_count", s.last.contact_count);
     h5::write_attr(g, "last_max_overlap_ratio", s.last.max_overlap_ratio);
+    // The threads' blocks of the last list build: they set the order of the sums, and their
+    // weights (the contacts then) are not in the list, so a resumed run must not recompute them.
+    if (!s.block_start.empty())
+        h5::write_ints(g, "thread_blocks", widen(s.block_start), "1", compress);
     if (!s.frozen_load.empty()) {  // far-field freezing, by grain id
         h5::write_doubles(g, "frozen_load", flat(s.frozen_load), 3, "N", compress);
         h5::write_ints(g, "frozen_rebase", widen(s.frozen_rebase), "1", compress);
@@ -139,6 +144,13 @@ void read_state(hid_t g, dem::System& s) {
         s.last.floor_force = {f[0], f[1], f[2]};
         s.last.contact_count = h5::read_attr_int(g, "last_contact_count");
         s.last.max_overlap_ratio = h5::read_attr_double(g, "last_max_overlap_ratio");
+    }
+    s.block_start.clear();  // absent (older files, one thread): the next step balances anew
+    if (h5::exists(g, "thread_blocks")) {
+        narrow(h5::read_ints(g, "thread_blocks"), s.block_start);
+        if (s.block_start.size() < 2 || s.block_start.front() != 0 || s.block_start.back() != n ||
+            !std::is_sorted(s.block_start.begin(), s.block_start.end()))
+            throw RuntimeFailure("state: thread_blocks do not split the grains");
     }
     s.frozen_load.clear();
     s.frozen_rebase.clear();

@@ -23,18 +23,27 @@ void balance_blocks(System& s) {
     const int nt = worker_threads(s);
     const std::size_t n = s.particles.size();
     const NeighborList& nl = s.neighbors;
+    const Particles& p = s.particles;
     s.block_start.resize(static_cast<std::size_t>(nt) + 1);
     for (int t = 0; t <= nt; ++t) s.block_start[static_cast<std::size_t>(t)] = block_begin(n, t, nt);
-    if (nt == 1 || nl.offset.size() != n + 1) return;  // no list for these grains: equal counts
-    // A grain's own work (drift, kick, walls) costs about three listed pairs' screening plus
-    // their share of contacts (a profile of the bench scene, forces.cpp).
-    constexpr std::int64_t kPerGrain = 3;
-    const std::int64_t total = static_cast<std::int64_t>(n) * kPerGrain + nl.offset[n];
-    int t = 1;
-    for (std::size_t i = 0; i < n && t < nt; ++i) {
-        const std::int64_t done = static_cast<std::int64_t>(i + 1) * kPerGrain + nl.offset[i + 1];
-        while (t < nt && done * nt >= total * t) s.block_start[static_cast<std::size_t>(t++)] = i + 1;
+    if (nt == 1 || nl.offset.size() != n + 1 || nl.maybe_active.size() != nl.partner.size())
+        return;  // no list for these grains: equal counts
+    // Work of grain i in units of one listed pair's screening, from a profile of the bench scene
+    // (one thread): drift, kick and the wall checks cost about 3; a pair that touches (gathered,
+    // evaluated in the SIMD lanes, scattered) about 4 more than screening it; a floor or cone
+    // contact (the scalar law) about 5. Without the contacts the bottom of a bed, which holds
+    // the floor contacts and the densest contact network, was 20 % slower than the top.
+    constexpr std::int64_t kPerGrain = 3, kPerTouching = 4, kPerWallContact = 5;
+    std::vector<std::int64_t> done(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        std::int64_t w = kPerGrain + (nl.offset[i + 1] - nl.offset[i]);
+        for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k) w += kPerTouching * nl.maybe_active[k];
+        w += kPerWallContact * (p.floor_history[i].active() + p.cone_history[i].active());
+        done[i + 1] = done[i] + w;
     }
+    int t = 1;
+    for (std::size_t i = 0; i < n && t < nt; ++i)
+        while (t < nt && done[i + 1] * nt >= done[n] * t) s.block_start[static_cast<std::size_t>(t++)] = i + 1;
 }
 
 void ensure_blocks(System& s) {

@@ -128,17 +128,19 @@ std::string read_text(const fs::path& p) {
 // Killed once a checkpoint holds part of the push, then resumed: the run equals an
 // uninterrupted one bit for bit.
 void kill_nine_then_resume(const std::string& scene, const std::string& tag,
-                           const std::function<void(const RunReader&)>& check = {}) {
+                           const std::function<void(const RunReader&)>& check = {},
+                           int threads = 1) {
     const fs::path d = temp_dir(tag);
     const fs::path ref = d / "ref.h5", out = d / "run.h5", ck = d / "run.h5.checkpoint";
+    const std::string nt = std::to_string(threads);
     const auto r0 =
-        run("--quiet --threads 1 --checkpoint-every 0 simulate " + scene + " -o " + ref.string());
+        run("--quiet --threads " + nt + " --checkpoint-every 0 simulate " + scene + " -o " + ref.string());
     ASSERT_EQ(r0.status, 0) << r0.output;
     EXPECT_FALSE(fs::exists(d / "ref.h5.checkpoint"));  // a finished run removes its checkpoint
 
     // A checkpoint every 0.1 s of wall time; killed once one holds part of the push.
     const pid_t pid = spawn(
-        {"--threads", "1", "--checkpoint-every", "0.1", "simulate", scene, "-o", out.string()},
+        {"--threads", nt, "--checkpoint-every", "0.1", "simulate", scene, "-o", out.string()},
         d / "killed.log");
     const bool ready = wait_for(pid, [&] { return checkpointed_push_steps(ck) > 0; });
     kill(pid, SIGKILL);
@@ -152,7 +154,7 @@ void kill_nine_then_resume(const std::string& scene, const std::string& tag,
     const std::int64_t saved = checkpointed_push_steps(ck);
     std::printf("killed with %lld push steps checkpointed\n", static_cast<long long>(saved));
 
-    const auto r1 = run("--threads 1 --checkpoint-every 0.1 simulate " + scene + " -o " +
+    const auto r1 = run("--threads " + nt + " --checkpoint-every 0.1 simulate " + scene + " -o " +
                         out.string() + " --resume");
     ASSERT_EQ(r1.status, 0) << r1.output;
     EXPECT_NE(r1.output.find("resuming from the checkpoint"), std::string::npos) << r1.output;
@@ -164,6 +166,11 @@ void kill_nine_then_resume(const std::string& scene, const std::string& tag,
 
 TEST(Checkpoint, KillNineAfterACheckpointThenResumeEqualsAnUninterruptedRun) {
     kill_nine_then_resume(kScene, "kill");
+}
+
+// On two threads the blocks of the last list build order the sums; the checkpoint keeps them.
+TEST(Checkpoint, KillNineOnTwoThreadsResumesToTheSameRun) {
+    kill_nine_then_resume(kScene, "kill_two_threads", {}, 2);
 }
 
 // The same with far-field freezing and release: the frozen grains' load baselines and the

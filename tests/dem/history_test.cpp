@@ -116,9 +116,8 @@ TEST(History, TwoThreadRunsAreBitwiseReproducible) {
     System a = start(), b = start();
     advance(a, 1250);
     advance(b, 1250);
-    // A resumed run: the state without the thread blocks and scratch, as a state file holds it.
+    // A resumed run: the state with its thread blocks but no scratch, as a state file holds it.
     System c = b;
-    c.block_start.clear();
     c.scratch.clear();
     for (System* s : {&a, &b, &c}) advance(*s, 1250);
     EXPECT_EQ(worker_threads(a), 2);
