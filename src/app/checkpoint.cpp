@@ -150,6 +150,8 @@ void save_checkpoint(const std::string& dir, const Checkpoint& c, const dem::Sys
 }
 
 namespace {
+Checkpoint read_header_fields(hid_t f, const std::string& path);
+
 Checkpoint read_header(hid_t f, const std::string& path) {
     const InputLocation where{path, 0, ""};
     if (!h5::has_attr(f, "format") || h5::read_attr_string(f, "format") != "conepen-checkpoint")
@@ -160,6 +162,14 @@ Checkpoint read_header(hid_t f, const std::string& path) {
         throw InputError({path, 0, "format_version"}, std::to_string(version),
                          "checkpoint written by another conepen format",
                          fmt::format("format_version = {}", kCheckpointFormatVersion));
+    try {
+        return read_header_fields(f, path);
+    } catch (const RuntimeFailure& e) {  // a field missing or unreadable
+        throw InputError(where, "", std::string("damaged or incomplete checkpoint: ") + e.what());
+    }
+}
+
+Checkpoint read_header_fields(hid_t f, const std::string& path) {
     Checkpoint c;
     c.threads = static_cast<int>(h5::read_attr_int(f, "threads"));
     c.conepen_version = h5::read_attr_string(f, "conepen_version");

@@ -26,7 +26,9 @@
 namespace conepen::app {
 
 // 2: the push state keeps the running peak overlap and the count of frozen grains.
-inline constexpr int kCheckpointFormatVersion = 2;
+// 3: and the count of released grains (required since far-field release), and the state the
+//    threads' blocks of the last list build (state_file.cpp).
+inline constexpr int kCheckpointFormatVersion = 3;
 
 // Everything of a run in progress but the System (which travels beside it).
 struct Checkpoint {

@@ -16,6 +16,7 @@
 #include <iterator>
 #include <thread>
 
+#include "app/checkpoint.hpp"
 #include "io/h5.hpp"
 #include "io/run_file.hpp"
 #include "run_conepen.hpp"
@@ -243,13 +244,18 @@ TEST(Checkpoint, ResumeWithoutACheckpointIsRefused) {
 
 // A checkpoint folder left by a conepen of another checkpoint format (here: format_version 1,
 // whose push state lacks the running peak overlap).
-void plant_old_checkpoint(const fs::path& dir) {
+// A checkpoint header of format `version` and nothing else: another format (version 1), or the
+// current one with its fields missing.
+// The format the engine writes.
+constexpr std::int64_t kCheckpointFormatVersionForTests = app::kCheckpointFormatVersion;
+
+void plant_old_checkpoint(const fs::path& dir, std::int64_t version = 1) {
     fs::create_directories(dir);
     const std::string state = (dir / "state.h5").string();
     h5::Handle f(H5Fcreate(state.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
     ASSERT_TRUE(f.valid());
     h5::write_attr(f.get(), "format", std::string("conepen-checkpoint"));
-    h5::write_attr(f.get(), "format_version", std::int64_t{1});
+    h5::write_attr(f.get(), "format_version", version);
 }
 
 TEST(Checkpoint, CheckpointOfAnotherFormatIsRefusedByResumeAndReplacedByAStudy) {
@@ -258,7 +264,9 @@ TEST(Checkpoint, CheckpointOfAnotherFormatIsRefusedByResumeAndReplacedByAStudy) 
     const auto r = run("--quiet simulate " + kScene + " -o " + (d / "run.h5").string() + " --resume");
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("another conepen format"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("format_version = 2"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("format_version = " + std::to_string(kCheckpointFormatVersionForTests)),
+              std::string::npos)
+        << r.output;
     EXPECT_TRUE(fs::exists(d / "run.h5.checkpoint" / "state.h5"));  // nothing lost
 
     // A study does not insist: it notes why and runs the scene afresh.
@@ -282,6 +290,39 @@ frames_per_run = 1
     EXPECT_NE(s.output.find("is not used"), std::string::npos) << s.output;
     EXPECT_TRUE(fs::exists(study / "B_cone60" / "summary.json"));
     EXPECT_FALSE(fs::exists(study / "B_cone60" / "run.h5.checkpoint"));
+    fs::remove_all(d);
+}
+
+// A checkpoint that claims the current format but lacks its fields (a format change that
+// forgot its version, a damaged file) is an input problem with a reason, not a failed run:
+// --resume refuses it, a study starts the run afresh.
+TEST(Checkpoint, IncompleteCheckpointIsRefusedByResumeAndReplacedByAStudy) {
+    const fs::path d = temp_dir("incomplete");
+    plant_old_checkpoint(d / "run.h5.checkpoint", kCheckpointFormatVersionForTests);
+    const auto r = run("--quiet simulate " + kScene + " -o " + (d / "run.h5").string() + " --resume");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("damaged or incomplete checkpoint"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(d / "run.h5.checkpoint" / "state.h5"));  // nothing lost
+
+    std::ofstream(d / "one.toml") << R"(name = "one"
+materials = ["B"]
+cones = ["cone60"]
+[fidelity]
+grain_scale = 2.5
+cone_scale = 0.19
+width = "40 mm"
+height = "20 mm"
+youngs_modulus = "0.1 GPa"
+speed = "0.1 m/s"
+dt_rayleigh = 0.4
+frames_per_run = 1
+)";
+    const fs::path study = d / "study";
+    plant_old_checkpoint(study / "B_cone60" / "run.h5.checkpoint", kCheckpointFormatVersionForTests);
+    const auto s = run("--threads 1 study " + (d / "one.toml").string() + " -o " + study.string());
+    ASSERT_EQ(s.status, 0) << s.output;
+    EXPECT_NE(s.output.find("damaged or incomplete checkpoint"), std::string::npos) << s.output;
+    EXPECT_TRUE(fs::exists(study / "B_cone60" / "summary.json"));
     fs::remove_all(d);
 }
 
