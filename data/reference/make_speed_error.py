@@ -56,7 +56,11 @@ def run_rung(conepen, rung, work, reuse):
     study = HERE / "ladder" / f"{rung}.toml"
     if reuse and (out / "study.json").is_file():
         return out
-    out.mkdir(parents=True, exist_ok=True)
+    # A study keeps the runs it finds complete for the same scene, whatever engine made them:
+    # without --reuse every rung starts empty (the beds' cache, shared, stays).
+    if out.exists():
+        shutil.rmtree(out)
+    out.mkdir(parents=True)
     beds = work / "beds"
     beds.mkdir(parents=True, exist_ok=True)
     link = out / "beds"
