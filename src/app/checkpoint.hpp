@@ -26,8 +26,8 @@
 namespace conepen::app {
 
 // 2: the push state keeps the running peak overlap and the count of frozen grains.
-// 3: and the count of released grains (required since far-field release), and the state the
-//    threads' blocks of the last list build (state_file.cpp).
+// 3: and the count of released grains (required since far-field release); the state keeps
+//    the threads' blocks of the last list build (state_file.cpp).
 inline constexpr int kCheckpointFormatVersion = 3;
 
 // Everything of a run in progress but the System (which travels beside it).

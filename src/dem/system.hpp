@@ -133,9 +133,10 @@ inline BlockRange thread_block(const System& s, int t, int nt) {
 }
 
 // Splits the grains into worker_threads(s) contiguous blocks of equal estimated work: a
-// constant per grain plus its listed pairs. A function of the list and the thread count only,
-// so a run resumed from a state file gets the blocks it had. Called after each list build;
-// ensure_blocks redoes it when the thread count or the grains changed since.
+// constant per grain, its listed pairs, and its contacts at the build. The contacts change
+// after the build, so state files keep the blocks (a resumed run must not recompute them).
+// Called after each list build; ensure_blocks redoes it when the thread count or the grains
+// changed since.
 void balance_blocks(System& s);
 void ensure_blocks(System& s);
 

@@ -258,19 +258,10 @@ void plant_old_checkpoint(const fs::path& dir, std::int64_t version = 1) {
     h5::write_attr(f.get(), "format_version", version);
 }
 
-TEST(Checkpoint, CheckpointOfAnotherFormatIsRefusedByResumeAndReplacedByAStudy) {
-    const fs::path d = temp_dir("format");
-    plant_old_checkpoint(d / "run.h5.checkpoint");
-    const auto r = run("--quiet simulate " + kScene + " -o " + (d / "run.h5").string() + " --resume");
-    EXPECT_EQ(r.status, 2) << r.output;
-    EXPECT_NE(r.output.find("another conepen format"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("format_version = " + std::to_string(kCheckpointFormatVersionForTests)),
-              std::string::npos)
-        << r.output;
-    EXPECT_TRUE(fs::exists(d / "run.h5.checkpoint" / "state.h5"));  // nothing lost
-
-    // A study does not insist: it notes why and runs the scene afresh.
-    std::ofstream(d / "one.toml") << R"(name = "one"
+// A study of one small run (Type B, 60 deg), for the tests of what a study does with a
+// checkpoint it cannot use.
+void write_one_run_study(const fs::path& path) {
+    std::ofstream(path) << R"(name = "one"
 materials = ["B"]
 cones = ["cone60"]
 [fidelity]
@@ -283,6 +274,21 @@ speed = "0.1 m/s"
 dt_rayleigh = 0.4
 frames_per_run = 1
 )";
+}
+
+TEST(Checkpoint, CheckpointOfAnotherFormatIsRefusedByResumeAndReplacedByAStudy) {
+    const fs::path d = temp_dir("format");
+    plant_old_checkpoint(d / "run.h5.checkpoint");
+    const auto r = run("--quiet simulate " + kScene + " -o " + (d / "run.h5").string() + " --resume");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("another conepen format"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("format_version = " + std::to_string(kCheckpointFormatVersionForTests)),
+              std::string::npos)
+        << r.output;
+    EXPECT_TRUE(fs::exists(d / "run.h5.checkpoint" / "state.h5"));  // nothing lost
+
+    // A study does not insist: it notes why and runs the scene afresh.
+    write_one_run_study(d / "one.toml");
     const fs::path study = d / "study";
     plant_old_checkpoint(study / "B_cone60" / "run.h5.checkpoint");
     const auto s = run("--threads 1 study " + (d / "one.toml").string() + " -o " + study.string());
@@ -304,19 +310,7 @@ TEST(Checkpoint, IncompleteCheckpointIsRefusedByResumeAndReplacedByAStudy) {
     EXPECT_NE(r.output.find("damaged or incomplete checkpoint"), std::string::npos) << r.output;
     EXPECT_TRUE(fs::exists(d / "run.h5.checkpoint" / "state.h5"));  // nothing lost
 
-    std::ofstream(d / "one.toml") << R"(name = "one"
-materials = ["B"]
-cones = ["cone60"]
-[fidelity]
-grain_scale = 2.5
-cone_scale = 0.19
-width = "40 mm"
-height = "20 mm"
-youngs_modulus = "0.1 GPa"
-speed = "0.1 m/s"
-dt_rayleigh = 0.4
-frames_per_run = 1
-)";
+    write_one_run_study(d / "one.toml");
     const fs::path study = d / "study";
     plant_old_checkpoint(study / "B_cone60" / "run.h5.checkpoint", kCheckpointFormatVersionForTests);
     const auto s = run("--threads 1 study " + (d / "one.toml").string() + " -o " + study.string());
