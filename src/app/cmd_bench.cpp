@@ -43,7 +43,7 @@ double bytes_per_grain(const dem::System& s) {
          bytes(nl.history) + bytes(nl.reference_position) + bytes(nl.r_eff) +
          bytes(nl.sqrt_m_eff) + bytes(nl.inv_r_min) + bytes(nl.maybe_active);
     b += bytes(s.scratch);
-    for (const auto& t : s.scratch) b += bytes(t.cross) + bytes(t.touching);
+    for (const auto& t : s.scratch) b += bytes(t.cross) + bytes(t.touching) + t.lanes.heap_bytes();
     return static_cast<double>(b) / std::max<std::size_t>(1, p.size());
 }
 

@@ -37,7 +37,7 @@ public:
         data_.assign(capacity_ * kFields, 0.0);
     }
     double* operator[](Field f) { return data_.data() + static_cast<std::size_t>(f) * capacity_; }
-    std::size_t capacity() const { return capacity_; }
+    std::size_t heap_bytes() const { return data_.capacity() * sizeof(double); }
 
 private:
     std::vector<double> data_;
