@@ -77,10 +77,22 @@ void EnergyWatch::start(const System& s) {
 void EnergyWatch::after_step(const System& s) {
     if (settings_.check_every <= 0) return;
     if (!started_) start(s);
+    accumulate_work(s);
+    if (s.step % settings_.check_every == 0) check(s);
+}
+
+void EnergyWatch::accumulate_work(const System& s) noexcept {
+    if (settings_.check_every <= 0) return;
     const double power = cone_power(s);
     work_ += 0.5 * (power_ + power) * s.dt;
     power_ = power;
-    if (s.step % settings_.check_every == 0) check(s);
+}
+
+std::int64_t EnergyWatch::steps_to_check(const System& s) const {
+    if (settings_.check_every <= 0) return 0;
+    const std::int64_t every = settings_.check_every;
+    const std::int64_t r = s.step % every;
+    return every - (r < 0 ? r + every : r);
 }
 
 void EnergyWatch::check(const System& s) {

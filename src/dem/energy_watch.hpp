@@ -61,6 +61,11 @@ class EnergyWatch {
     // check_every) compares the energy with the last check and throws RuntimeFailure, naming
     // the step and the energies, when it grew by more than the tolerance.
     void after_step(const System& s);
+    // The first half of after_step: the cone's work of the step just done, no check. Reads
+    // s.last, s.cone and s.dt only, so it can run as an advance() StepHook; call start first.
+    void accumulate_work(const System& s) noexcept;
+    // The steps from s.step to the next check step (check_every when s.step is one; 0: off).
+    std::int64_t steps_to_check(const System& s) const;
     // A check now, whatever the step: for loops that advance many steps at a time while the
     // cone does no work (bed settling: `advance(s, n); watch.check(s);`).
     void check(const System& s);

@@ -238,7 +238,7 @@ bool force_pass_failed(const System& s, int nt) {
     return false;
 }
 
-void force_pass_publish(System& s, int nt) {
+void publish_observables(System& s, int nt) noexcept {
     StepObservables obs;
     OverlapRecord w;
     for (int t = 0; t < nt; ++t) {
@@ -247,6 +247,14 @@ void force_pass_publish(System& s, int nt) {
         obs.floor_force += f.floor_force;
         obs.contact_count += f.contacts;
         if (f.worst.ratio > w.ratio) w = f.worst;
+    }
+    obs.max_overlap_ratio = w.ratio;
+    s.last = obs;
+}
+
+void force_pass_publish(System& s, int nt) {
+    for (int t = 0; t < nt; ++t) {
+        const ForceTally& f = s.scratch[static_cast<std::size_t>(t)].tally;
         if (f.inside_id >= 0)
             throw RuntimeFailure(fmt::format(
                 "unstable at step {} (t = {:.6g} s): grain {} has its centre inside the cone; "
@@ -258,8 +266,12 @@ void force_pass_publish(System& s, int nt) {
                 "holds still; raise numerics.freeze_beyond (or set it to 0)",
                 s.step, s.time, f.frozen_hit_id));
     }
-    obs.max_overlap_ratio = w.ratio;
-    s.last = obs;
+    publish_observables(s, nt);
+    OverlapRecord w;
+    for (int t = 0; t < nt; ++t) {
+        const OverlapRecord& o = s.scratch[static_cast<std::size_t>(t)].tally.worst;
+        if (o.ratio > w.ratio) w = o;
+    }
     if (w.ratio > s.max_overlap_ratio) {
         const std::string other = w.id_j == -1   ? "the floor"
                                   : w.id_j == -2 ? "the cone"

@@ -143,55 +143,135 @@ AfterDrift drift_phase(System& s, int t, int nt, double lim2, std::int64_t& bad)
 }
 
 // Phase 2: forces, the cross-block contributions, and the closing half kick (skipped when the
-// force pass failed: the run stops there).
-void force_phase(System& s, int t, int nt) {
+// force pass failed: the run stops there). False when it failed, for every thread alike.
+bool force_phase(System& s, int t, int nt) {
     force_pass_local(s, t, nt);
     team_barrier(nt);
     force_pass_apply_cross(s, t, nt);
-    if (force_pass_failed(s, nt)) return;
+    if (force_pass_failed(s, nt)) return false;
     const BlockRange b = thread_block(s, t, nt);
     kick(s, b.first, b.last);
+    return true;
 }
 
-// One step; the threads stay in one parallel region for it unless the list is rebuilt.
-void step(System& s, int nt, double lim2) {
-    const std::int64_t step0 = s.step;
-    const double time0 = s.time, tip0 = s.cone.tip_z;
+// The clock and the cone at the start of a step, to undo the step's advance when a grain is
+// reported bad (the report names the step that started, the state before its drift).
+struct StepStart {
+    std::int64_t step;
+    double time, tip_z;
+};
+
+StepStart begin_step(System& s) {
+    const StepStart b{s.step, s.time, s.cone.tip_z};
     if (s.cone.active) s.cone.tip_z += s.dt * s.cone.velocity.z;
     s.time += s.dt;
     ++s.step;
-    AfterDrift next = AfterDrift::forces;
-    std::int64_t bad = -1;
+    return b;
+}
+
+[[noreturn]] void undo_and_report(System& s, const StepStart& b, std::int64_t bad) {
+    s.step = b.step;
+    s.time = b.time;
+    s.cone.tip_z = b.tip_z;
+    report_bad_grain(s, static_cast<std::size_t>(bad));
+}
+
+// Finishes a step whose drift asked for a new list: rebuild, then the force pass on the new
+// blocks.
+void rebuild_and_force(System& s, int nt) {
+    rebuild(s);
     if (nt == 1) {
-        next = drift_phase(s, 0, 1, lim2, bad);
-        if (next == AfterDrift::forces) force_phase(s, 0, 1);
+        force_phase(s, 0, 1);
     } else {
 #pragma omp parallel num_threads(nt)
-        {
-            const int t = omp_get_thread_num();
-            std::int64_t b = -1;
-            const AfterDrift a = drift_phase(s, t, nt, lim2, b);
-            if (a == AfterDrift::forces) force_phase(s, t, nt);
-            if (t == 0) next = a, bad = b;
-        }
-    }
-    if (next == AfterDrift::bad_grain) {
-        // Reported at the step that started, as before the drift.
-        s.step = step0;
-        s.time = time0;
-        s.cone.tip_z = tip0;
-        report_bad_grain(s, static_cast<std::size_t>(bad));
-    }
-    if (next == AfterDrift::rebuild) {
-        rebuild(s);
-        if (nt == 1) {
-            force_phase(s, 0, 1);
-        } else {
-#pragma omp parallel num_threads(nt)
-            force_phase(s, omp_get_thread_num(), nt);
-        }
+        force_phase(s, omp_get_thread_num(), nt);
     }
     force_pass_publish(s, nt);
+}
+
+void advance_one_thread(System& s, std::int64_t steps, double lim2, const StepHook& hook) {
+    for (std::int64_t k = 0; k < steps; ++k) {
+        const StepStart b = begin_step(s);
+        std::int64_t bad = -1;
+        const AfterDrift next = drift_phase(s, 0, 1, lim2, bad);
+        if (next == AfterDrift::bad_grain) undo_and_report(s, b, bad);
+        if (next == AfterDrift::rebuild) {
+            rebuild_and_force(s, 1);
+        } else {
+            force_phase(s, 0, 1);
+            force_pass_publish(s, 1);
+        }
+        if (hook) hook(s);
+    }
+}
+
+// Why a team run of steps ended before its last step was complete.
+enum class TeamStop { done, rebuild, bad_grain, force_failed };
+
+struct TeamRun {
+    std::int64_t completed = 0;  // steps finished inside the team
+    TeamStop stop = TeamStop::done;
+    StepStart started{};         // the step that stopped the team (rebuild, bad grain)
+    std::int64_t bad = -1;
+};
+
+// Up to `steps` steps with the threads in one parallel region: two barriers a step (after the
+// drift, after the blocks' own force sums) and no team start or join. Every thread takes the
+// same branch from the shared scratch, so all leave the loop at the same step. A step that
+// needs a rebuild or failed leaves the region; the caller finishes or reports it. Thread 0
+// owns the clock, the cone and the published observables: it writes them at a step's start,
+// while the others are past the last reads of the step before (the force sums, behind the
+// second barrier), and the next force pass reads them behind the first.
+TeamRun advance_team(System& s, int nt, std::int64_t steps, double lim2, const StepHook& hook) {
+    TeamRun run;
+#pragma omp parallel num_threads(nt)
+    {
+        const int t = omp_get_thread_num();
+        for (std::int64_t k = 0; k < steps; ++k) {
+            if (t == 0) run.started = begin_step(s);
+            std::int64_t bad = -1;
+            const AfterDrift a = drift_phase(s, t, nt, lim2, bad);
+            if (a != AfterDrift::forces) {
+                if (t == 0) {
+                    run.stop = a == AfterDrift::rebuild ? TeamStop::rebuild : TeamStop::bad_grain;
+                    run.bad = bad;
+                }
+                break;
+            }
+            if (!force_phase(s, t, nt)) {
+                if (t == 0) run.stop = TeamStop::force_failed;
+                break;
+            }
+            if (t == 0) {
+                publish_observables(s, nt);
+                if (hook) hook(s);
+                run.completed = k + 1;
+            }
+        }
+    }
+    return run;
+}
+
+void advance_threads(System& s, int nt, std::int64_t steps, double lim2, const StepHook& hook) {
+    std::int64_t left = steps;
+    while (left > 0) {
+        const TeamRun run = advance_team(s, nt, left, lim2, hook);
+        left -= run.completed;
+        switch (run.stop) {
+            case TeamStop::done:
+                return;
+            case TeamStop::bad_grain:
+                undo_and_report(s, run.started, run.bad);
+            case TeamStop::force_failed:
+                publish_observables(s, nt);  // throws the failure's report
+                throw RuntimeFailure("force pass failed without a reason");  // unreachable
+            case TeamStop::rebuild:
+                rebuild_and_force(s, nt);
+                if (hook) hook(s);
+                --left;
+                break;
+        }
+    }
 }
 
 }  // namespace
@@ -203,12 +283,15 @@ void initialize(System& s) {
     compute_forces(s);
 }
 
-void advance(System& s, std::int64_t steps) {
+void advance(System& s, std::int64_t steps, const StepHook& hook) {
     const double lim2 = 0.25 * s.neighbors.skin * s.neighbors.skin;
     const int nt = worker_threads(s);
     ensure_scratch(s, nt);
     ensure_blocks(s);
-    for (std::int64_t k = 0; k < steps; ++k) step(s, nt, lim2);
+    if (nt == 1)
+        advance_one_thread(s, steps, lim2, hook);
+    else
+        advance_threads(s, nt, steps, lim2, hook);
 }
 
 double kinetic_energy(const System& s) {

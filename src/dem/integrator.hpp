@@ -7,14 +7,23 @@
 // has moved more than half the skin, and the grains are re-sorted by cell every few builds.
 #pragma once
 
+#include <functional>
+
 #include "dem/system.hpp"
 
 namespace conepen::dem {
 
 // Builds the neighbour list and evaluates the forces of the initial state.
 void initialize(System& s);
-// Advances by `steps` time steps.
-void advance(System& s, std::int64_t steps);
+// Called after every completed step of advance(). With several threads it runs on one of them
+// while the others go on with the next step's drift, so it may read only the observables
+// (s.last), the clock (s.step, s.time) and the cone, and must not throw.
+using StepHook = std::function<void(const System&)>;
+
+// Advances by `steps` time steps. With several threads the team stays in one parallel region
+// across the steps and leaves it only to rebuild the neighbour list; the result is that of
+// `steps` single steps, bit for bit (tests/dem/threads_test.cpp).
+void advance(System& s, std::int64_t steps, const StepHook& hook = {});
 // Total translational + rotational kinetic energy [J].
 double kinetic_energy(const System& s);
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 #include "core/time_step.hpp"
@@ -136,6 +137,48 @@ void emit_sample(const System& s, const BedReport& bed, PenetrationState& st,
                   kinetic_energy(s), s.last.contact_count, overlap});
 }
 
+// Steps from a count k to the next multiple of `every` (every when k is one).
+std::int64_t to_multiple(std::int64_t k, std::int64_t every) { return every - k % every; }
+
+// Steps until a clock that grows by `per_step` a step reaches `target`, less one for the
+// rounding of the clock's running sum (so a chunk never passes the step that reaches it).
+std::int64_t steps_before(double now, double target, double per_step) {
+    if (!(per_step > 0)) return std::numeric_limits<std::int64_t>::max();
+    const double m = std::ceil((target - now) / per_step) - 1;
+    return m < 1 ? 1 : m > 1e15 ? std::numeric_limits<std::int64_t>::max()
+                                : static_cast<std::int64_t>(m);
+}
+
+// The longest run of steps the penetration loop may take in one advance() before its body
+// is due: only its last step can be a sample, a release check, an energy check, a progress
+// report or a frame, so the body runs there and the steps before it need only the StepHook.
+// kMaxChunk keeps stop requests and checkpoints (checked by the body) within a few ms.
+constexpr std::int64_t kMaxChunk = 200;
+
+struct ChunkEvents {
+    std::int64_t total, every, progress_every;
+    bool release, progress;
+    const std::vector<double>& depths;
+    const std::vector<double>& times;
+};
+
+std::int64_t chunk_length(const System& s, const BedReport& bed, const PenetrationState& st,
+                          const ChunkEvents& ev, const EnergyWatch& watch) {
+    const std::int64_t k = st.steps_done;
+    std::int64_t n = std::min({kMaxChunk, ev.total - k, to_multiple(k, ev.every)});
+    if (ev.release) n = std::min(n, to_multiple(k, kReleaseCheckEvery));
+    if (ev.progress) n = std::min(n, to_multiple(k, ev.progress_every));
+    if (const std::int64_t c = watch.steps_to_check(s); c > 0) n = std::min(n, c);
+    if (static_cast<std::size_t>(st.next_frame) < ev.depths.size() && s.cone.active)
+        n = std::min(n, steps_before(bed.surface_z - s.cone.tip_z,
+                                     ev.depths[st.next_frame] - 1e-12,
+                                     -s.cone.velocity.z * s.dt));
+    if (static_cast<std::size_t>(st.next_time) < ev.times.size())
+        n = std::min(n, steps_before(s.time - st.start_time, ev.times[st.next_time] - 1e-15,
+                                     s.dt));
+    return std::max<std::int64_t>(n, 1);
+}
+
 }  // namespace
 
 PenetrationState begin_penetration(System& s, const Scene& sc, const BedReport& bed,
@@ -196,7 +239,7 @@ PenetrationState begin_penetration(System& s, const Scene& sc, const BedReport& 
 
 bool continue_penetration(System& s, const Scene& sc, const BedReport& bed,
                           PenetrationState& st, const PenetrationHooks& hooks,
-                          const EnergyWatchSettings& watch_settings) {
+                          const EnergyWatchSettings& watch_settings, EnergyWatchStats* stats) {
     const std::vector<double> depths = sorted_frame_depths(sc, st.final_depth);
     std::vector<double> times = sc.outputs.frame_times;
     std::sort(times.begin(), times.end());
@@ -209,7 +252,21 @@ bool continue_penetration(System& s, const Scene& sc, const BedReport& bed,
     watch.start(s);
     const double release = st.frozen_grains > 0 ? sc.numerics.freeze_release : 0.0;
     bool rebase_watch = false;
+    const ChunkEvents events{total,   every, progress_every, release > 0, bool(hooks.progress),
+                             depths, times};
+    // The steps of a chunk before its last only add to the energy watch's cone work and to
+    // the peak overlap since the last sample, as the body below would.
+    const StepHook plain_step = [&](const System& sys) {
+        watch.accumulate_work(sys);
+        st.overlap_since_sample = std::max(st.overlap_since_sample, sys.last.max_overlap_ratio);
+    };
     while (st.steps_done < total) {
+        // After a release the watch takes a new baseline after the next step: one step then.
+        const std::int64_t n = rebase_watch ? 1 : chunk_length(s, bed, st, events, watch);
+        if (n > 1) {
+            advance(s, n - 1, plain_step);
+            st.steps_done += n - 1;
+        }
         advance(s, 1);
         if (rebase_watch) {
             // Released grains bring their weight's potential energy and the springs of their
@@ -239,6 +296,7 @@ bool continue_penetration(System& s, const Scene& sc, const BedReport& bed,
             hooks.progress(static_cast<double>(k1) / total);
         if (hooks.keep_going && !hooks.keep_going(s)) break;
     }
+    if (stats) *stats = {watch.checks(), watch.largest_relative_growth()};
     return st.finished();
 }
 
@@ -246,8 +304,8 @@ PenetrationReport run_penetration(System& s, const Scene& sc, const BedReport& b
                                   const PenetrationHooks& hooks,
                                   const EnergyWatchSettings& watch) {
     PenetrationState st = begin_penetration(s, sc, bed, hooks);
-    continue_penetration(s, sc, bed, st, hooks, watch);
     PenetrationReport rep;
+    continue_penetration(s, sc, bed, st, hooks, watch, &rep.energy);
     rep.steps = st.steps_done;
     rep.start_tip_z = st.start_tip_z;
     rep.final_depth = st.final_depth;

@@ -13,6 +13,7 @@
 // and moves down at the scene's speed until z_p = z_s - z_tip reaches the final depth.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -67,14 +68,23 @@ struct PenetrationHooks {
     std::function<void(const PenetrationSample&)> sample;           // every force_every steps
     std::function<void(const System&, double tip_depth)> frame;      // at the frame depths
     std::function<void(double fraction_done)> progress;              // now and then
-    // After every step, once its sample and frames are out: false stops the loop at this step
-    // boundary (continue_penetration then returns with the state ready to be saved).
+    // After each run of steps the loop advances in one call (at most 200 steps, ending at every
+    // sample, frame, release and energy check), once its sample and frames are out: false
+    // stops the loop at this step boundary (continue_penetration then returns with the state
+    // ready to be saved).
     std::function<bool(const System&)> keep_going;
+};
+
+// What the energy watch of a push saw (dem/energy_watch.hpp).
+struct EnergyWatchStats {
+    std::int64_t checks = 0;
+    double largest_relative_growth = -INFINITY;  // growth / (E_kin + E_elastic + |W|) [-]
 };
 
 struct PenetrationReport {
     std::int64_t steps = 0;
     double start_tip_z = 0, final_depth = 0;
+    EnergyWatchStats energy;
 };
 
 // What the penetration loop carries from step to step besides the System: with it and the
@@ -99,10 +109,12 @@ struct PenetrationState {
 PenetrationState begin_penetration(System& s, const Scene& sc, const BedReport& bed,
                                    const PenetrationHooks& hooks);
 // Pushes until the final depth or until hooks.keep_going says stop; returns st.finished().
-// An EnergyWatch with `watch` runs alongside (started afresh on each call).
+// An EnergyWatch with `watch` runs alongside (started afresh on each call); what it saw goes
+// to `stats` when given.
 bool continue_penetration(System& s, const Scene& sc, const BedReport& bed,
                           PenetrationState& st, const PenetrationHooks& hooks,
-                          const EnergyWatchSettings& watch = {});
+                          const EnergyWatchSettings& watch = {},
+                          EnergyWatchStats* stats = nullptr);
 // begin_penetration, then continue_penetration to the end.
 PenetrationReport run_penetration(System& s, const Scene& sc, const BedReport& bed,
                                   const PenetrationHooks& hooks,

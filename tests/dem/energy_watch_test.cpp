@@ -55,18 +55,12 @@ TEST(EnergyWatch, QuietOnHealthyPenetrationAtDefaultAndLargestDt) {
         EnergyWatchSettings measure;
         measure.check_every = 200;
         measure.relative_tolerance = 1e9;  // record, never fire
-        EnergyWatch w(measure);
-        w.start(p.system);
-        PenetrationHooks hooks;
-        hooks.keep_going = [&](const System& s) {
-            w.after_step(s);
-            return true;
-        };
-        run_penetration(p.system, p.scene, p.bed, hooks);
+        const EnergyWatchStats w =
+            run_penetration(p.system, p.scene, p.bed, PenetrationHooks{}, measure).energy;
         std::printf("dt = %.2f T_R: %lld checks, largest relative growth %.4f\n", dtr,
-                    static_cast<long long>(w.checks()), w.largest_relative_growth());
-        EXPECT_GT(w.checks(), 5);
-        EXPECT_LT(w.largest_relative_growth(), EnergyWatchSettings{}.relative_tolerance);
+                    static_cast<long long>(w.checks), w.largest_relative_growth);
+        EXPECT_GT(w.checks, 5);
+        EXPECT_LT(w.largest_relative_growth, EnergyWatchSettings{}.relative_tolerance);
     }
 }
 

@@ -93,5 +93,54 @@ TEST(Threads, BadGrainIsReportedAsWithOneThread) {
     EXPECT_EQ(a, b);
 }
 
+// advance() keeps a team of threads in one parallel region over many steps and leaves it only
+// to rebuild the list. Advancing 400 steps in one call must give the bits of 400 calls of one
+// step each (a team started and joined every step), across the list rebuilds in between: a
+// step lost, repeated or kicked twice at a rebuild would move every grain.
+TEST(Threads, ManyStepsInOneTeamGiveTheBitsOfOneStepAtATime) {
+    System base = falling_bed();
+    base.threads = 2;
+    System whole = base, stepped = base;
+    const int builds0 = base.neighbors.builds;
+    advance(whole, 400);
+    for (int k = 0; k < 400; ++k) advance(stepped, 1);
+    std::printf("%d list builds in 400 steps\n", static_cast<int>(whole.neighbors.builds - builds0));
+    EXPECT_GT(whole.neighbors.builds, builds0);  // the rebuild path is exercised
+    EXPECT_EQ(whole.step, base.step + 400);
+    EXPECT_EQ(whole.step, stepped.step);
+    EXPECT_EQ(whole.time, stepped.time);
+    EXPECT_EQ(whole.neighbors.builds, stepped.neighbors.builds);
+    auto same = [](const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < whole.particles.size(); ++i)
+        differ += !same(whole.particles.position[i], stepped.particles.position[i]) ||
+                  !same(whole.particles.velocity[i], stepped.particles.velocity[i]) ||
+                  !same(whole.particles.omega[i], stepped.particles.omega[i]);
+    EXPECT_EQ(differ, 0u);
+    EXPECT_EQ(whole.last.contact_count, stepped.last.contact_count);
+    EXPECT_EQ(whole.last.floor_force.z, stepped.last.floor_force.z);
+}
+
+// The overlap guard trips inside a team as it does with one thread: the same step, pair and
+// message. The first drift starts from the same forces, so both see the same overlaps.
+TEST(Threads, OverlapGuardStopsATeamAsItStopsOneThread) {
+    System base = falling_bed();
+    base.max_overlap_ratio = 0.5 * base.last.max_overlap_ratio;
+    auto failure = [&](int threads) {
+        System s = base;
+        s.threads = threads;
+        try {
+            advance(s, 20);
+        } catch (const RuntimeFailure& e) {
+            return std::string(e.what());
+        }
+        return std::string("no failure");
+    };
+    const std::string a = failure(1), b = failure(2);
+    std::printf("%s\n", a.c_str());
+    EXPECT_NE(a.find("of the smaller radius"), std::string::npos) << a;
+    EXPECT_EQ(a, b);
+}
+
 }  // namespace
 }  // namespace conepen::dem
