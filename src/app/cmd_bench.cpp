@@ -193,8 +193,24 @@ int bench_scaling(const std::string& scene_path, int steps, const std::vector<do
 
 }  // namespace
 
+// Per thread: the phases of the steps run in one parallel region (dem::PhaseSeconds), and what
+// the busiest thread's phases leave of the push's wall time.
+void print_phases(const dem::System& s, int threads, double wall) {
+    double busiest = 0;
+    for (int t = 0; t < threads; ++t) {
+        const dem::PhaseSeconds& p = s.scratch[static_cast<std::size_t>(t)].phases;
+        const double sum = p.drift + p.drift_wait + p.forces + p.forces_wait + p.finish;
+        busiest = std::max(busiest, sum);
+        fmt::print("    thread {}: drift {:.3f} s, wait {:.3f} s, forces {:.3f} s, wait {:.3f} s, "
+                   "cross sums + kick {:.3f} s ({} steps)\n",
+                   t, p.drift, p.drift_wait, p.forces, p.forces_wait, p.finish, p.steps);
+    }
+    fmt::print("    outside the phases (list builds, the serial loop): {:.3f} s of {:.3f} s\n",
+               wall - busiest, wall);
+}
+
 int bench(const std::string& scene_path, int steps, double skin, const std::string& cache_dir,
-          const GlobalOptions& g) {
+          bool phases, const GlobalOptions& g) {
     Scene sc = load_scene(scene_path);
     dem::System bed_system = dem::system_for_scene(sc, std::max(1, g.threads));
     const dem::BedReport bed = prepare_or_load_bed_reporting(
@@ -210,6 +226,7 @@ int bench(const std::string& scene_path, int steps, double skin, const std::stri
         dem::System s = bed_system;
         s.threads = threads;
         if (skin > 0) dem::prepare_neighbors(s, skin * bed.mean_diameter);
+        for (dem::ThreadScratch& t : s.scratch) t.phases = {};  // the bed's settling not counted
         const auto t0 = std::chrono::steady_clock::now();
         const dem::PenetrationReport rep = dem::run_penetration(s, sc, bed, {});
         const double wall = seconds_since(t0);
@@ -221,6 +238,7 @@ int bench(const std::string& scene_path, int steps, double skin, const std::stri
                    threads > 1 && rate1 > 0 ? fmt::format(" (speed-up {:.2f}x)", rate / rate1) : "",
                    s.last.cone_force.z, s.neighbors.builds, s.neighbors.pairs(),
                    s.last.contact_count, bytes_per_grain(s));
+        if (phases) print_phases(s, dem::worker_threads(s), wall);
         std::fflush(stdout);
     }
     return 0;
@@ -231,7 +249,7 @@ void register_bench(CLI::App& cli, const GlobalOptions& g, CommandAction& action
         std::string scene = data_path("scenes/bench_reference.toml"), cache;
         int steps = 0;
         double skin = 0;
-        bool scaling = false;
+        bool scaling = false, phases = false;
         std::vector<double> sizes{1e4, 1e5, 1e6};
     };
     auto a = std::make_shared<Args>();
@@ -244,13 +262,15 @@ void register_bench(CLI::App& cli, const GlobalOptions& g, CommandAction& action
     sub->add_flag("--scaling", a->scaling,
                   "wall time per particle-step at N = --sizes grains (tiles of the reference "
                   "bed) and its exponent in N; one thread unless --threads");
+    sub->add_flag("--phases", a->phases,
+                  "also the wall time of each thread in each phase of the step");
     sub->add_option("--sizes", a->sizes, "grain counts for --scaling")
         ->capture_default_str()
         ->check(CLI::Range(1.0, 1e8));
     sub->callback([a, &g, &action] {
         action = [a, &g] {
             return a->scaling ? bench_scaling(a->scene, a->steps, a->sizes, a->cache, g)
-                              : bench(a->scene, a->steps, a->skin, a->cache, g);
+                              : bench(a->scene, a->steps, a->skin, a->cache, a->phases, g);
         };
     });
 }

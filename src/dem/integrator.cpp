@@ -189,19 +189,36 @@ void rebuild_and_force(System& s, int nt) {
     force_pass_publish(s, nt);
 }
 
+// Seconds from `mark` to now; moves `mark` to now.
+double lap(double& mark) {
+    const double now = omp_get_wtime();
+    const double d = now - mark;
+    mark = now;
+    return d;
+}
+
 void advance_one_thread(System& s, std::int64_t steps, double lim2, const StepHook& hook) {
+    PhaseSeconds& clock = s.scratch.front().phases;
     for (std::int64_t k = 0; k < steps; ++k) {
+        double mark = omp_get_wtime();
         const StepStart b = begin_step(s);
         std::int64_t bad = -1;
         const AfterDrift next = drift_phase(s, 0, 1, lim2, bad);
         if (next == AfterDrift::bad_grain) undo_and_report(s, b, bad);
         if (next == AfterDrift::rebuild) {
             rebuild_and_force(s, 1);
-        } else {
-            force_phase(s, 0, 1);
-            force_pass_publish(s, 1);
+            if (hook) hook(s);
+            continue;
         }
+        clock.drift += lap(mark);
+        force_pass_local(s, 0, 1);
+        clock.forces += lap(mark);
+        const bool ok = !force_pass_failed(s, 1);
+        if (ok) kick(s, 0, s.particles.size());
+        force_pass_publish(s, 1);  // throws when the pass failed
         if (hook) hook(s);
+        clock.finish += lap(mark);
+        ++clock.steps;
     }
 }
 
@@ -227,10 +244,18 @@ TeamRun advance_team(System& s, int nt, std::int64_t steps, double lim2, const S
 #pragma omp parallel num_threads(nt)
     {
         const int t = omp_get_thread_num();
+        ThreadScratch& me = s.scratch[static_cast<std::size_t>(t)];
+        PhaseSeconds& clock = me.phases;
         for (std::int64_t k = 0; k < steps; ++k) {
+            double mark = omp_get_wtime();
             if (t == 0) run.started = begin_step(s);
+            const BlockRange b = thread_block(s, t, nt);  // fixed until the next rebuild
+            kick_drift(s, b.first, b.last, me);
+            clock.drift += lap(mark);
+            team_barrier(nt);
+            clock.drift_wait += lap(mark);
             std::int64_t bad = -1;
-            const AfterDrift a = drift_phase(s, t, nt, lim2, bad);
+            const AfterDrift a = after_drift(s, nt, lim2, bad);
             if (a != AfterDrift::forces) {
                 if (t == 0) {
                     run.stop = a == AfterDrift::rebuild ? TeamStop::rebuild : TeamStop::bad_grain;
@@ -238,15 +263,23 @@ TeamRun advance_team(System& s, int nt, std::int64_t steps, double lim2, const S
                 }
                 break;
             }
-            if (!force_phase(s, t, nt)) {
+            force_pass_local(s, t, nt);
+            clock.forces += lap(mark);
+            team_barrier(nt);
+            clock.forces_wait += lap(mark);
+            force_pass_apply_cross(s, t, nt);
+            if (force_pass_failed(s, nt)) {
                 if (t == 0) run.stop = TeamStop::force_failed;
                 break;
             }
+            kick(s, b.first, b.last);
             if (t == 0) {
                 publish_observables(s, nt);
                 if (hook) hook(s);
                 run.completed = k + 1;
             }
+            clock.finish += lap(mark);
+            ++clock.steps;
         }
     }
     return run;

@@ -65,6 +65,19 @@ struct TouchingPair {
     double d2;       // |d|^2 [m^2]
 };
 
+// Wall time a thread spent in each phase of the steps advance() ran in one parallel region
+// (dem/integrator.cpp; the steps that rebuild the list are not counted) [s]. `conepen bench
+// --phases` prints them: the waits show the imbalance of the blocks, and what the phases of
+// all threads leave of the wall time is the part outside them (list builds, the serial loop).
+struct PhaseSeconds {
+    double drift = 0;        // half kick, drift and checks of the thread's block
+    double drift_wait = 0;   // at the barrier after the drift
+    double forces = 0;       // the block's own force sums (pairs, floor, cone)
+    double forces_wait = 0;  // at the barrier after them
+    double finish = 0;       // other blocks' contributions, the closing half kick, the hook
+    std::int64_t steps = 0;
+};
+
 struct alignas(64) ThreadScratch {
     std::vector<CrossContribution> cross;  // this thread's contributions to other blocks
     std::vector<TouchingPair> touching;    // the force pass's screened pairs, one chunk
@@ -72,6 +85,7 @@ struct alignas(64) ThreadScratch {
     ForceTally tally;
     double moved2 = 0;        // largest squared displacement since the list build [m^2]
     std::int64_t bad = -1;    // lowest index of a grain with a bad state after the drift
+    PhaseSeconds phases;
 };
 
 struct System {
