@@ -4,12 +4,15 @@
     python3 data/reference/make_slope.py [--build build] [--work out/slope] [--reuse]
 
 Pushes the 30 deg cone of every scene in data/reference/slope/ (R/d = 4 at three speeds and
-two seeds, R/d = 10 once; about 15 minutes on 2 cores, most of it the R/d = 10 bed) with
+two seeds, R/d = 4 without friction at three seeds, R/d = 10 once; about 18 minutes on 2
+cores, most of it the R/d = 10 bed) with
 `conepen simulate`, reads each force series with `conepen info --json --series`, and fits
 ln F_z = ln c + n ln(z_p + z_0) by least squares over z_p tan(Theta) >= d up to base burial:
 n with z_0 = 0 (the log-log slope on conepen's surface z_s) and, with z_0 free (a grid of
 0.05 d steps up to 4 d), the origin that makes the curve straightest and its n. MALT predicts
-n = 3 (Eq. 5 of Iikawa & Katsuragi). --reuse keeps run files already in the work folder.
+n = 3 (Eq. 5 of Iikawa & Katsuragi). Also K_DEM = F_z / (rho_g psi g V_p), the least-squares
+ratio over the deepest 80 % of the samples (the D estimator of the README with K = 1): MALT's
+K_phi, which is 1 for phi = 0. --reuse keeps run files already in the work folder.
 """
 
 import argparse
@@ -33,7 +36,17 @@ def series(conepen, run):
     sc = j["scene"]
     return (z, F, sc["intruder/half_angle"]["value"], sc["intruder/radius"]["value"],
             sc["intruder/speed"]["value"], j["bed"]["mean_diameter"]["value"],
-            int(j["bed"]["grains"]["value"]))
+            int(j["bed"]["grains"]["value"]),
+            sc["material/density"]["value"] * j["bed"]["psi_bulk"]["value"])
+
+
+def k_dem(z, F, theta, R, rho_psi):
+    """F / (rho_g psi g V_p) by least squares over the deepest 80 % of the samples with z > 0."""
+    pts = sorted((a, b) for a, b in zip(z, F) if a > 0)
+    pts = pts[int(0.2 * len(pts)):]
+    w = [rho_psi * 9.81 * math.pi * min(a, R / math.tan(theta)) ** 3 * math.tan(theta) ** 2 / 3
+         for a, _ in pts]
+    return sum(b * c for (_, b), c in zip(pts, w)) / sum(c * c for c in w)
 
 
 def fit(z, F, lo, hi, z0):
@@ -64,17 +77,19 @@ def main():
             print("+ conepen simulate", scene.relative_to(ROOT), flush=True)
             if subprocess.run([conepen, "--quiet", "simulate", str(scene), "-o", str(run)]).returncode:
                 sys.exit(f"conepen simulate {scene} failed")
-        z, F, theta, R, v, d, grains = series(conepen, run)
+        z, F, theta, R, v, d, grains, rho_psi = series(conepen, run)
         lo, hi = d / math.tan(theta), R / math.tan(theta)
         n0, _ = fit(z, F, lo, hi, 0.0)
         best = min((fit(z, F, lo, hi, k * 0.05 * d)[1], k * 0.05 * d) for k in range(81))
         n1, _ = fit(z, F, lo, hi, best[1])
         row = {"scene": scene.stem, "R_over_d": R / d, "speed_m_s": v, "grains": grains,
                "window_m": [lo, hi], "slope": n0, "offset_d": best[1] / d,
-               "slope_with_offset": n1, "offset_at_grid_end": best[1] >= 4 * d - 1e-12}
+               "slope_with_offset": n1, "offset_at_grid_end": best[1] >= 4 * d - 1e-12,
+               "K_DEM": k_dem(z, F, theta, R, rho_psi)}
         results.append(row)
         print(f"{scene.stem}: R/d = {R / d:.1f}, {v:g} m/s, window {1e3 * lo:.1f}-{1e3 * hi:.1f} mm: "
-              f"n = {n0:.2f}; straightest with z_0 = {best[1] / d:.2f} d: n = {n1:.2f}"
+              f"n = {n0:.2f}; straightest with z_0 = {best[1] / d:.2f} d: n = {n1:.2f}; "
+              f"K_DEM = {row['K_DEM']:.2f}"
               f"{' (z_0 at the end of the grid: not determined)' if row['offset_at_grid_end'] else ''}",
               flush=True)
     (HERE / "slope" / "results.json").write_text(
