@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "dem/far_field.hpp"
@@ -119,6 +120,52 @@ TEST(FarField, DisturbedGrainsAreReleasedAndTheRestStaysPut) {
     EXPECT_EQ(still, st.frozen_grains - st.released_grains);
     EXPECT_GT(released_moved, 0);
     EXPECT_TRUE(std::isfinite(kinetic_energy(s)));
+}
+
+// A release re-bases exactly the frozen grains within the list's reach of a released grain
+// (the search bins the released grains in cells): against the all-pairs check, with released
+// grains at the periodic edges of the box so that neighbours across the boundary count.
+TEST(FarField, ReleaseRebasesExactlyTheFrozenNeighboursOfReleasedGrains) {
+    SmallBed b;
+    b.numerics_extra = "freeze_beyond = 1.5\nfreeze_release = 100\nmax_overlap = 0.15";
+    Prepared pb = prepared(b);
+    System& s = pb.system;
+    PenetrationState st = begin_penetration(s, pb.scene, pb.bed, {});
+    ASSERT_GT(st.frozen_grains, 50);
+    Particles& p = s.particles;
+    const double reach = s.neighbors.cutoff;
+    // Every third frozen grain in a strip along the x = 0 edge is disturbed: its neighbours lie
+    // in the strip and across the periodic boundary at x = L, the rest of the frozen grains
+    // are farther away.
+    std::vector<std::size_t> chosen;
+    std::size_t count = 0, at_edge = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!p.frozen(i) || p.position[i].x > 0.5 * reach || count++ % 3 != 0) continue;
+        chosen.push_back(i);
+        at_edge += p.position[i].x < 0.25 * reach;
+        s.frozen_load[static_cast<std::size_t>(p.id[i])] += Vec3{0, 0, 1.0};  // ~1e5 weights
+    }
+    ASSERT_GT(at_edge, 0u);
+    const std::int64_t n = release_disturbed(s, 100, pb.scene.material.density);
+    EXPECT_EQ(n, static_cast<std::int64_t>(chosen.size()));
+    std::size_t rebased = 0, across = 0, kept = 0, wrong = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!p.frozen(i)) continue;
+        bool near = false;
+        for (std::size_t k : chosen)
+            near = near || norm2(s.box.delta(p.position[i], p.position[k])) < reach * reach;
+        const bool flagged = s.frozen_rebase[static_cast<std::size_t>(p.id[i])] > 0;
+        wrong += near != flagged;
+        rebased += flagged;
+        across += flagged && p.position[i].x > s.box.lx - reach;
+        kept += !flagged;
+    }
+    std::printf("%zu released (%zu within a quarter of the reach of the edge); %zu frozen grains re-based (%zu "
+                "across the boundary), %zu not\n",
+                chosen.size(), at_edge, rebased, across, kept);
+    EXPECT_GT(across, 0u);
+    EXPECT_GT(kept, 0u);
+    EXPECT_EQ(wrong, 0u);
 }
 
 TEST(FarField, TheConeReachingAFrozenGrainStopsTheRun) {
