@@ -296,7 +296,7 @@ void advance_threads(System& s, int nt, std::int64_t steps, double lim2, const S
             case TeamStop::bad_grain:
                 undo_and_report(s, run.started, run.bad);
             case TeamStop::force_failed:
-                publish_observables(s, nt);  // throws the failure's report
+                force_pass_publish(s, nt);  // throws the failure's report
                 throw RuntimeFailure("force pass failed without a reason");  // unreachable
             case TeamStop::rebuild:
                 rebuild_and_force(s, nt);

@@ -122,9 +122,13 @@ TEST(Threads, ManyStepsInOneTeamGiveTheBitsOfOneStepAtATime) {
 }
 
 // The overlap guard trips inside a team as it does with one thread: the same step, pair and
-// message. The first drift starts from the same forces, so both see the same overlaps.
+// message. The first drift starts from the same forces, so both see the same overlaps. A skin
+// of 2 mm keeps the list valid over the first steps, so the guard trips in a step of the team,
+// not in one that rebuilds the list (a separate path).
 TEST(Threads, OverlapGuardStopsATeamAsItStopsOneThread) {
     System base = falling_bed();
+    prepare_neighbors(base, 2e-3);
+    initialize(base);
     base.max_overlap_ratio = 0.5 * base.last.max_overlap_ratio;
     auto failure = [&](int threads) {
         System s = base;
@@ -140,6 +144,11 @@ TEST(Threads, OverlapGuardStopsATeamAsItStopsOneThread) {
     std::printf("%s\n", a.c_str());
     EXPECT_NE(a.find("of the smaller radius"), std::string::npos) << a;
     EXPECT_EQ(a, b);
+    System s = base;
+    s.threads = 2;
+    const int builds = s.neighbors.builds;
+    EXPECT_THROW(advance(s, 20), RuntimeFailure);
+    EXPECT_EQ(s.neighbors.builds, builds);  // the failing step did not rebuild the list
 }
 
 }  // namespace
