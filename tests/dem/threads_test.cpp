@@ -34,6 +34,21 @@ System falling_bed() {
     return s;
 }
 
+// The message with which 20 steps of `s` on `threads` threads stop ("no failure" if they do
+// not); the neighbour-list builds it made go to `builds` when given.
+std::string failure_message(System s, int threads, int* builds = nullptr) {
+    s.threads = threads;
+    const int before = s.neighbors.builds;
+    std::string message = "no failure";
+    try {
+        advance(s, 20);
+    } catch (const RuntimeFailure& e) {
+        message = e.what();
+    }
+    if (builds) *builds = s.neighbors.builds - before;
+    return message;
+}
+
 // The same state, one and two threads: the per-grain forces and torques are sums of the same
 // contact terms grouped differently. A grain has at most ~12 contacts, so the two sums differ
 // by at most ~12 roundings of the largest term, 12 * 1.1e-16 * max|F| ~ 1.3e-15 max|F|;
@@ -74,20 +89,10 @@ TEST(Threads, TwoThreadForcesEqualOneThreadsToRoundOff) {
 TEST(Threads, BadGrainIsReportedAsWithOneThread) {
     System base = falling_bed();
     base.max_overlap_ratio = 0.05;
-    auto failure = [&](int threads) {
-        System s = base;
-        s.threads = threads;
-        // Two grains far apart in index (different blocks) shot through the floor.
-        s.particles.velocity[10].z = -1e3;
-        s.particles.velocity[s.particles.size() - 10].z = -1e3;
-        try {
-            advance(s, 20);
-        } catch (const RuntimeFailure& e) {
-            return std::string(e.what());
-        }
-        return std::string("no failure");
-    };
-    const std::string a = failure(1), b = failure(2);
+    // Two grains far apart in index (different blocks) shot through the floor.
+    base.particles.velocity[10].z = -1e3;
+    base.particles.velocity[base.particles.size() - 10].z = -1e3;
+    const std::string a = failure_message(base, 1), b = failure_message(base, 2);
     std::printf("%s\n", a.c_str());
     EXPECT_NE(a.find("fell through the floor"), std::string::npos) << a;
     EXPECT_EQ(a, b);
@@ -130,25 +135,12 @@ TEST(Threads, OverlapGuardStopsATeamAsItStopsOneThread) {
     prepare_neighbors(base, 2e-3);
     initialize(base);
     base.max_overlap_ratio = 0.5 * base.last.max_overlap_ratio;
-    auto failure = [&](int threads) {
-        System s = base;
-        s.threads = threads;
-        try {
-            advance(s, 20);
-        } catch (const RuntimeFailure& e) {
-            return std::string(e.what());
-        }
-        return std::string("no failure");
-    };
-    const std::string a = failure(1), b = failure(2);
+    int builds = -1;
+    const std::string a = failure_message(base, 1), b = failure_message(base, 2, &builds);
     std::printf("%s\n", a.c_str());
     EXPECT_NE(a.find("of the smaller radius"), std::string::npos) << a;
     EXPECT_EQ(a, b);
-    System s = base;
-    s.threads = 2;
-    const int builds = s.neighbors.builds;
-    EXPECT_THROW(advance(s, 20), RuntimeFailure);
-    EXPECT_EQ(s.neighbors.builds, builds);  // the failing step did not rebuild the list
+    EXPECT_EQ(builds, 0);  // the failing step did not rebuild the list
 }
 
 }  // namespace
