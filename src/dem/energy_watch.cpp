@@ -90,9 +90,7 @@ void EnergyWatch::accumulate_work(const System& s) noexcept {
 
 std::int64_t EnergyWatch::steps_to_check(const System& s) const {
     if (settings_.check_every <= 0) return 0;
-    const std::int64_t every = settings_.check_every;
-    const std::int64_t r = s.step % every;
-    return every - (r < 0 ? r + every : r);
+    return settings_.check_every - s.step % settings_.check_every;  // s.step >= 0
 }
 
 void EnergyWatch::check(const System& s) {

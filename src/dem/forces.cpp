@@ -238,7 +238,7 @@ bool force_pass_failed(const System& s, int nt) {
     return false;
 }
 
-void publish_observables(System& s, int nt) noexcept {
+OverlapRecord publish_observables(System& s, int nt) noexcept {
     StepObservables obs;
     OverlapRecord w;
     for (int t = 0; t < nt; ++t) {
@@ -250,6 +250,7 @@ void publish_observables(System& s, int nt) noexcept {
     }
     obs.max_overlap_ratio = w.ratio;
     s.last = obs;
+    return w;
 }
 
 void force_pass_publish(System& s, int nt) {
@@ -266,12 +267,7 @@ void force_pass_publish(System& s, int nt) {
                 "holds still; raise numerics.freeze_beyond (or set it to 0)",
                 s.step, s.time, f.frozen_hit_id));
     }
-    publish_observables(s, nt);
-    OverlapRecord w;
-    for (int t = 0; t < nt; ++t) {
-        const OverlapRecord& o = s.scratch[static_cast<std::size_t>(t)].tally.worst;
-        if (o.ratio > w.ratio) w = o;
-    }
+    const OverlapRecord w = publish_observables(s, nt);
     if (w.ratio > s.max_overlap_ratio) {
         const std::string other = w.id_j == -1   ? "the floor"
                                   : w.id_j == -2 ? "the cone"

@@ -26,9 +26,9 @@ void force_pass_apply_cross(System& s, int t, int nt);
 bool force_pass_failed(const System& s, int nt);
 // Combines the tallies into s.last; throws RuntimeFailure on a failure.
 void force_pass_publish(System& s, int nt);
-// Combines the tallies of a pass that did not fail into s.last (no checks, never throws; for
+// Combines the tallies into s.last and returns the worst overlap (no checks, never throws; for
 // a thread inside a parallel region, where an exception cannot leave).
-void publish_observables(System& s, int nt) noexcept;
+OverlapRecord publish_observables(System& s, int nt) noexcept;
 
 // Sizes s.scratch for nt threads (no allocation when it already has them).
 void ensure_scratch(System& s, int nt);

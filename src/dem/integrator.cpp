@@ -134,19 +134,47 @@ AfterDrift after_drift(const System& s, int nt, double lim2, std::int64_t& bad) 
     return moved2 > lim2 ? AfterDrift::rebuild : AfterDrift::forces;
 }
 
+// The wall time of one thread's phases (PhaseSeconds), lap by lap; without a clock (the steps
+// that rebuild the list) it reads no time.
+class PhaseTimer {
+  public:
+    explicit PhaseTimer(PhaseSeconds* clock) : clock_(clock), mark_(clock ? omp_get_wtime() : 0) {}
+    // Adds the seconds since the last lap to `phase`.
+    void lap(double PhaseSeconds::*phase) {
+        if (!clock_) return;
+        const double now = omp_get_wtime();
+        clock_->*phase += now - mark_;
+        mark_ = now;
+    }
+    // The step's last lap: its bookkeeping, and the step counted.
+    void finish_step() {
+        lap(&PhaseSeconds::finish);
+        if (clock_) ++clock_->steps;
+    }
+
+  private:
+    PhaseSeconds* clock_;
+    double mark_;
+};
+
 // Phase 1 of a step for thread t of nt: kick and drift its block, then the team's decision.
-AfterDrift drift_phase(System& s, int t, int nt, double lim2, std::int64_t& bad) {
+AfterDrift drift_phase(System& s, int t, int nt, double lim2, std::int64_t& bad,
+                       PhaseTimer& timer) {
     const BlockRange b = thread_block(s, t, nt);
     kick_drift(s, b.first, b.last, s.scratch[static_cast<std::size_t>(t)]);
+    timer.lap(&PhaseSeconds::drift);
     team_barrier(nt);
+    timer.lap(&PhaseSeconds::drift_wait);
     return after_drift(s, nt, lim2, bad);
 }
 
 // Phase 2: forces, the cross-block contributions, and the closing half kick (skipped when the
 // force pass failed: the run stops there). False when it failed, for every thread alike.
-bool force_phase(System& s, int t, int nt) {
+bool force_phase(System& s, int t, int nt, PhaseTimer& timer) {
     force_pass_local(s, t, nt);
+    timer.lap(&PhaseSeconds::forces);
     team_barrier(nt);
+    timer.lap(&PhaseSeconds::forces_wait);
     force_pass_apply_cross(s, t, nt);
     if (force_pass_failed(s, nt)) return false;
     const BlockRange b = thread_block(s, t, nt);
@@ -177,48 +205,38 @@ StepStart begin_step(System& s) {
 }
 
 // Finishes a step whose drift asked for a new list: rebuild, then the force pass on the new
-// blocks.
+// blocks (not timed: PhaseSeconds counts the steps without a rebuild).
 void rebuild_and_force(System& s, int nt) {
     rebuild(s);
     if (nt == 1) {
-        force_phase(s, 0, 1);
+        PhaseTimer untimed(nullptr);
+        force_phase(s, 0, 1, untimed);
     } else {
 #pragma omp parallel num_threads(nt)
-        force_phase(s, omp_get_thread_num(), nt);
+        {
+            PhaseTimer untimed(nullptr);
+            force_phase(s, omp_get_thread_num(), nt, untimed);
+        }
     }
     force_pass_publish(s, nt);
 }
 
-// Seconds from `mark` to now; moves `mark` to now.
-double lap(double& mark) {
-    const double now = omp_get_wtime();
-    const double d = now - mark;
-    mark = now;
-    return d;
-}
-
 void advance_one_thread(System& s, std::int64_t steps, double lim2, const StepHook& hook) {
-    PhaseSeconds& clock = s.scratch.front().phases;
+    PhaseSeconds* clock = &s.scratch.front().phases;
     for (std::int64_t k = 0; k < steps; ++k) {
-        double mark = omp_get_wtime();
+        PhaseTimer timer(clock);
         const StepStart b = begin_step(s);
         std::int64_t bad = -1;
-        const AfterDrift next = drift_phase(s, 0, 1, lim2, bad);
+        const AfterDrift next = drift_phase(s, 0, 1, lim2, bad, timer);
         if (next == AfterDrift::bad_grain) undo_and_report(s, b, bad);
         if (next == AfterDrift::rebuild) {
             rebuild_and_force(s, 1);
-            if (hook) hook(s);
-            continue;
+        } else {
+            force_phase(s, 0, 1, timer);
+            force_pass_publish(s, 1);  // throws when the pass failed
         }
-        clock.drift += lap(mark);
-        force_pass_local(s, 0, 1);
-        clock.forces += lap(mark);
-        const bool ok = !force_pass_failed(s, 1);
-        if (ok) kick(s, 0, s.particles.size());
-        force_pass_publish(s, 1);  // throws when the pass failed
         if (hook) hook(s);
-        clock.finish += lap(mark);
-        ++clock.steps;
+        if (next == AfterDrift::forces) timer.finish_step();
     }
 }
 
@@ -244,18 +262,12 @@ TeamRun advance_team(System& s, int nt, std::int64_t steps, double lim2, const S
 #pragma omp parallel num_threads(nt)
     {
         const int t = omp_get_thread_num();
-        ThreadScratch& me = s.scratch[static_cast<std::size_t>(t)];
-        PhaseSeconds& clock = me.phases;
+        PhaseSeconds* clock = &s.scratch[static_cast<std::size_t>(t)].phases;
         for (std::int64_t k = 0; k < steps; ++k) {
-            double mark = omp_get_wtime();
+            PhaseTimer timer(clock);
             if (t == 0) run.started = begin_step(s);
-            const BlockRange b = thread_block(s, t, nt);  // fixed until the next rebuild
-            kick_drift(s, b.first, b.last, me);
-            clock.drift += lap(mark);
-            team_barrier(nt);
-            clock.drift_wait += lap(mark);
             std::int64_t bad = -1;
-            const AfterDrift a = after_drift(s, nt, lim2, bad);
+            const AfterDrift a = drift_phase(s, t, nt, lim2, bad, timer);
             if (a != AfterDrift::forces) {
                 if (t == 0) {
                     run.stop = a == AfterDrift::rebuild ? TeamStop::rebuild : TeamStop::bad_grain;
@@ -263,23 +275,16 @@ TeamRun advance_team(System& s, int nt, std::int64_t steps, double lim2, const S
                 }
                 break;
             }
-            force_pass_local(s, t, nt);
-            clock.forces += lap(mark);
-            team_barrier(nt);
-            clock.forces_wait += lap(mark);
-            force_pass_apply_cross(s, t, nt);
-            if (force_pass_failed(s, nt)) {
+            if (!force_phase(s, t, nt, timer)) {
                 if (t == 0) run.stop = TeamStop::force_failed;
                 break;
             }
-            kick(s, b.first, b.last);
             if (t == 0) {
                 publish_observables(s, nt);
                 if (hook) hook(s);
                 run.completed = k + 1;
             }
-            clock.finish += lap(mark);
-            ++clock.steps;
+            timer.finish_step();
         }
     }
     return run;

@@ -65,8 +65,8 @@ struct TouchingPair {
     double d2;       // |d|^2 [m^2]
 };
 
-// Wall time a thread spent in each phase of the steps advance() ran in one parallel region
-// (dem/integrator.cpp; the steps that rebuild the list are not counted) [s]. `conepen bench
+// Wall time a thread spent in each phase of the steps advance() ran (dem/integrator.cpp; a step
+// that rebuilds the list counts its drift, not its rebuild and force pass, nor as a step) [s]. `conepen bench
 // --phases` prints them: the waits show the imbalance of the blocks, and what the phases of
 // all threads leave of the wall time is the part outside them (list builds, the serial loop).
 struct PhaseSeconds {
