@@ -216,11 +216,12 @@ void force_pass_local(System& s, int t, int nt) {
 void force_pass_apply_cross(System& s, int t, int nt) {
     if (nt == 1) return;
     Particles& p = s.particles;
-    const BlockRange b = thread_block(s, t, nt);
+    const BlockRange b = drift_range(s, t, nt);
     const auto lo = static_cast<std::int32_t>(b.first);
     const auto hi = static_cast<std::int32_t>(b.last);
+    // Thread u's buffer holds no grain of u's own force block, so a grain receives exactly the
+    // contributions of the other blocks, in thread order, whichever thread applies them.
     for (int u = 0; u < nt; ++u) {
-        if (u == t) continue;
         for (const CrossContribution& c : s.scratch[static_cast<std::size_t>(u)].cross) {
             if (c.index < lo || c.index >= hi) continue;
             p.force[c.index] += c.force;

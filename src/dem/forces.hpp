@@ -5,8 +5,9 @@
 // Threads: thread t of nt owns the grains of block t (system.hpp, thread_block) and the pairs
 // listed under them. It writes the forces of its own grains directly and puts those on other
 // blocks' grains into its ThreadScratch::cross buffer; after a barrier each thread adds the
-// buffered contributions to its block in thread order. Every sum is therefore grouped the same
-// way for a given thread count: runs are bitwise reproducible for it.
+// buffered contributions to the grains of its drift range (system.hpp, drift_range) in thread
+// order. Every sum is therefore grouped the same way for a given thread count: runs are
+// bitwise reproducible for it.
 #pragma once
 
 #include "dem/system.hpp"

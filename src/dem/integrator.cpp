@@ -33,6 +33,9 @@ void balance_blocks(System& s) {
     // evaluated in the SIMD lanes, scattered) about 4 more than screening it; a floor or cone
     // contact (the scalar law) about 5. Without the contacts the bottom of a bed, which holds
     // the floor contacts and the densest contact network, was 20 % slower than the top.
+    // The blocks no longer drift (drift_range splits that evenly); a per-grain weight of 1 or
+    // 0 for what is left (gravity, the wall checks) balanced the force sums no better in the
+    // bench scene's phase timers, so the weights, and the runs' bits, stay as they were.
     constexpr std::int64_t kPerGrain = 3, kPerTouching = 4, kPerWallContact = 5;
     std::vector<std::int64_t> done(n + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
@@ -78,8 +81,11 @@ void rebuild(System& s) {
 }
 
 // Half kick and full drift of the grains [lo, hi), with the checks; the block's largest
-// squared displacement since the list build and its first bad grain go to `me`.
-void kick_drift(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me) {
+// squared displacement since the list build and its first bad grain go to `me`. With
+// kClosingKick it first applies the previous step's closing half kick, which uses the same
+// forces: the same two additions as a separate kick() pass, without reading the grains twice.
+template <bool kClosingKick>
+void kick_drift_impl(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me) {
     Particles& p = s.particles;
     const double h = 0.5 * s.dt;
     const bool track = p.size() == s.neighbors.reference_position.size();
@@ -87,8 +93,15 @@ void kick_drift(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me) {
     std::int64_t bad = -1;
     for (std::size_t i = lo; i < hi; ++i) {
         Vec3& v = p.velocity[i];
-        v += (h * p.inv_mass[i]) * p.force[i];
-        p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
+        Vec3& w = p.omega[i];
+        const Vec3 dv = (h * p.inv_mass[i]) * p.force[i];
+        const Vec3 dw = (h * p.inv_inertia[i]) * p.torque[i];
+        if constexpr (kClosingKick) {
+            v += dv;
+            w += dw;
+        }
+        v += dv;
+        w += dw;
         Vec3& x = p.position[i];
         x += s.dt * v;
         s.box.wrap(x);
@@ -100,6 +113,13 @@ void kick_drift(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me) {
     }
     me.moved2 = worst;
     me.bad = bad;
+}
+
+void kick_drift(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me, bool closing_kick) {
+    if (closing_kick)
+        kick_drift_impl<true>(s, lo, hi, me);
+    else
+        kick_drift_impl<false>(s, lo, hi, me);
 }
 
 // The closing half kick of the grains [lo, hi).
@@ -157,28 +177,32 @@ class PhaseTimer {
     double mark_;
 };
 
-// Phase 1 of a step for thread t of nt: kick and drift its block, then the team's decision.
+// Phase 1 of a step for thread t of nt: kick and drift its range (after the previous step's
+// closing kick, when that was left to it), then the team's decision.
 AfterDrift drift_phase(System& s, int t, int nt, double lim2, std::int64_t& bad,
-                       PhaseTimer& timer) {
-    const BlockRange b = thread_block(s, t, nt);
-    kick_drift(s, b.first, b.last, s.scratch[static_cast<std::size_t>(t)]);
+                       PhaseTimer& timer, bool closing_kick) {
+    const BlockRange b = drift_range(s, t, nt);
+    kick_drift(s, b.first, b.last, s.scratch[static_cast<std::size_t>(t)], closing_kick);
     timer.lap(&PhaseSeconds::drift);
     team_barrier(nt);
     timer.lap(&PhaseSeconds::drift_wait);
     return after_drift(s, nt, lim2, bad);
 }
 
-// Phase 2: forces, the cross-block contributions, and the closing half kick (skipped when the
-// force pass failed: the run stops there). False when it failed, for every thread alike.
-bool force_phase(System& s, int t, int nt, PhaseTimer& timer) {
+// Phase 2: forces, the cross-block contributions, and the closing half kick unless the next
+// step's drift is to apply it (skipped when the force pass failed: the run stops there). False
+// when it failed, for every thread alike.
+bool force_phase(System& s, int t, int nt, PhaseTimer& timer, bool closing_kick = true) {
     force_pass_local(s, t, nt);
     timer.lap(&PhaseSeconds::forces);
     team_barrier(nt);
     timer.lap(&PhaseSeconds::forces_wait);
     force_pass_apply_cross(s, t, nt);
     if (force_pass_failed(s, nt)) return false;
-    const BlockRange b = thread_block(s, t, nt);
-    kick(s, b.first, b.last);
+    if (closing_kick) {
+        const BlockRange b = drift_range(s, t, nt);
+        kick(s, b.first, b.last);
+    }
     return true;
 }
 
@@ -221,19 +245,25 @@ void rebuild_and_force(System& s, int nt) {
     force_pass_publish(s, nt);
 }
 
+// A step's closing half kick is left to the next step's drift while the run of steps goes on
+// (the hook reads no grain velocities); the last step, and a step that rebuilds, close their own.
 void advance_one_thread(System& s, std::int64_t steps, double lim2, const StepHook& hook) {
     PhaseSeconds* clock = &s.scratch.front().phases;
+    bool kick_pending = false;
     for (std::int64_t k = 0; k < steps; ++k) {
         PhaseTimer timer(clock);
         const StepStart b = begin_step(s);
         std::int64_t bad = -1;
-        const AfterDrift next = drift_phase(s, 0, 1, lim2, bad, timer);
+        const AfterDrift next = drift_phase(s, 0, 1, lim2, bad, timer, kick_pending);
+        kick_pending = false;
         if (next == AfterDrift::bad_grain) undo_and_report(s, b, bad);
         if (next == AfterDrift::rebuild) {
             rebuild_and_force(s, 1);
         } else {
-            force_phase(s, 0, 1, timer);
+            const bool last = k + 1 == steps;
+            force_phase(s, 0, 1, timer, last);
             force_pass_publish(s, 1);  // throws when the pass failed
+            kick_pending = !last;
         }
         if (hook) hook(s);
         if (next == AfterDrift::forces) timer.finish_step();
@@ -263,11 +293,13 @@ TeamRun advance_team(System& s, int nt, std::int64_t steps, double lim2, const S
     {
         const int t = omp_get_thread_num();
         PhaseSeconds* clock = &s.scratch[static_cast<std::size_t>(t)].phases;
+        bool kick_pending = false;  // as in advance_one_thread
         for (std::int64_t k = 0; k < steps; ++k) {
             PhaseTimer timer(clock);
             if (t == 0) run.started = begin_step(s);
             std::int64_t bad = -1;
-            const AfterDrift a = drift_phase(s, t, nt, lim2, bad, timer);
+            const AfterDrift a = drift_phase(s, t, nt, lim2, bad, timer, kick_pending);
+            kick_pending = false;
             if (a != AfterDrift::forces) {
                 if (t == 0) {
                     run.stop = a == AfterDrift::rebuild ? TeamStop::rebuild : TeamStop::bad_grain;
@@ -275,10 +307,12 @@ TeamRun advance_team(System& s, int nt, std::int64_t steps, double lim2, const S
                 }
                 break;
             }
-            if (!force_phase(s, t, nt, timer)) {
+            const bool last = k + 1 == steps;
+            if (!force_phase(s, t, nt, timer, last)) {
                 if (t == 0) run.stop = TeamStop::force_failed;
                 break;
             }
+            kick_pending = !last;
             if (t == 0) {
                 publish_observables(s, nt);
                 if (hook) hook(s);

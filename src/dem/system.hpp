@@ -48,7 +48,8 @@ struct ForceTally {
 };
 
 // A force and torque that a thread adds to a grain of another thread's block: a pair across
-// the block boundary. Applied by the block's own thread after the pair loops, in thread order.
+// the block boundary. Applied after the pair loops, in thread order, by the thread whose drift
+// range holds the grain (drift_range).
 struct CrossContribution {
     std::int32_t index;  // grain index
     Vec3 force;          // [N]
@@ -143,6 +144,17 @@ inline BlockRange thread_block(const System& s, int t, int nt) {
     const auto& b = s.block_start;
     if (b.size() == static_cast<std::size_t>(nt) + 1 && b.back() == n)
         return {b[static_cast<std::size_t>(t)], b[static_cast<std::size_t>(t) + 1]};
+    return {block_begin(n, t, nt), block_begin(n, t + 1, nt)};
+}
+
+// The grains that thread t of nt kicks and drifts, and whose force sums it completes with the
+// other threads' cross contributions: equal counts, whatever the force blocks. The drift costs
+// the same for every grain, while the force blocks are cut to balance the pairs and contacts,
+// which crowd at the bottom of a bed; with one cut for both, balancing one phase unbalanced
+// the other. A grain's sums are the same either way: its own block's pairs first, then the
+// cross contributions in thread order.
+inline BlockRange drift_range(const System& s, int t, int nt) {
+    const std::size_t n = s.particles.size();
     return {block_begin(n, t, nt), block_begin(n, t + 1, nt)};
 }
 
