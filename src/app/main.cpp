@@ -40,12 +40,17 @@ constexpr CommandRegistrar kCommands[] = {
 
 int main(int argc, char** argv) {
     using namespace conepen;
-    // OpenMP threads that spin while waiting at a barrier are ruinous on a shared or
-    // oversubscribed machine (measured here: 2 threads 10x slower than 1 while other work ran).
-    // The runtime reads OMP_WAIT_POLICY when it loads, before main, so set it and start again;
-    // a user's own setting is kept.
-    if (!std::getenv("OMP_WAIT_POLICY")) {
+    // How OpenMP threads wait at the two barriers of a step. Spinning for the runtime's default
+    // (about 3 ms) is ruinous on a shared or oversubscribed machine (measured here: 2 threads
+    // 10x slower than 1 while other work ran); sleeping at once costs a wake-up of tens of
+    // microseconds at every barrier. A spin of 2000 rounds (about 30 us, a tenth of a step of
+    // the bench scene) catches most waits: +7.7 % on two threads alone on 2 cores, -12 % with
+    // two such runs at once (README, "Measured figures"). The runtime reads these variables
+    // when it loads, before main, so set them and start again; a user's own setting of either
+    // is kept (OMP_WAIT_POLICY=PASSIVE alone: no spinning).
+    if (!std::getenv("OMP_WAIT_POLICY") && !std::getenv("GOMP_SPINCOUNT")) {
         setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+        setenv("GOMP_SPINCOUNT", "2000", 1);
         execv("/proc/self/exe", argv);  // returns only on failure: then run as we are
     }
     CLI::App cli{"conepen: DEM studies of cone penetration into dry granular beds"};
