@@ -40,14 +40,19 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(GTest REQUIRED)
 
-# Version and commit, baked into the provenance of every run file.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE CONEPEN_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT CONEPEN_GIT_COMMIT)
-  set(CONEPEN_GIT_COMMIT "unknown")
-endif()
-configure_file(src/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/version.hpp @ONLY)
+# Version and commit, baked into the provenance of every run file: written now and again
+# before every build (cmake/version.cmake), so a build after a commit names that commit.
+set(IN ${CMAKE_SOURCE_DIR}/src/core/version.hpp.in)
+set(OUT ${CMAKE_BINARY_DIR}/generated/core/version.hpp)
+include(cmake/version.cmake)
+add_custom_target(conepen_version
+  COMMAND ${CMAKE_COMMAND} -DIN=${IN} -DOUT=${OUT} -DPROJECT_VERSION=${PROJECT_VERSION}
+          -DCMAKE_CXX_COMPILER_ID=${CMAKE_CXX_COMPILER_ID}
+          -DCMAKE_CXX_COMPILER_VERSION=${CMAKE_CXX_COMPILER_VERSION}
+          -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  BYPRODUCTS ${OUT}
+  COMMENT "conepen: version header")
 
 add_subdirectory(src)
 if(CONEPEN_WITH_VTK AND EXISTS ${CMAKE_SOURCE_DIR}/render/CMakeLists.txt)

@@ -12,3 +12,4 @@ if(TARGET conepen_render)
   target_compile_definitions(conepen PRIVATE CONEPEN_HAVE_RENDER=1)
 endif()
 set_target_properties(conepen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(conepen conepen_version)  # core/version.hpp with the commit of this build
