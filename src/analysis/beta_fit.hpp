@@ -38,7 +38,7 @@ struct BetaFit {
     BetaFitStatus status = BetaFitStatus::too_few_points;
     std::size_t points = 0;           // flank points fitted
     double beta = 0.0;                // [rad], valid when status == ok
-    double ci_lo = 0.0, ci_hi = 0.0;  // bootstrap interval of beta [rad]
+    double ci_lo = 0.0, ci_hi = 0.0;  // bootstrap interval of beta, within [-pi/2, pi/2] [rad]
     double apex_z = 0.0;              // z' where the fitted flank meets the axis [m]
     double z_lo = 0.0, z_hi = 0.0;    // height range fitted [m]
     double rms_residual = 0.0;        // orthogonal distance of the points to the line [m]

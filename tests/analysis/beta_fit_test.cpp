@@ -61,6 +61,30 @@ TEST(BetaFit, NoisyFlankIntervalIsDeterministicAndCoversTheAngle) {
     EXPECT_NE(fit_flank_angle(r, z, other).ci_lo, a.ci_lo);  // the seed is used
 }
 
+TEST(BetaFit, IntervalStaysWithinTheAnglesAFlankCanHave) {
+    // Eight points scattered by 2 mm about a flank of 80 deg, 10 mm long: resamples tip the
+    // line across the horizontal, and the reflected interval (2 beta - quantile) would pass
+    // 90 deg. Clipped, an end at 90 deg says the data do not bound it.
+    int clipped = 0;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+        testing::Rng rng(seed);
+        const double beta = deg_to_rad(80.0);
+        std::vector<double> r, z;
+        for (int k = 0; k < 8; ++k) {
+            const double t = 0.01 * rng.uniform();
+            z.push_back(-0.01 + t * std::cos(beta) + 0.002 * rng.normal());
+            r.push_back(0.002 + t * std::sin(beta) + 0.002 * rng.normal());
+        }
+        const BetaFit fit = fit_flank_angle(r, z, BetaFitOptions{});
+        if (fit.status != BetaFitStatus::ok) continue;
+        EXPECT_GE(fit.ci_lo, -0.5 * kPi) << "seed " << seed;
+        EXPECT_LE(fit.ci_hi, 0.5 * kPi) << "seed " << seed;
+        EXPECT_LE(fit.ci_lo, fit.ci_hi) << "seed " << seed;
+        clipped += fit.ci_hi == 0.5 * kPi;
+    }
+    EXPECT_GT(clipped, 0);  // the case the clip is for does occur
+}
+
 TEST(BetaFit, TooFewOrShapelessPointsGiveAStatus) {
     const std::vector<double> r{0.01, 0.02, 0.03}, z{0.0, 0.01, 0.02};
     EXPECT_EQ(fit_flank_angle(r, z, BetaFitOptions{}).status, BetaFitStatus::too_few_points);
