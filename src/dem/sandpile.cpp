@@ -37,33 +37,6 @@ double mean_grain_volume(const SandpileSpec& spec) {
     throw InputError({"", 0, "sandpile." + field}, fmt::format("{:g}", value), problem, allowed);
 }
 
-// Restores the rough base after a step: grains with id < n_base back at rest where they were,
-// with no force or torque left for the next half kick. `index` maps id -> index; it is
-// refreshed whenever the neighbour list was rebuilt, since a rebuild may re-sort the grains.
-struct BaseHold {
-    std::int64_t n_base = 0;
-    std::vector<Vec3> home;          // by id [m]
-    std::vector<std::size_t> index;  // by id
-    std::int64_t seen_builds = -1;
-
-    void apply(System& s) {
-        Particles& p = s.particles;
-        if (s.neighbors.builds != seen_builds) {
-            for (std::size_t i = 0; i < p.size(); ++i)
-                if (p.id[i] < n_base) index[p.id[i]] = i;
-            seen_builds = s.neighbors.builds;
-        }
-        for (std::int64_t b = 0; b < n_base; ++b) {
-            const std::size_t i = index[b];
-            p.position[i] = home[b];
-            p.velocity[i] = {};
-            p.omega[i] = {};
-            p.force[i] = {};
-            p.torque[i] = {};
-        }
-    }
-};
-
 // The inlet: grains placed at random in a vertical cylinder above the axis, without overlap.
 struct Inlet {
     double cx = 0, cy = 0, radius = 0, height = 0;
@@ -243,18 +216,14 @@ SandpileReport pour_sandpile(System& s, const SandpileSpec& spec,
     validate(spec);
     SandpileReport rep;
     rep.base_grains = static_cast<std::int64_t>(s.particles.size());
+    // The grains present are the rough base, held still for the whole pour (sandpile.hpp).
+    std::fill(s.particles.inv_mass.begin(), s.particles.inv_mass.end(), 0.0);
+    std::fill(s.particles.inv_inertia.begin(), s.particles.inv_inertia.end(), 0.0);
     rep.dt = s.dt;
     rep.centre_x = 0.5 * s.box.lx;
     rep.centre_y = 0.5 * s.box.ly;
     for (double r : s.particles.radius) rep.base_z += r;  // base centres at d_max / 2
     rep.base_z = 0.5 * d_max_of(spec) + rep.base_z / std::max<std::int64_t>(1, rep.base_grains);
-
-    BaseHold hold;
-    hold.n_base = rep.base_grains;
-    hold.home.resize(rep.base_grains);
-    hold.index.resize(rep.base_grains);
-    for (std::size_t i = 0; i < s.particles.size(); ++i)
-        hold.home[s.particles.id[i]] = s.particles.position[i];
 
     const auto d = spec.scaled_diameters();
     const double d_max = d_max_of(spec);
@@ -267,16 +236,14 @@ SandpileReport pour_sandpile(System& s, const SandpileSpec& spec,
                                                 spec.material.number_ratio.end()),
                 d};
     initialize(s);
-    hold.apply(s);
 
     auto poured = [&] { return static_cast<std::int64_t>(s.particles.size()) - rep.base_grains; };
     auto ke_per_poured = [&] {
         return kinetic_energy(s) / static_cast<double>(std::max<std::int64_t>(1, poured()));
     };
-    auto step = [&] {
-        advance(s, 1);
-        hold.apply(s);
-        ++rep.steps;
+    auto run_steps = [&](std::int64_t n) {
+        advance(s, n);  // one parallel region for the n steps
+        rep.steps += n;
     };
     // Insertions every ~1 ms: the inlet holds far more than the grains due in that time.
     const auto insert_every = std::max<std::int64_t>(1, std::llround(1e-3 / s.dt));
@@ -298,7 +265,7 @@ SandpileReport pour_sandpile(System& s, const SandpileSpec& spec,
                 throw RuntimeFailure(
                     fmt::format("sandpile: the pile reached z = {:.4g} m, near the box top", z0));
         }
-        for (std::int64_t k = 0; k < insert_every; ++k) step();
+        run_steps(insert_every);
         if (progress && rep.steps % report_every < insert_every)
             progress("pouring", s.time - t0, poured(), ke_per_poured());
     }
@@ -310,7 +277,7 @@ SandpileReport pour_sandpile(System& s, const SandpileSpec& spec,
     const double t1 = s.time;
     const auto check_every = std::max<std::int64_t>(1, std::llround(0.002 / s.dt));
     while (s.time - t1 < spec.max_settle_time) {
-        for (std::int64_t k = 0; k < check_every; ++k) step();
+        run_steps(check_every);
         rep.kinetic_energy_per_grain = ke_per_poured();
         if (progress && rep.steps % report_every < check_every)
             progress("settling", s.time - t1, poured(), rep.kinetic_energy_per_grain);

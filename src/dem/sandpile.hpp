@@ -3,9 +3,10 @@
 // Protocol (pouring onto a rough base):
 //   1. The whole periodic box floor is covered by one layer of fixed grains of the material's
 //      size mix on a square lattice of spacing d_max (no two touch), centres at z = d_max / 2:
-//      the rough base. They are held in place exactly: after every step their position is
-//      restored and their velocity, angular velocity, force and torque are zeroed, so the next
-//      half kick leaves them at rest and the poured grains see a wall of spheres at rest.
+//      the rough base. They are held still as frozen grains (infinite mass: inv_mass =
+//      inv_inertia = 0, as far-field freezing holds grains, dem/far_field.hpp): never moved, no
+//      pairs among them, and a contact with one is damped as against a wall (effective mass
+//      that of the poured grain). The poured grains see a wall of spheres at rest.
 //   2. Grains are inserted at `pour_rate` into a vertical inlet cylinder of radius
 //      `inlet_radius` and height 2 d_max above the box centre, without overlap, moving down at
 //      sqrt(2 g 2 d_max) (as if fallen through the inlet). The inlet's bottom follows the pile:

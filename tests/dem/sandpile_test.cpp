@@ -85,15 +85,17 @@ TEST(Sandpile, SlowTypeCPilesFarSteeperThanTypeA) {
     for (const PileOutcome* o : {&c, &a}) {
         EXPECT_EQ(o->report.poured, 500);
         EXPECT_TRUE(o->report.settled);
-        // The base is restored exactly after every step: not a bit of drift.
+        // The base is held still as frozen grains: not a bit of drift.
         EXPECT_EQ(o->max_base_shift, 0.0);
     }
-    // Measured (seed 1, 31 s on one core for both): C 22.0 deg, H = 4.14 d; A 3.9 deg,
-    // H = 1.25 d (a 500-grain A pile is barely two grains high). The flank fit of a 500-grain
-    // C pile gave 24 deg, of 1000-grain piles 30.5-33.9 deg over three pours: bands of +-4 deg
-    // hold that pour-to-pour scatter of ~2 deg twice over.
-    EXPECT_NEAR(c.phi_cone / kDeg, 22.0, 4.0);
-    EXPECT_NEAR(a.phi_cone / kDeg, 3.9, 4.0);
+    // Measured (seed 1, 13 s on one core for both): C 20.2 deg, H = 3.88 d; A 7.3 deg,
+    // H = 1.93 d (a 500-grain A pile is barely two grains high). With the base held by
+    // restoring it after every step (its contacts damped with the pair's reduced mass instead of
+    // the poured grain's own) the same pours gave C 22.0 deg, A 3.9 deg. The flank fit of a
+    // 500-grain C pile gave 24 deg, of 1000-grain piles 30.5-33.9 deg over three pours: bands
+    // of +-4 deg hold that pour-to-pour scatter of ~2 deg twice over.
+    EXPECT_NEAR(c.phi_cone / kDeg, 20.2, 4.0);
+    EXPECT_NEAR(a.phi_cone / kDeg, 7.3, 4.0);
     EXPECT_GT(c.phi_cone - a.phi_cone, 10 * kDeg);
     EXPECT_GT(c.height, 2 * a.height);
 }
