@@ -1,0 +1,94 @@
+#!/usr/bin/env python3
+"""beta_meas against the settings that buy speed: data/reference/sz/results.json.
+
+    python3 data/reference/make_sz.py [--build build] [--work out/sz] [--reuse]
+
+The quick study's cones are one or two grains wide at burial and form no stagnant zone, so the
+ladder of make_speed_error.py has no beta_meas. This script measures it where there is one:
+Type B, 60 deg cone of R = 10 d (data/reference/sz/B_cone60_R10d.toml, the reference), the
+same scene on another bed (_s2: the scatter of one run), pushed twice as fast (_v0.2) and with
+grains at 0.7 of their size (R7d: R = 7 d); and Type C in the reference scene (C_cone60_R10d),
+for a second material. Each is pushed with `conepen simulate` (about 25 minutes for the five
+on 2 cores) and analysed with `conepen analyze --eps E` for
+E = 0.1, 0.2, 0.3, 0.4 (grains moving with the cone within E of its speed form the zone). Its
+summary.json gives the zone's size and beta_meas with its 95 % interval at each E; the error
+of a Type B rung is |beta_meas - beta_meas,ref| at the same E, next to the reference's
+interval.
+--reuse keeps run files already in the work folder.
+"""
+
+import argparse
+import json
+import pathlib
+import subprocess
+import sys
+
+HERE = pathlib.Path(__file__).resolve().parent
+ROOT = HERE.parent.parent
+EPS = (0.1, 0.2, 0.3, 0.4)
+REFERENCE = "B_cone60_R10d"  # the rungs of its material are compared with it
+
+
+def info(conepen, run):
+    out = subprocess.run([conepen, "info", "--json", str(run)], capture_output=True, text=True,
+                         check=True).stdout
+    return json.loads(out)
+
+
+def analyse(conepen, run, eps):
+    """The summary.json keys of `conepen analyze --eps eps` on run."""
+    subprocess.run([conepen, "--quiet", "analyze", "--eps", str(eps), str(run)],
+                   stdout=subprocess.DEVNULL, check=True)
+    s = json.loads((run.parent / "summary.json").read_text())
+    return {"eps": eps, "sz_found": s["sz_found"], "sz_grains": s["sz_grains"],
+            "sz_depth_m": s["sz_depth_m"], "beta_meas_deg": s["beta_meas_deg"],
+            "beta_ci_deg": s["beta_ci_deg"], "beta_fit_points": s["beta_fit_points"],
+            "beta_fit_status": s["beta_fit_status"], "beta_pred_deg": s["beta_pred_deg"]}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--build", default=str(ROOT / "build"))
+    ap.add_argument("--work", default=str(ROOT / "out" / "sz"))
+    ap.add_argument("--reuse", action="store_true")
+    a = ap.parse_args()
+    conepen = str(pathlib.Path(a.build) / "conepen")
+    rows = {}
+    for scene in sorted(HERE.glob("sz/*.toml")):
+        run = pathlib.Path(a.work) / scene.stem / "run.h5"
+        run.parent.mkdir(parents=True, exist_ok=True)
+        if not (a.reuse and run.exists()):
+            print("+ conepen simulate", scene.relative_to(ROOT), flush=True)
+            if subprocess.run([conepen, "--quiet", "simulate", str(scene), "-o", str(run)]).returncode:
+                sys.exit(f"conepen simulate {scene} failed")
+        j = info(conepen, run)
+        sc, prov = j["scene"], j.get("provenance", {})
+        rows[scene.stem] = {
+            "scene": str(scene.relative_to(ROOT)),
+            "grains": int(j["bed"]["grains"]["value"]),
+            "R_over_d": sc["intruder/radius"]["value"] / j["bed"]["mean_diameter"]["value"],
+            "speed_m_s": sc["intruder/speed"]["value"],
+            "wall_s": prov.get("wall_s"),
+            "by_eps": [analyse(conepen, run, e) for e in EPS]}
+    ref = rows[REFERENCE]["by_eps"]
+    for name, row in rows.items():
+        same_material = name.split("_")[0] == REFERENCE.split("_")[0]
+        for mine, theirs in zip(row["by_eps"], ref):
+            b, r = mine["beta_meas_deg"], theirs["beta_meas_deg"]
+            mine["error_deg"] = (abs(b - r) if same_material and b is not None and r is not None
+                                 else None)
+        cells = [f"eps {e['eps']:.1f}: {e['sz_grains']} grains, beta "
+                 + (f"{e['beta_meas_deg']:.1f} [{e['beta_ci_deg'][0]:.1f}, {e['beta_ci_deg'][1]:.1f}]"
+                    if e["beta_meas_deg"] is not None and e["beta_ci_deg"] else
+                    f"{e['beta_meas_deg']:.1f}" if e["beta_meas_deg"] is not None else "none")
+                 for e in row["by_eps"]]
+        print(f"{name}: {row['grains']} grains, R/d = {row['R_over_d']:.1f}, "
+              f"{row['speed_m_s']:g} m/s, {row['wall_s'] or 0:.0f} s; " + "; ".join(cells),
+              flush=True)
+    (HERE / "sz" / "results.json").write_text(json.dumps(
+        {"command": "python3 data/reference/make_sz.py", "reference": REFERENCE,
+         "beta_pred_deg": ref[0]["beta_pred_deg"], "runs": rows}, indent=1) + "\n")
+
+
+if __name__ == "__main__":
+    main()
