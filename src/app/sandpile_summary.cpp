@@ -39,7 +39,11 @@ nlohmann::json sandpile_summary(const std::string& run_path, const std::string& 
     j["n_poured"] = static_cast<std::int64_t>(r.scalar("bed", "grains"));
     j["n_steps"] = static_cast<std::int64_t>(steps);
     j["wall_s"] = p.wall_s;
-    j["particle_steps_per_s"] = p.wall_s > 0 ? grains * steps / p.wall_s : 0.0;
+    // The grains the steps moved (simulate_sandpile.cpp); files without the count: all grains.
+    const double particle_steps = r.has_scalar("bed", "moving_particle_steps")
+                                      ? r.scalar("bed", "moving_particle_steps")
+                                      : grains * steps;
+    j["particle_steps_per_s"] = p.wall_s > 0 ? particle_steps / p.wall_s : 0.0;
     j["settled"] = r.scalar("bed", "settled") != 0.0;
     return j;
 }

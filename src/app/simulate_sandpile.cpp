@@ -53,6 +53,7 @@ ScalarTable pile_scalars(const dem::SandpileReport& r, double mean_diameter) {
             {"settle_time", {r.settle_time, "s"}},
             {"kinetic_energy_per_grain", {r.kinetic_energy_per_grain, "J"}},
             {"settled", {r.settled ? 1.0 : 0.0, "1"}},
+            {"moving_particle_steps", {static_cast<double>(r.moving_particle_steps), "1"}},
             {"max_toe_radius", {r.max_toe_radius, "m"}}};
 }
 
@@ -178,11 +179,12 @@ SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path,
     r.steps = s.step;
     r.wall_s = wall;
     r.surface_z = std::nan("");
-    r.particle_steps_per_s = static_cast<double>(s.particles.size()) * s.step / wall;
+    // The poured grains the steps moved, not the frozen base nor grains not yet poured.
+    r.particle_steps_per_s = static_cast<double>(rep.moving_particle_steps) / wall;
     if (!g.quiet)
         fmt::print(stderr,
                    "conepen: wrote {} ({} poured + {} base grains, {} steps, {}, "
-                   "{:.3g} particle-steps/s)\n",
+                   "{:.3g} particle-steps/s of poured grains)\n",
                    out_path, rep.poured, rep.base_grains, r.steps, format_duration(wall),
                    r.particle_steps_per_s);
     return r;

@@ -244,6 +244,7 @@ SandpileReport pour_sandpile(System& s, const SandpileSpec& spec,
     auto run_steps = [&](std::int64_t n) {
         advance(s, n);  // one parallel region for the n steps
         rep.steps += n;
+        rep.moving_particle_steps += n * poured();
     };
     // Insertions every ~1 ms: the inlet holds far more than the grains due in that time.
     const auto insert_every = std::max<std::int64_t>(1, std::llround(1e-3 / s.dt));

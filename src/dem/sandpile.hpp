@@ -69,6 +69,9 @@ struct SandpileReport {
     std::int64_t base_grains = 0;  // fixed grains of the rough base
     std::int64_t poured = 0;       // grains poured (ids base_grains .. base_grains + poured)
     std::int64_t steps = 0;
+    // Steps times the poured grains present at each: the grains the integrator moved (the base
+    // is frozen), the count behind a sandpile's particle-steps per second.
+    std::int64_t moving_particle_steps = 0;
     double dt = 0;                        // [s]
     double pour_time = 0;                 // [s]
     double settle_time = 0;               // [s]
