@@ -168,6 +168,15 @@ SPEED_ERROR_ROW = record(setting=text, wall_s=number, particle_steps=number, err
 SPEED_ERROR = record(reference=text, rows=list_of(SPEED_ERROR_ROW), figure=text_or_null,
                      command=optional(text_or_null))
 
+SZ_AT_EPS = record(eps=number, sz_grains=number, beta_meas_deg=or_null(number),
+                   beta_ci_deg=or_null(list_of(number, 2)), beta_fit_points=number,
+                   beta_pred_deg=number, error_deg=or_null(number))
+
+SZ_RUN = record(grains=number, R_over_d=number, speed_m_s=number, wall_s=or_null(number),
+                by_eps=list_of(SZ_AT_EPS))
+
+SZ_LADDER = record(reference=text, command=text, runs=mapping_of(SZ_RUN))
+
 FIGURES = record(force_depth=mapping_of(text_or_null), deviation=text_or_null,
                  sandpiles=text_or_null, sections=mapping_of(text_or_null),
                  axisymmetric=mapping_of(text_or_null), bed_view=mapping_of(text_or_null))
@@ -178,7 +187,7 @@ BENCH = record(particle_steps_per_s_1t=number, particle_steps_per_s_2t=number,
 STUDY = record(name=text, description=text, created=iso_date, provenance=PROVENANCE,
                materials=list_of(MATERIAL), cones=list_of(CONE), fidelity=FIDELITY,
                runs=list_of(RUN), speed_error=or_null(SPEED_ERROR), figures=FIGURES,
-               bench=or_null(BENCH))
+               bench=or_null(BENCH), sz_ladder=optional(or_null(SZ_LADDER)))
 
 
 FAILED_RUN = record(run=text, material=text, cone=text, reason=text)

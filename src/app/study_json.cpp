@@ -272,6 +272,7 @@ json study_index(const StudyIndexSource& s) {
                     {"sandpiles", nullptr},           {"sections", json::object()},
                     {"axisymmetric", json::object()}, {"bed_view", json::object()}};
     j["bench"] = reference_object("bench.json");
+    j["sz_ladder"] = reference_object("sz/results.json");
     return j;
 }
 

@@ -152,6 +152,15 @@ class HtmlReport(ReportFixture):
         self.assertIn("grain scale 2.5, C-75: unstable at step 900: overlap 15 %",
                       self.sections["speed-against-error"].text)
 
+    def test_sz_ladder_table_present(self):
+        text = self.sections["speed-against-error"].text
+        self.assertIn("compared with that of B_ref at the same ε", text)
+        self.assertIn("B_fast: 49 384 grains", text)
+        self.assertIn("31.3–62.7", text)  # the reference's interval at ε = 0.4
+        self.assertIn("47.2", text)
+        self.assertIn("7.2", text)         # |β − β_ref| of the fast run
+        self.assertIn("python3 data/reference/make_sz.py", text)
+
     def test_no_temporary_files_are_left(self):
         leftovers = [p.name for p in self.study_dir.iterdir() if p.name.startswith(".report-")]
         self.assertEqual(leftovers, [])
@@ -159,6 +168,7 @@ class HtmlReport(ReportFixture):
 
 def _without_speed_error(document):
     document["speed_error"] = None
+    document["sz_ladder"] = None
 
 
 class HtmlReportWithoutSpeedError(ReportFixture):

@@ -93,6 +93,22 @@ def study_document():
         },
         "bench": {"particle_steps_per_s_1t": 2.31e6, "particle_steps_per_s_2t": 4.12e6,
                   "liggghts_particle_steps_per_s": 1.87e6, "bytes_per_grain": 412.0},
+        "sz_ladder": {
+            "reference": "B_ref", "command": "python3 data/reference/make_sz.py",
+            "runs": {
+                "B_ref": {"grains": 49384, "R_over_d": 10.0, "speed_m_s": 0.1, "wall_s": 320.0,
+                          "by_eps": [
+                              {"eps": 0.1, "sz_grains": 3, "beta_meas_deg": None,
+                               "beta_ci_deg": None, "beta_fit_points": 0,
+                               "beta_pred_deg": 32.5, "error_deg": None},
+                              {"eps": 0.4, "sz_grains": 219, "beta_meas_deg": 54.31,
+                               "beta_ci_deg": [31.26, 62.73], "beta_fit_points": 10,
+                               "beta_pred_deg": 32.5, "error_deg": 0.0}]},
+                "B_fast": {"grains": 49384, "R_over_d": 10.0, "speed_m_s": 0.2, "wall_s": 268.0,
+                           "by_eps": [
+                               {"eps": 0.4, "sz_grains": 236, "beta_meas_deg": 47.16,
+                                "beta_ci_deg": [30.85, 50.41], "beta_fit_points": 14,
+                                "beta_pred_deg": 32.5, "error_deg": 7.15}]}}},
     }
 
 
