@@ -52,10 +52,7 @@ std::int64_t freeze_far_field(System& s, double surface_z, const FreezeZone& zon
         const double depth = surface_z - p.position[i].z;
         const double r = p.radius[i];
         if (r_h - r <= zone.radius && depth - r <= zone.depth) continue;
-        p.inv_mass[i] = 0;
-        p.inv_inertia[i] = 0;
-        p.velocity[i] = {};
-        p.omega[i] = {};
+        p.freeze(i);
         ++frozen;
     }
     return frozen;

@@ -34,8 +34,13 @@ struct Particles {
     // Appends a grain of density rho at rest; returns its index.
     std::size_t add(double r, double rho, const Vec3& x, const Vec3& v = {});
     double mass(std::size_t i) const { return 1.0 / inv_mass[i]; }  // inf when frozen
-    // Held still by far-field freezing (dem/far_field.hpp): inv_mass = inv_inertia = 0.
+    // Held still (far-field freezing, dem/far_field.hpp; a sandpile's base): inv_mass =
+    // inv_inertia = 0, so the kicks leave it at rest and its pairs are damped as against a wall.
     bool frozen(std::size_t i) const { return inv_mass[i] == 0.0; }
+    void freeze(std::size_t i) {
+        inv_mass[i] = inv_inertia[i] = 0.0;
+        velocity[i] = omega[i] = {};
+    }
     // Applies a permutation: new index k takes the grain at old index order[k].
     void permute(const std::vector<std::int32_t>& order);
 };

@@ -217,8 +217,7 @@ SandpileReport pour_sandpile(System& s, const SandpileSpec& spec,
     SandpileReport rep;
     rep.base_grains = static_cast<std::int64_t>(s.particles.size());
     // The grains present are the rough base, held still for the whole pour (sandpile.hpp).
-    std::fill(s.particles.inv_mass.begin(), s.particles.inv_mass.end(), 0.0);
-    std::fill(s.particles.inv_inertia.begin(), s.particles.inv_inertia.end(), 0.0);
+    for (std::size_t i = 0; i < s.particles.size(); ++i) s.particles.freeze(i);
     rep.dt = s.dt;
     rep.centre_x = 0.5 * s.box.lx;
     rep.centre_y = 0.5 * s.box.ly;
