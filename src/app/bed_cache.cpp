@@ -54,30 +54,39 @@ std::string bed_cache_key(const Scene& sc, double dt) {
 }
 
 dem::BedReport prepare_or_load_bed(dem::System& s, const Scene& sc, const std::string& cache_dir,
-                                   const dem::BedProgress& progress, bool* from_cache) {
+                                   const dem::BedProgress& progress, bool* from_cache,
+                                   const dem::BedPreparationState* resume) {
     if (from_cache) *from_cache = false;
-    if (cache_dir.empty()) return dem::prepare_bed(s, sc, progress);
+    if (cache_dir.empty()) return dem::prepare_bed(s, sc, progress, resume);
     namespace fs = std::filesystem;
     const std::string key = bed_cache_key(sc, s.dt);
     const std::string bed_path = (fs::path(cache_dir) / ("bed_" + key + ".h5")).string();
-    if (load_state_file(bed_path, s, key)) {
+    if (!resume && load_state_file(bed_path, s, key)) {
         if (from_cache) *from_cache = true;
         return dem::measure_bed(s, sc);
     }
     // The deposited bed is shared by the materials that differ only in friction and chi.
     const std::string dkey = bed_deposit_key(sc, s.dt);
     const std::string deposit_path = (fs::path(cache_dir) / ("deposit_" + dkey + ".h5")).string();
+    const bool relaxing = resume && resume->stage == dem::BedStage::relaxation;
     dem::SettleResult deposition;
-    if (!load_state_file(deposit_path, s, dkey)) {
-        deposition = dem::deposit_bed(s, sc, progress);
+    if (relaxing) {
+        deposition = resume->deposition;
+    } else if (resume || !load_state_file(deposit_path, s, dkey)) {
+        deposition = dem::deposit_bed(s, sc, progress, resume);
         fs::create_directories(cache_dir);
         save_state_file(deposit_path, s, dkey);
-    } else if (progress) {
-        progress("deposited bed loaded from the cache", 0.0, 0.0);
     }
-    dem::BedReport b = dem::relax_bed(s, sc, deposition, progress);
+    dem::BedReport b = dem::relax_bed(s, sc, deposition, progress, relaxing ? resume : nullptr);
+    fs::create_directories(cache_dir);
     save_state_file(bed_path, s, key);
     return b;
+}
+
+std::string bed_progress_note(const dem::BedPreparationState& b) {
+    return fmt::format("{}: t = {:.3f} s, KE/grain = {:.2e} J",
+                       b.stage == dem::BedStage::deposition ? "preparing bed" : "relaxing bed",
+                       b.settle.result.time, b.settle.result.kinetic_energy_per_grain);
 }
 
 dem::BedReport prepare_or_load_bed_reporting(dem::System& s, const Scene& sc,
@@ -86,10 +95,7 @@ dem::BedReport prepare_or_load_bed_reporting(dem::System& s, const Scene& sc,
     Progress pr(task, quiet);
     bool cached = false;
     const dem::BedReport bed = prepare_or_load_bed(
-        s, sc, cache_dir,
-        [&](const char* phase, double t, double ke) {
-            pr.note(fmt::format("{}: t = {:.3f} s, KE/grain = {:.2e} J", phase, t, ke));
-        },
+        s, sc, cache_dir, [&](const dem::BedPreparationState& b) { pr.note(bed_progress_note(b)); },
         &cached);
     if (cached) pr.note("bed loaded from the cache");
     pr.done(fmt::format("{} grains, psi_bulk = {:.4f}, z_s = {:.2f} mm", bed.grains, bed.psi_bulk,

@@ -17,9 +17,15 @@ std::string bed_cache_key(const Scene& sc, double dt);
 std::string bed_deposit_key(const Scene& sc, double dt);
 
 // Loads the bed from `cache_dir` if present, else prepares it and stores it there. An empty
-// cache_dir disables the cache. `from_cache` tells which happened.
+// cache_dir disables the cache. `from_cache` tells which happened. With `resume` (a
+// preparation stopped at that state, `s` restored to it) the preparation goes on from there
+// and the cache is only written to.
 dem::BedReport prepare_or_load_bed(dem::System& s, const Scene& sc, const std::string& cache_dir,
-                                   const dem::BedProgress& progress, bool* from_cache);
+                                   const dem::BedProgress& progress, bool* from_cache,
+                                   const dem::BedPreparationState* resume = nullptr);
+
+// "preparing bed: t = 0.052 s, KE/grain = 3.1e-08 J": a progress note of the settling.
+std::string bed_progress_note(const dem::BedPreparationState& b);
 
 // The same with a progress line named `task` on stderr (silent when quiet): the settling
 // phase, time and kinetic energy while it runs, then the bed's grains, psi and z_s.

@@ -119,6 +119,27 @@ dem::PenetrationState read_penetration(hid_t g) {
     return p;
 }
 
+void write_preparation(hid_t g, const dem::BedPreparationState& b) {
+    h5::write_attr(g, "stage", std::string(dem::bed_stage_name(b.stage)));
+    h5::write_attr(g, "start_time", b.settle.start_time);
+    h5::write_attr(g, "min_time", b.settle.min_time);
+    write_settle(g, "settle", b.settle.result);
+    write_settle(g, "deposition", b.deposition);
+}
+dem::BedPreparationState read_preparation(hid_t g, const std::string& path) {
+    dem::BedPreparationState b;
+    const std::string stage = h5::read_attr_string(g, "stage");
+    if (stage != "deposition" && stage != "relaxation")
+        throw InputError({path, 0, "preparation/stage"}, stage, "unknown bed preparation stage",
+                         "deposition or relaxation");
+    b.stage = stage == "deposition" ? dem::BedStage::deposition : dem::BedStage::relaxation;
+    b.settle.start_time = h5::read_attr_double(g, "start_time");
+    b.settle.min_time = h5::read_attr_double(g, "min_time");
+    b.settle.result = read_settle(g, "settle");
+    b.deposition = read_settle(g, "deposition");
+    return b;
+}
+
 std::string frame_path(const std::string& dir, std::int64_t index) {
     return (fs::path(dir) / fmt::format("frame_{:06d}.h5", index)).string();
 }
@@ -142,6 +163,7 @@ void save_checkpoint(const std::string& dir, const Checkpoint& c, const dem::Sys
         h5::write_attr(f, "frames", c.frames);
         h5::write_attr(f, "step", s.step);
         h5::write_string(f, "scene_toml", c.scene_toml);
+        write_preparation(h5::create_group(f, "preparation").get(), c.preparation);
         write_bed(h5::create_group(f, "bed").get(), c.bed);
         write_penetration(h5::create_group(f, "penetration").get(), c.penetration);
         write_series_to(h5::create_group(f, "series").get(), c.series);
@@ -175,9 +197,14 @@ Checkpoint read_header_fields(hid_t f, const std::string& path) {
     c.conepen_version = h5::read_attr_string(f, "conepen_version");
     c.git_commit = h5::read_attr_string(f, "git_commit");
     c.phase = h5::read_attr_string(f, "phase");
+    if (c.phase != "deposition" && c.phase != "relaxation" && c.phase != "bed" &&
+        c.phase != "penetration")
+        throw InputError({path, 0, "phase"}, c.phase, "unknown checkpoint phase",
+                         "deposition, relaxation, bed or penetration");
     c.wall_s = h5::read_attr_double(f, "wall_s");
     c.frames = h5::read_attr_int(f, "frames");
     c.scene_toml = h5::read_string(f, "scene_toml");
+    c.preparation = read_preparation(h5::open_group(f, "preparation").get(), path);
     c.bed = read_bed(h5::open_group(f, "bed").get());
     c.penetration = read_penetration(h5::open_group(f, "penetration").get());
     c.series = read_series_from(h5::open_group(f, "series").get(), path);

@@ -5,9 +5,10 @@
 // whole file unreadable), so whatever must survive a crash is never in a file that is open.
 // Each piece is written to NAME.tmp, flushed to disk (fsync) and renamed into place, which on
 // POSIX replaces the old version atomically:
-//   state.h5           the checkpoint proper: the whole System (state_file), the bed report,
-//                      the penetration loop's state, the series so far, how many frames were
-//                      written, and what it belongs to (resolved scene, threads, version)
+//   state.h5           the checkpoint proper: the whole System (state_file), the settling's
+//                      state while the bed settles, the bed report, the penetration loop's
+//                      state, the series so far, how many frames were written, and what it
+//                      belongs to (resolved scene, threads, version)
 //   frame_NNNNNN.h5    one file per frame, written when the run passes its depth or time
 // A frame is in place before any state.h5 that counts it, so the last state.h5 always finds
 // its frames; frames past its count (written after it) are written again on resume, with the
@@ -28,7 +29,9 @@ namespace conepen::app {
 // 2: the push state keeps the running peak overlap and the count of frozen grains.
 // 3: and the count of released grains (required since far-field release); the state keeps
 //    the threads' blocks of the last list build (state_file.cpp).
-inline constexpr int kCheckpointFormatVersion = 3;
+// 4: checkpoints while the bed settles: the phases "deposition" and "relaxation" and the
+//    group /preparation (the settling's state).
+inline constexpr int kCheckpointFormatVersion = 4;
 
 // Everything of a run in progress but the System (which travels beside it).
 struct Checkpoint {
@@ -36,8 +39,11 @@ struct Checkpoint {
     int threads = 1;              // thread count of the run (bitwise results need the same)
     std::string conepen_version;  // of the binary that wrote it
     std::string git_commit;
-    std::string phase = "bed";  // "bed": bed ready, push not begun; "penetration"
-    double wall_s = 0;          // wall time spent before this checkpoint [s]
+    // "deposition", "relaxation": the bed settles (`preparation` says how far); "bed": bed
+    // ready, push not begun; "penetration"
+    std::string phase = "bed";
+    double wall_s = 0;  // wall time spent before this checkpoint [s]
+    dem::BedPreparationState preparation;
     dem::BedReport bed;
     dem::PenetrationState penetration;
     Series series;

@@ -1,8 +1,8 @@
 // `conepen simulate SCENE.toml -o RUN.h5 [--resume]`: prepare the bed, push the cone, store
 // the run. While it runs, everything needed to continue lives in RUN.h5.checkpoint/ (see
-// checkpoint.hpp): a checkpoint at the end of bed preparation, then every
-// --checkpoint-every seconds of wall time and on SIGINT/SIGTERM; RUN.h5 is assembled from it
-// at the end and the folder removed.
+// checkpoint.hpp): a checkpoint every --checkpoint-every seconds of wall time while the bed
+// settles and while the cone moves, one at the end of bed preparation, and one on
+// SIGINT/SIGTERM; RUN.h5 is assembled from it at the end and the folder removed.
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -11,6 +11,7 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "app/bed_cache.hpp"
 #include "app/checkpoint.hpp"
@@ -160,33 +161,62 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
         ck.wall_s = wall_before + seconds_since(t0);
         save_checkpoint(dir, ck, s);
     };
+    const double every = g.checkpoint_every_s;
+    auto next_checkpoint = Clock::now();
+    auto schedule_checkpoint = [&] {
+        next_checkpoint = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(every));
+    };
+    // A checkpoint when the wall time since the last one reached --checkpoint-every.
+    auto checkpoint_when_due = [&] {
+        if (every > 0 && Clock::now() >= next_checkpoint) {
+            save();
+            schedule_checkpoint();
+        }
+    };
+    auto interrupted = [&] {
+        save();
+        return Interrupted(fmt::format(
+            "interrupted by signal {} at step {}; checkpoint saved in {}; resume with: {}",
+            StopSignals::signal(), s.step, dir, resume_hint(sc, out_path)));
+    };
     if (resumed) {
         ck = load_checkpoint(dir, s);
         wall_before = ck.wall_s;
-        if (!g.quiet)
-            fmt::print(stderr,
-                       "conepen: resuming from the checkpoint in {} at step {} ({}, "
-                       "{} of {} push steps)\n",
-                       dir, s.step, ck.phase, ck.penetration.steps_done,
-                       ck.penetration.total_steps);
+        if (!g.quiet) {
+            const bool settling = ck.phase == "deposition" || ck.phase == "relaxation";
+            fmt::print(stderr, "conepen: resuming from the checkpoint in {} at step {} ({}, {})\n",
+                       dir, s.step, ck.phase,
+                       settling ? fmt::format("{:.3f} s of settling",
+                                              ck.preparation.settle.result.time)
+                                : fmt::format("{} of {} push steps", ck.penetration.steps_done,
+                                              ck.penetration.total_steps));
+        }
     } else {
         ck.scene_toml = sc.resolved_toml;
         ck.threads = threads;
         ck.conepen_version = kVersion;
         ck.git_commit = kGitCommit;
+        ck.phase = "deposition";
+    }
+    if (ck.phase == "deposition" || ck.phase == "relaxation") {
+        // The settling's checks (every 0.002 s of simulated time) are where it can stop: a
+        // signal there saves the state and ends the run, to be resumed from that check.
+        const std::optional<dem::BedPreparationState> from =
+            resumed ? std::optional(ck.preparation) : std::nullopt;
         Progress pr("bed", g.quiet);
         bool cached = false;
+        schedule_checkpoint();
         ck.bed = prepare_or_load_bed(
             s, sc, bed_cache,
-            [&](const char* phase, double t, double ke) {
-                if (StopSignals::requested())
-                    throw Interrupted(
-                        "interrupted while the bed was being prepared; nothing "
-                        "was saved (a bed cannot be checkpointed while it "
-                        "settles): run the command again");
-                pr.note(fmt::format("{}: t = {:.3f} s, KE/grain = {:.2e} J", phase, t, ke));
+            [&](const dem::BedPreparationState& b) {
+                pr.note(bed_progress_note(b));
+                ck.phase = dem::bed_stage_name(b.stage);
+                ck.preparation = b;
+                if (StopSignals::requested()) throw interrupted();
+                checkpoint_when_due();
             },
-            &cached);
+            &cached, from ? &*from : nullptr);
         if (cached) pr.note("bed loaded from the cache");
         pr.done(fmt::format("{} grains, psi_bulk = {:.4f}, z_s = {:.2f} mm", ck.bed.grains,
                             ck.bed.psi_bulk, 1e3 * ck.bed.surface_z));
@@ -194,12 +224,6 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
         save();
     }
     const dem::BedReport& bed = ck.bed;
-    auto interrupted = [&] {
-        save();
-        return Interrupted(fmt::format(
-            "interrupted by signal {} at step {}; checkpoint saved in {}; resume with: {}",
-            StopSignals::signal(), s.step, dir, resume_hint(sc, out_path)));
-    };
     if (StopSignals::requested()) throw interrupted();
 
     const std::int64_t steps_before = s.step;
@@ -227,16 +251,10 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
             pr.update(f, fmt::format("z_p = {:.2f} mm, F_z = {:.3g} N",
                                      1e3 * (bed.surface_z - s.cone.tip_z), s.last.cone_force.z));
         };
-        const double every = g.checkpoint_every_s;
-        auto next_checkpoint = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                  std::chrono::duration<double>(every));
+        schedule_checkpoint();
         hooks.keep_going = [&](const dem::System&) {
             if (StopSignals::requested()) return false;
-            if (every > 0 && Clock::now() >= next_checkpoint) {
-                save();
-                next_checkpoint = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                     std::chrono::duration<double>(every));
-            }
+            checkpoint_when_due();
             return true;
         };
         if (ck.phase == "bed") {

@@ -47,22 +47,29 @@ void insert_lattice(System& s, const std::vector<double>& diameters,
 }
 
 SettleResult settle(System& s, double ke_per_grain, double max_time, double min_time,
-                    const std::function<void(double, double)>& progress) {
-    SettleResult res;
+                    const std::function<void(const SettleState&)>& at_check,
+                    const SettleState* resume) {
     const double n = std::max<double>(1, s.particles.size());
-    const double t0 = s.time;
+    SettleState st = resume ? *resume : SettleState{s.time, min_time, {}};
+    SettleResult& res = st.result;
     const auto check_every = std::max<std::int64_t>(1, static_cast<std::int64_t>(0.002 / s.dt));
-    while (s.time - t0 < max_time) {
-        advance(s, check_every);
-        res.steps += check_every;
-        res.kinetic_energy_per_grain = kinetic_energy(s) / n;
-        if (progress) progress(s.time - t0, res.kinetic_energy_per_grain);
-        if (s.time - t0 >= min_time && res.kinetic_energy_per_grain < ke_per_grain) {
+    // A resumed settling first finishes the check it was saved at: its convergence test.
+    bool checked = resume != nullptr;
+    while (checked || s.time - st.start_time < max_time) {
+        if (!checked) {
+            advance(s, check_every);
+            res.steps += check_every;
+            res.kinetic_energy_per_grain = kinetic_energy(s) / n;
+            res.time = s.time - st.start_time;
+            if (at_check) at_check(st);
+        }
+        checked = false;
+        if (res.time >= st.min_time && res.kinetic_energy_per_grain < ke_per_grain) {
             res.converged = true;
             break;
         }
     }
-    res.time = s.time - t0;
+    res.time = s.time - st.start_time;
     return res;
 }
 

@@ -29,11 +29,23 @@ struct SettleResult {
     bool converged = false;
 };
 
+// A settle() under way, as it stands after one of its checks: enough to continue it exactly
+// from the System of that moment (a checkpoint saves both).
+struct SettleState {
+    double start_time = 0;  // s.time when the settling began [s]
+    double min_time = 0;    // the settling's minimum time [s]
+    SettleResult result;    // so far: steps, time, KE per grain at the check; not converged
+};
+
 // Integrates until the mean kinetic energy per grain stays below `ke_per_grain` (checked every
-// `check_every` steps after a minimum time for the grains to fall), or `max_time` elapses.
-// `progress(time, ke_per_grain)` is called at each check, if set.
+// 0.002 s of simulated time, after `min_time` for the grains to fall), or `max_time` elapses.
+// `at_check(state)` is called after each check, before its convergence test, if set; it may
+// throw to stop the settling (the state it saw continues it later). With `resume` (a state
+// passed to at_check, the System restored to that moment) the settling goes on from there and
+// ends as the uninterrupted one would, bit for bit; min_time is then resume->min_time.
 SettleResult settle(System& s, double ke_per_grain, double max_time, double min_time,
-                    const std::function<void(double, double)>& progress = {});
+                    const std::function<void(const SettleState&)>& at_check = {},
+                    const SettleState* resume = nullptr);
 
 // Volume of the part of a sphere (centre height z, radius r) between heights a < b [m^3].
 double sphere_slab_volume(double z, double r, double a, double b);

@@ -79,40 +79,73 @@ BedReport measure_bed(const System& s, const Scene& sc) {
     return b;
 }
 
-SettleResult deposit_bed(System& s, const Scene& sc, const BedProgress& progress) {
-    const auto d = sc.scaled_diameters();
-    const std::int64_t n = grain_count_for(s.box.lx * s.box.ly, sc.bed.height,
-                                           sc.bed.packing_fraction, d, sc.material.number_ratio);
-    if (n < 1) throw RuntimeFailure("the bed would hold no grain");
-    insert_lattice(s, d, sc.material.number_ratio, n, sc.numerics.seed);
-    prepare_neighbors(s, sc.numerics.skin * mean_diameter(sc));
+const char* bed_stage_name(BedStage stage) {
+    return stage == BedStage::deposition ? "deposition" : "relaxation";
+}
+
+namespace {
+// The settle() hook of one stage: the stage's state for `progress`.
+std::function<void(const SettleState&)> stage_hook(const BedProgress& progress, BedStage stage,
+                                                    const SettleResult& deposition) {
+    if (!progress) return {};
+    return [&progress, stage, &deposition](const SettleState& st) {
+        progress(BedPreparationState{stage, st, deposition});
+    };
+}
+
+const SettleState* resumed_stage(const BedPreparationState* resume, BedStage stage) {
+    if (!resume) return nullptr;
+    if (resume->stage != stage)
+        throw RuntimeFailure(fmt::format("a bed preparation cannot resume its {} from the {}",
+                                         bed_stage_name(stage), bed_stage_name(resume->stage)));
+    return &resume->settle;
+}
+}  // namespace
+
+SettleResult deposit_bed(System& s, const Scene& sc, const BedProgress& progress,
+                         const BedPreparationState* resume) {
     const PreparationSpec& prep = sc.bed.preparation;
+    const SettleState* from = resumed_stage(resume, BedStage::deposition);
     s.materials = materials_for(sc.material, prep.friction, prep.rolling_chi);
-    initialize(s);
-    // The grains need about sqrt(2 h_insert / g) to land; never stop settling before that.
-    double z_top = 0;
-    for (const auto& x : s.particles.position) z_top = std::max(z_top, x.z);
-    const double fall = std::sqrt(2 * z_top / 9.81);
-    return settle(s, prep.kinetic_energy_per_grain, prep.max_time, 1.5 * fall,
-                  [&](double t, double e) { if (progress) progress("preparing bed", t, e); });
+    double min_time = 0;
+    if (!from) {
+        const auto d = sc.scaled_diameters();
+        const std::int64_t n = grain_count_for(s.box.lx * s.box.ly, sc.bed.height,
+                                               sc.bed.packing_fraction, d, sc.material.number_ratio);
+        if (n < 1) throw RuntimeFailure("the bed would hold no grain");
+        insert_lattice(s, d, sc.material.number_ratio, n, sc.numerics.seed);
+        prepare_neighbors(s, sc.numerics.skin * mean_diameter(sc));
+        initialize(s);
+        // The grains need about sqrt(2 h_insert / g) to land; never stop settling before that.
+        double z_top = 0;
+        for (const auto& x : s.particles.position) z_top = std::max(z_top, x.z);
+        min_time = 1.5 * std::sqrt(2 * z_top / 9.81);
+    }
+    const SettleResult none;
+    return settle(s, prep.kinetic_energy_per_grain, prep.max_time, min_time,
+                  stage_hook(progress, BedStage::deposition, none), from);
 }
 
 BedReport relax_bed(System& s, const Scene& sc, const SettleResult& deposition,
-                    const BedProgress& progress) {
+                    const BedProgress& progress, const BedPreparationState* resume) {
     const PreparationSpec& prep = sc.bed.preparation;
+    const SettleState* from = resumed_stage(resume, BedStage::relaxation);
     s.materials = materials_for(sc.material, sc.material.friction_grain_grain,
                                 sc.material.rolling_chi);
     const SettleResult relaxation =
         settle(s, prep.kinetic_energy_per_grain, prep.max_time, 0.02,
-               [&](double t, double e) { if (progress) progress("relaxing bed", t, e); });
+               stage_hook(progress, BedStage::relaxation, deposition), from);
     BedReport b = measure_bed(s, sc);
     b.preparation = deposition;
     b.relaxation = relaxation;
     return b;
 }
 
-BedReport prepare_bed(System& s, const Scene& sc, const BedProgress& progress) {
-    const SettleResult deposition = deposit_bed(s, sc, progress);
+BedReport prepare_bed(System& s, const Scene& sc, const BedProgress& progress,
+                      const BedPreparationState* resume) {
+    if (resume && resume->stage == BedStage::relaxation)
+        return relax_bed(s, sc, resume->deposition, progress, resume);
+    const SettleResult deposition = deposit_bed(s, sc, progress, resume);
     return relax_bed(s, sc, deposition, progress);
 }
 

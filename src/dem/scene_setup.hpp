@@ -39,18 +39,35 @@ struct BedReport {
     SettleResult preparation, relaxation;
 };
 
-// progress(phase, simulated time, KE per grain)
-using BedProgress = std::function<void(const char*, double, double)>;
-// The whole protocol: deposit_bed, then relax_bed.
-BedReport prepare_bed(System& s, const Scene& sc, const BedProgress& progress = {});
+// Where a bed preparation stands after one of its settling checks: with the System of that
+// moment, enough to finish the preparation exactly as if it had never stopped (a checkpoint of
+// `conepen simulate` saves both while a bed settles).
+enum class BedStage { deposition, relaxation };
+struct BedPreparationState {
+    BedStage stage = BedStage::deposition;
+    SettleState settle;       // the stage's settling so far
+    SettleResult deposition;  // the finished deposition, in the relaxation stage
+};
+const char* bed_stage_name(BedStage stage);  // "deposition", "relaxation"
+
+// Called after every settling check of the preparation; it may throw to stop the preparation,
+// and the state it saw continues it later (the `resume` arguments below).
+using BedProgress = std::function<void(const BedPreparationState&)>;
+// The whole protocol: deposit_bed, then relax_bed; from `resume` on when given.
+BedReport prepare_bed(System& s, const Scene& sc, const BedProgress& progress = {},
+                      const BedPreparationState* resume = nullptr);
 
 // Insertion and settling under the preparation friction and chi. Of the material only E, nu,
 // e and the density act here (mu_gg, mu_og and chi do not: the cone is not in the box yet),
 // so Types A-D of Table 1 share one deposited bed; `deposit_key_text` lists what it depends on.
-SettleResult deposit_bed(System& s, const Scene& sc, const BedProgress& progress = {});
-// The material's own mu and chi restored, settled again, measured.
+// With `resume` (its stage the deposition, `s` restored to it) the grains are not inserted
+// again and the settling goes on.
+SettleResult deposit_bed(System& s, const Scene& sc, const BedProgress& progress = {},
+                         const BedPreparationState* resume = nullptr);
+// The material's own mu and chi restored, settled again (from `resume` on when given: its
+// stage the relaxation, `s` restored to it), measured.
 BedReport relax_bed(System& s, const Scene& sc, const SettleResult& deposition,
-                    const BedProgress& progress = {});
+                    const BedProgress& progress = {}, const BedPreparationState* resume = nullptr);
 
 // The bed measurements, for an already settled system.
 BedReport measure_bed(const System& s, const Scene& sc);

@@ -15,6 +15,7 @@
 #include <functional>
 #include <iterator>
 #include <thread>
+#include <utility>
 
 #include "app/checkpoint.hpp"
 #include "io/h5.hpp"
@@ -62,6 +63,20 @@ std::int64_t checkpointed_push_steps(const fs::path& dir) {
     if (!f.valid() || h5::read_attr_string(f.get(), "phase") != "penetration") return -1;
     h5::Handle g = h5::open_group(f.get(), "penetration");
     return h5::read_attr_int(g.get(), "steps_done");
+}
+
+// The settling stage saved in the checkpoint ("" when it holds no settling bed) and the steps
+// of that stage's settling so far.
+std::pair<std::string, std::int64_t> checkpointed_settling(const fs::path& dir) {
+    const fs::path state = dir / "state.h5";
+    if (!fs::exists(state)) return {"", -1};
+    h5::QuietErrors quiet;
+    h5::Handle f(H5Fopen(state.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+    if (!f.valid()) return {"", -1};
+    const std::string phase = h5::read_attr_string(f.get(), "phase");
+    if (phase != "deposition" && phase != "relaxation") return {"", -1};
+    h5::Handle g = h5::open_group(f.get(), "preparation");
+    return {phase, h5::read_attr_int(g.get(), "settle_steps")};
 }
 
 // Waits (at most 60 s) until `ready` or the process ended; true when ready.
@@ -187,6 +202,80 @@ TEST(Checkpoint, KillNineWithFarFieldFreezingResumesToTheSameRun) {
             EXPECT_GT(released, 0.0);
             EXPECT_LT(released, frozen);
         });
+}
+
+// A bed that is still settling is checkpointed too (every --checkpoint-every seconds): killed
+// with SIGKILL during the deposition and resumed, the run equals an uninterrupted one.
+const std::string kSettleScene =
+    std::string(CONEPEN_SOURCE_DIR) + "/tests/app/checkpoint_settle_scene.toml";
+
+// The settling scene's uninterrupted run into d/ref.h5, then the same run started in the
+// background into d/run.h5 with a checkpoint every 0.05 s; true once a checkpoint of its
+// deposition is on disk (false: the run ended first).
+bool reference_then_run_until_deposition_checkpoint(const fs::path& d, const std::string& log,
+                                                    pid_t& pid) {
+    const auto r0 = run("--quiet --threads 1 simulate " + kSettleScene + " -o " +
+                        (d / "ref.h5").string());
+    EXPECT_EQ(r0.status, 0) << r0.output;
+    pid = spawn({"--threads", "1", "--checkpoint-every", "0.05", "simulate", kSettleScene, "-o",
+                 (d / "run.h5").string()},
+                d / log);
+    return wait_for(pid, [&] {
+        const auto [stage, steps] = checkpointed_settling(d / "run.h5.checkpoint");
+        return stage == "deposition" && steps > 0;
+    });
+}
+
+TEST(Checkpoint, KillNineWhileTheBedSettlesThenResumeEqualsAnUninterruptedRun) {
+    const fs::path d = temp_dir("kill_settling");
+    const fs::path ref = d / "ref.h5", out = d / "run.h5", ck = d / "run.h5.checkpoint";
+    pid_t pid = -1;
+    const bool ready = reference_then_run_until_deposition_checkpoint(d, "killed.log", pid);
+    kill(pid, SIGKILL);
+    int st = 0;
+    waitpid(pid, &st, 0);
+    ASSERT_TRUE(ready) << "no checkpoint of the deposition before the run ended:\n"
+                       << read_text(d / "killed.log");
+    const auto [stage, steps] = checkpointed_settling(ck);
+    std::printf("killed with %lld steps of the %s checkpointed\n", static_cast<long long>(steps),
+                stage.c_str());
+    EXPECT_FALSE(fs::exists(out));
+
+    const auto r1 = run("--threads 1 simulate " + kSettleScene + " -o " + out.string() +
+                        " --resume");
+    ASSERT_EQ(r1.status, 0) << r1.output;
+    EXPECT_NE(r1.output.find("resuming from the checkpoint"), std::string::npos) << r1.output;
+    EXPECT_NE(r1.output.find("of settling"), std::string::npos) << r1.output;
+    EXPECT_FALSE(fs::exists(ck));
+    expect_identical_runs(ref, out);  // /bed holds the settling's times and steps too
+    fs::remove_all(d);
+}
+
+// SIGTERM (a cluster's scheduler) while the bed settles: the run saves the settling at its next
+// check, exits 130 with the resume command, and --resume finishes the same run.
+TEST(Checkpoint, SigtermWhileTheBedSettlesSavesItAndResumesToTheSameRun) {
+    const fs::path d = temp_dir("sigterm_settling");
+    const fs::path ref = d / "ref.h5", out = d / "run.h5", ck = d / "run.h5.checkpoint";
+    pid_t pid = -1;
+    const bool ready = reference_then_run_until_deposition_checkpoint(d, "sigterm.log", pid);
+    kill(pid, SIGTERM);
+    int st = 0;
+    waitpid(pid, &st, 0);
+    const std::string log = read_text(d / "sigterm.log");
+    ASSERT_TRUE(ready) << log;
+    ASSERT_TRUE(WIFEXITED(st)) << log;
+    EXPECT_EQ(WEXITSTATUS(st), 130) << log;
+    EXPECT_NE(log.find("interrupted by signal 15"), std::string::npos) << log;
+    EXPECT_NE(log.find("--resume"), std::string::npos) << log;
+    EXPECT_NE(checkpointed_settling(ck).first, "") << log;  // saved while still settling
+    EXPECT_FALSE(fs::exists(out));
+
+    const auto r1 =
+        run("--quiet --threads 1 simulate " + kSettleScene + " -o " + out.string() + " --resume");
+    ASSERT_EQ(r1.status, 0) << r1.output;
+    EXPECT_FALSE(fs::exists(ck));
+    expect_identical_runs(ref, out);
+    fs::remove_all(d);
 }
 
 TEST(Checkpoint, SigintSavesExitsWith130AndResumesToTheSameRun) {
