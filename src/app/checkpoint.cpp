@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "app/state_file.hpp"
+#include "core/version.hpp"
 #include "core/error.hpp"
 #include "io/h5.hpp"
 
@@ -140,6 +141,51 @@ dem::BedPreparationState read_preparation(hid_t g, const std::string& path) {
     return b;
 }
 
+void write_sandpile_state(hid_t g, const dem::SandpileState& st) {
+    const dem::SandpileReport& r = st.report;
+    h5::write_attr(g, "settling", static_cast<std::int64_t>(st.settling));
+    h5::write_attr(g, "pour_start", st.pour_start);
+    h5::write_attr(g, "settle_start", st.settle_start);
+    h5::write_attr(g, "inlet_z", st.inlet_z);
+    h5::write_string(g, "inlet_rng", st.inlet_rng);
+    h5::write_attr(g, "base_grains", r.base_grains);
+    h5::write_attr(g, "poured", r.poured);
+    h5::write_attr(g, "steps", r.steps);
+    h5::write_attr(g, "moving_particle_steps", r.moving_particle_steps);
+    h5::write_attr(g, "dt", r.dt);
+    h5::write_attr(g, "pour_time", r.pour_time);
+    h5::write_attr(g, "settle_time", r.settle_time);
+    h5::write_attr(g, "kinetic_energy_per_grain", r.kinetic_energy_per_grain);
+    h5::write_attr(g, "settled", static_cast<std::int64_t>(r.settled));
+    h5::write_attr(g, "base_z", r.base_z);
+    h5::write_attr(g, "centre_x", r.centre_x);
+    h5::write_attr(g, "centre_y", r.centre_y);
+    h5::write_attr(g, "max_toe_radius", r.max_toe_radius);
+}
+dem::SandpileState read_sandpile_state(hid_t g) {
+    dem::SandpileState st;
+    dem::SandpileReport& r = st.report;
+    st.settling = h5::read_attr_int(g, "settling") != 0;
+    st.pour_start = h5::read_attr_double(g, "pour_start");
+    st.settle_start = h5::read_attr_double(g, "settle_start");
+    st.inlet_z = h5::read_attr_double(g, "inlet_z");
+    st.inlet_rng = h5::read_string(g, "inlet_rng");
+    r.base_grains = h5::read_attr_int(g, "base_grains");
+    r.poured = h5::read_attr_int(g, "poured");
+    r.steps = h5::read_attr_int(g, "steps");
+    r.moving_particle_steps = h5::read_attr_int(g, "moving_particle_steps");
+    r.dt = h5::read_attr_double(g, "dt");
+    r.pour_time = h5::read_attr_double(g, "pour_time");
+    r.settle_time = h5::read_attr_double(g, "settle_time");
+    r.kinetic_energy_per_grain = h5::read_attr_double(g, "kinetic_energy_per_grain");
+    r.settled = h5::read_attr_int(g, "settled") != 0;
+    r.base_z = h5::read_attr_double(g, "base_z");
+    r.centre_x = h5::read_attr_double(g, "centre_x");
+    r.centre_y = h5::read_attr_double(g, "centre_y");
+    r.max_toe_radius = h5::read_attr_double(g, "max_toe_radius");
+    return st;
+}
+
 std::string frame_path(const std::string& dir, std::int64_t index) {
     return (fs::path(dir) / fmt::format("frame_{:06d}.h5", index)).string();
 }
@@ -164,6 +210,7 @@ void save_checkpoint(const std::string& dir, const Checkpoint& c, const dem::Sys
         h5::write_attr(f, "step", s.step);
         h5::write_string(f, "scene_toml", c.scene_toml);
         write_preparation(h5::create_group(f, "preparation").get(), c.preparation);
+        write_sandpile_state(h5::create_group(f, "sandpile").get(), c.sandpile);
         write_bed(h5::create_group(f, "bed").get(), c.bed);
         write_penetration(h5::create_group(f, "penetration").get(), c.penetration);
         write_series_to(h5::create_group(f, "series").get(), c.series);
@@ -198,13 +245,14 @@ Checkpoint read_header_fields(hid_t f, const std::string& path) {
     c.git_commit = h5::read_attr_string(f, "git_commit");
     c.phase = h5::read_attr_string(f, "phase");
     if (c.phase != "deposition" && c.phase != "relaxation" && c.phase != "bed" &&
-        c.phase != "penetration")
+        c.phase != "penetration" && c.phase != "sandpile")
         throw InputError({path, 0, "phase"}, c.phase, "unknown checkpoint phase",
-                         "deposition, relaxation, bed or penetration");
+                         "deposition, relaxation, bed, penetration or sandpile");
     c.wall_s = h5::read_attr_double(f, "wall_s");
     c.frames = h5::read_attr_int(f, "frames");
     c.scene_toml = h5::read_string(f, "scene_toml");
     c.preparation = read_preparation(h5::open_group(f, "preparation").get(), path);
+    c.sandpile = read_sandpile_state(h5::open_group(f, "sandpile").get());
     c.bed = read_bed(h5::open_group(f, "bed").get());
     c.penetration = read_penetration(h5::open_group(f, "penetration").get());
     c.series = read_series_from(h5::open_group(f, "series").get(), path);
@@ -242,6 +290,70 @@ Frame load_checkpoint_frame(const std::string& dir, std::int64_t index) {
     const std::string path = frame_path(dir, index);
     h5::Handle f = open_checked(path);
     return read_frame_from(h5::open_group(f.get(), "frame").get(), path, "/frame");
+}
+
+namespace {
+// Why the checkpoint in `dir` cannot continue this run ("" when it can).
+std::string mismatch(const Checkpoint& c, const Scene& sc, int threads) {
+    if (c.scene_toml != sc.resolved_toml)
+        return "it belongs to a different scene (the resolved scene differs)";
+    if (c.threads != threads)
+        return fmt::format(
+            "it was written with {} thread(s) and this run has {}: the result "
+            "would not equal an uninterrupted run bit for bit",
+            c.threads, threads);
+    return "";
+}
+
+}  // namespace
+
+bool decide_resume(const Scene& sc, int threads, const std::string& dir,
+                   const std::string& out_path, CheckpointUse use, bool quiet) {
+    const std::string state = dir + "/state.h5";
+    if (!has_checkpoint(dir)) {
+        if (use == CheckpointUse::resume)
+            throw InputError({state, 0, ""}, "", "nothing to resume: no checkpoint of " + out_path,
+                             "a run started earlier with -o " + out_path);
+        remove_checkpoint(dir);  // leftovers of a run stopped before its first checkpoint
+        return false;
+    }
+    if (use == CheckpointUse::refuse)
+        throw InputError({state, 0, ""}, "",
+                         "a checkpoint of an unfinished run of " + out_path +
+                             " exists and is not reused without --resume",
+                         "add --resume to continue it, or delete " + dir + " to start over");
+    Checkpoint c;
+    try {
+        c = read_checkpoint_header(dir);
+    } catch (const InputError& e) {
+        // Another conepen's format, or a damaged file: only an explicit --resume insists.
+        if (use == CheckpointUse::resume) throw;
+        if (!quiet)
+            fmt::print(stderr, "conepen: the checkpoint in {} is not used ({}); starting over\n",
+                       dir, e.what());
+        remove_checkpoint(dir);
+        return false;
+    }
+    const std::string why = mismatch(c, sc, threads);
+    if (why.empty()) {
+        if (c.git_commit != kGitCommit && !quiet)
+            fmt::print(stderr,
+                       "conepen: note: the checkpoint was written by conepen {} ({}), "
+                       "this is {} ({})\n",
+                       c.conepen_version, c.git_commit, kVersion, kGitCommit);
+        return true;
+    }
+    if (use == CheckpointUse::resume)
+        throw InputError({state, 0, c.threads != threads ? "threads" : "scene"},
+                         c.threads != threads ? std::to_string(c.threads) : "",
+                         "cannot resume from this checkpoint: " + why,
+                         c.threads != threads ? fmt::format("--threads {}", c.threads)
+                                              : "the scene the run was started with");
+    if (!quiet)
+        fmt::print(stderr, "conepen: the checkpoint in {} is not used ({}); starting over\n", dir,
+                   why);
+    remove_checkpoint(dir);
+    return false;
 }
 
 void remove_checkpoint(const std::string& dir) {

@@ -19,6 +19,9 @@
 #include <cstdint>
 #include <string>
 
+#include "app/commands.hpp"
+#include "core/scene.hpp"
+#include "dem/sandpile.hpp"
 #include "dem/scene_setup.hpp"
 #include "dem/system.hpp"
 #include "io/frame.hpp"
@@ -30,7 +33,8 @@ namespace conepen::app {
 // 3: and the count of released grains (required since far-field release); the state keeps
 //    the threads' blocks of the last list build (state_file.cpp).
 // 4: checkpoints while the bed settles: the phases "deposition" and "relaxation" and the
-//    group /preparation (the settling's state).
+//    group /preparation (the settling's state); of sandpile runs: the phase "sandpile" and
+//    the group /sandpile (the pour's state).
 inline constexpr int kCheckpointFormatVersion = 4;
 
 // Everything of a run in progress but the System (which travels beside it).
@@ -40,10 +44,11 @@ struct Checkpoint {
     std::string conepen_version;  // of the binary that wrote it
     std::string git_commit;
     // "deposition", "relaxation": the bed settles (`preparation` says how far); "bed": bed
-    // ready, push not begun; "penetration"
+    // ready, push not begun; "penetration"; "sandpile": a pile is poured (`sandpile`)
     std::string phase = "bed";
     double wall_s = 0;  // wall time spent before this checkpoint [s]
     dem::BedPreparationState preparation;
+    dem::SandpileState sandpile;
     dem::BedReport bed;
     dem::PenetrationState penetration;
     Series series;
@@ -66,5 +71,12 @@ void save_checkpoint_frame(const std::string& dir, std::int64_t index, const Fra
 Frame load_checkpoint_frame(const std::string& dir, std::int64_t index);
 
 void remove_checkpoint(const std::string& dir);
+
+// Applies `use` to the checkpoint folder of a run of `sc` on `threads` threads into out_path:
+// true when the run resumes from it. A checkpoint of another scene, thread count or format is
+// refused (InputError) under CheckpointUse::resume and removed, saying so, under
+// resume_or_restart; under refuse any checkpoint is an InputError (add --resume or delete it).
+bool decide_resume(const Scene& sc, int threads, const std::string& dir,
+                   const std::string& out_path, CheckpointUse use, bool quiet);
 
 }  // namespace conepen::app

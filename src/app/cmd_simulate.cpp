@@ -42,68 +42,6 @@ std::string resume_hint(const Scene& sc, const std::string& out_path) {
                        sc.source_path.empty() ? "SCENE.toml" : sc.source_path, out_path);
 }
 
-// Why the checkpoint in `dir` cannot continue this run ("" when it can).
-std::string mismatch(const Checkpoint& c, const Scene& sc, int threads) {
-    if (c.scene_toml != sc.resolved_toml)
-        return "it belongs to a different scene (the resolved scene differs)";
-    if (c.threads != threads)
-        return fmt::format(
-            "it was written with {} thread(s) and this run has {}: the result "
-            "would not equal an uninterrupted run bit for bit",
-            c.threads, threads);
-    return "";
-}
-
-// Applies `use` to the checkpoint folder; true when the run resumes from it.
-bool decide_resume(const Scene& sc, int threads, const std::string& dir,
-                   const std::string& out_path, CheckpointUse use, bool quiet) {
-    const std::string state = dir + "/state.h5";
-    if (!has_checkpoint(dir)) {
-        if (use == CheckpointUse::resume)
-            throw InputError({state, 0, ""}, "", "nothing to resume: no checkpoint of " + out_path,
-                             "a run started earlier with -o " + out_path);
-        remove_checkpoint(dir);  // leftovers of a run stopped before its first checkpoint
-        return false;
-    }
-    if (use == CheckpointUse::refuse)
-        throw InputError({state, 0, ""}, "",
-                         "a checkpoint of an unfinished run of " + out_path +
-                             " exists and is not reused without --resume",
-                         "add --resume to continue it, or delete " + dir + " to start over");
-    Checkpoint c;
-    try {
-        c = read_checkpoint_header(dir);
-    } catch (const InputError& e) {
-        // Another conepen's format, or a damaged file: only an explicit --resume insists.
-        if (use == CheckpointUse::resume) throw;
-        if (!quiet)
-            fmt::print(stderr, "conepen: the checkpoint in {} is not used ({}); starting over\n",
-                       dir, e.what());
-        remove_checkpoint(dir);
-        return false;
-    }
-    const std::string why = mismatch(c, sc, threads);
-    if (why.empty()) {
-        if (c.git_commit != kGitCommit && !quiet)
-            fmt::print(stderr,
-                       "conepen: note: the checkpoint was written by conepen {} ({}), "
-                       "this is {} ({})\n",
-                       c.conepen_version, c.git_commit, kVersion, kGitCommit);
-        return true;
-    }
-    if (use == CheckpointUse::resume)
-        throw InputError({state, 0, c.threads != threads ? "threads" : "scene"},
-                         c.threads != threads ? std::to_string(c.threads) : "",
-                         "cannot resume from this checkpoint: " + why,
-                         c.threads != threads ? fmt::format("--threads {}", c.threads)
-                                              : "the scene the run was started with");
-    if (!quiet)
-        fmt::print(stderr, "conepen: the checkpoint in {} is not used ({}); starting over\n", dir,
-                   why);
-    remove_checkpoint(dir);
-    return false;
-}
-
 // RUN.h5 from the checkpoint folder and the final state, written to RUN.h5.partial and
 // renamed into place.
 void write_run_file(const std::string& out_path, const std::string& dir, const Scene& sc,
@@ -137,7 +75,7 @@ SimulateResult simulate(const std::string& scene_path, const std::string& out_pa
 
 SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, const GlobalOptions& g,
                               const std::string& bed_cache, CheckpointUse use) {
-    if (sc.kind == "sandpile") return simulate_sandpile(sc, out_path, g);
+    if (sc.kind == "sandpile") return simulate_sandpile(sc, out_path, g, use);
     const auto t0 = Clock::now();
     const int threads = resolve_threads(g, sc);
     dem::System s = dem::system_for_scene(sc, threads);

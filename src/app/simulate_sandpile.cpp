@@ -5,13 +5,17 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <optional>
 
+#include "app/checkpoint.hpp"
 #include "app/progress.hpp"
 #include "app/run_output.hpp"
+#include "app/stop_signal.hpp"
 #include "core/error.hpp"
 #include "core/scene.hpp"
 #include "core/time_step.hpp"
 #include "core/units.hpp"
+#include "core/version.hpp"
 #include "dem/sandpile.hpp"
 
 #ifdef CONEPEN_HAVE_ANALYSIS
@@ -115,7 +119,7 @@ SandpileRecord fit_sandpile(const dem::System& s, const dem::SandpileReport& rep
 }
 
 SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path,
-                                 const GlobalOptions& g) {
+                                 const GlobalOptions& g, CheckpointUse use) {
     const auto t0 = Clock::now();
     const int threads = resolve_threads(g, sc);
     const dem::SandpileSpec spec = dem::sandpile_spec_for_scene(sc, threads);
@@ -129,10 +133,45 @@ SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path,
                    sc.name, spec.grains, 1e3 * spec.box_width, t_r, s.dt, s.dt / t_r, threads);
     fs::path out(out_path);
     if (out.has_parent_path()) fs::create_directories(out.parent_path());
+    const std::string dir = checkpoint_dir(out_path);
+    const bool resumed = decide_resume(sc, threads, dir, out_path, use, g.quiet);
+    StopSignals signals;
 
+    Checkpoint ck;
+    ck.scene_toml = sc.resolved_toml;
+    ck.threads = threads;
+    ck.conepen_version = kVersion;
+    ck.git_commit = kGitCommit;
+    ck.phase = "sandpile";
+    double wall_before = 0;  // wall time of the sessions before this one [s]
+    if (resumed) {
+        ck = load_checkpoint(dir, s);
+        wall_before = ck.wall_s;
+        if (ck.phase != "sandpile")
+            throw InputError({dir + "/state.h5", 0, "phase"}, ck.phase,
+                             "not a checkpoint of a sandpile run", "sandpile");
+        if (!g.quiet)
+            fmt::print(stderr,
+                       "conepen: resuming from the checkpoint in {} at step {} ({}, {} of {} "
+                       "grains poured)\n",
+                       dir, s.step, ck.sandpile.settling ? "settling" : "pouring",
+                       static_cast<std::int64_t>(s.particles.size()) - ck.sandpile.report.base_grains,
+                       spec.grains);
+    }
+    auto save = [&] {
+        ck.wall_s = wall_before + std::chrono::duration<double>(Clock::now() - t0).count();
+        save_checkpoint(dir, ck, s);
+    };
+    const double every = g.checkpoint_every_s;
+    auto next_checkpoint = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double>(every));
+
+    const std::optional<dem::SandpileState> from =
+        resumed ? std::optional(ck.sandpile) : std::nullopt;
     Progress pr("sandpile", g.quiet);
     const dem::SandpileReport rep = dem::pour_sandpile(
-        s, spec, [&](const char* phase, double t, std::int64_t poured, double ke) {
+        s, spec,
+        [&](const char* phase, double t, std::int64_t poured, double ke) {
             const std::string detail = fmt::format(
                 "{}: t = {:.3f} s, {} grains, KE/grain = "
                 "{:.2e} J",
@@ -142,7 +181,24 @@ SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path,
                           detail);
             else
                 pr.note(detail);
-        });
+        },
+        [&](const dem::SandpileState& st) {
+            ck.sandpile = st;
+            if (StopSignals::requested()) {
+                save();
+                throw Interrupted(fmt::format(
+                    "interrupted by signal {} at step {}; checkpoint saved in {}; resume with: "
+                    "conepen simulate {} -o {} --resume",
+                    StopSignals::signal(), s.step, dir,
+                    sc.source_path.empty() ? "SCENE.toml" : sc.source_path, out_path));
+            }
+            if (every > 0 && Clock::now() >= next_checkpoint) {
+                save();
+                next_checkpoint = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                     std::chrono::duration<double>(every));
+            }
+        },
+        from ? &*from : nullptr);
     const SandpileRecord rec = fit_sandpile(s, rep, sc);
     pr.done(rec.ok() ? fmt::format("phi = {:.1f} +- {:.1f} deg", rad_to_deg(rec.phi),
                                    rad_to_deg(rec.se()))
@@ -155,7 +211,8 @@ SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path,
                    spec.kinetic_energy_per_grain);
 
     // Written complete under a temporary name, /sandpile added, then renamed into place.
-    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double wall =
+        wall_before + std::chrono::duration<double>(Clock::now() - t0).count();
     const std::string staged = out_path + ".sandpile";
     try {
         RunWriter w(staged);
@@ -166,6 +223,7 @@ SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path,
         w.finish();
         write_sandpile_record(staged, rec);
         fs::rename(staged, out_path);
+        remove_checkpoint(dir);
     } catch (...) {
         std::error_code ec;
         fs::remove(staged, ec);

@@ -2,8 +2,9 @@
 // (dem/sandpile.hpp), fit its angle of repose phi (analysis/repose_fit.hpp) and write the run
 // file: /scene, /bed (the pile's grain counts and timings), /frames/000000 (the final pile; ids
 // below /bed/base_grains are the fixed rough base) and /provenance, as for other runs, plus the
-// /sandpile group (app/sandpile_run.hpp). Sandpile runs take no checkpoints: an interrupted
-// pour starts over.
+// /sandpile group (app/sandpile_run.hpp). While it pours, RUN.h5.checkpoint/ holds a
+// checkpoint (app/checkpoint.hpp, phase "sandpile") every --checkpoint-every seconds and on
+// SIGINT/SIGTERM, taken between two chunks of steps, from which `use` resumes it.
 #pragma once
 
 #include <string>
@@ -22,7 +23,7 @@ namespace conepen::app {
 int resolve_threads(const GlobalOptions& g, const Scene& sc);
 
 SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path,
-                                 const GlobalOptions& g);
+                                 const GlobalOptions& g, CheckpointUse use);
 
 // The phi fit of a poured pile, as stored in /sandpile (fit_status "not fitted" in a build
 // without the analysis library).

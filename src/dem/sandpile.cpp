@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "core/time_step.hpp"
@@ -211,18 +212,42 @@ System sandpile_system(const SandpileSpec& spec) {
     return s;
 }
 
-SandpileReport pour_sandpile(System& s, const SandpileSpec& spec,
-                             const SandpileProgress& progress) {
+namespace {
+std::string generator_text(const std::mt19937_64& g) {
+    std::ostringstream out;
+    out << g;
+    return out.str();
+}
+std::mt19937_64 generator_from(const std::string& text) {
+    std::mt19937_64 g;
+    std::istringstream in(text);
+    in >> g;
+    if (!in) throw RuntimeFailure("sandpile: the saved state of the inlet's generator is unreadable");
+    return g;
+}
+}  // namespace
+
+SandpileReport pour_sandpile(System& s, const SandpileSpec& spec, const SandpileProgress& progress,
+                             const SandpileCheck& at_chunk, const SandpileState* resume) {
     validate(spec);
-    SandpileReport rep;
-    rep.base_grains = static_cast<std::int64_t>(s.particles.size());
-    // The grains present are the rough base, held still for the whole pour (sandpile.hpp).
-    for (std::size_t i = 0; i < s.particles.size(); ++i) s.particles.freeze(i);
-    rep.dt = s.dt;
-    rep.centre_x = 0.5 * s.box.lx;
-    rep.centre_y = 0.5 * s.box.ly;
-    for (double r : s.particles.radius) rep.base_z += r;  // base centres at d_max / 2
-    rep.base_z = 0.5 * d_max_of(spec) + rep.base_z / std::max<std::int64_t>(1, rep.base_grains);
+    SandpileState st;
+    SandpileReport& rep = st.report;
+    const bool resumed_settling = resume && resume->settling;
+    if (resume) {
+        st = *resume;
+    } else {
+        rep.base_grains = static_cast<std::int64_t>(s.particles.size());
+        // The grains present are the rough base, held still for the whole pour (sandpile.hpp).
+        for (std::size_t i = 0; i < s.particles.size(); ++i) s.particles.freeze(i);
+        rep.dt = s.dt;
+        rep.centre_x = 0.5 * s.box.lx;
+        rep.centre_y = 0.5 * s.box.ly;
+        for (double r : s.particles.radius) rep.base_z += r;  // base centres at d_max / 2
+        rep.base_z =
+            0.5 * d_max_of(spec) + rep.base_z / std::max<std::int64_t>(1, rep.base_grains);
+        st.pour_start = s.time;
+        st.inlet_z = rep.base_z + spec.drop_height;
+    }
 
     const auto d = spec.scaled_diameters();
     const double d_max = d_max_of(spec);
@@ -230,11 +255,16 @@ SandpileReport pour_sandpile(System& s, const SandpileSpec& spec,
                 rep.centre_y,
                 spec.inlet_radius,
                 2 * d_max,
-                std::mt19937_64(spec.seed),
+                resume ? generator_from(resume->inlet_rng) : std::mt19937_64(spec.seed),
                 std::discrete_distribution<int>(spec.material.number_ratio.begin(),
                                                 spec.material.number_ratio.end()),
                 d};
-    initialize(s);
+    if (!resume) initialize(s);
+    auto chunk_done = [&] {
+        if (!at_chunk) return;
+        st.inlet_rng = generator_text(inlet.rng);
+        at_chunk(st);
+    };
 
     auto poured = [&] { return static_cast<std::int64_t>(s.particles.size()) - rep.base_grains; };
     auto ke_per_poured = [&] {
@@ -248,13 +278,13 @@ SandpileReport pour_sandpile(System& s, const SandpileSpec& spec,
     // Insertions every ~1 ms: the inlet holds far more than the grains due in that time.
     const auto insert_every = std::max<std::int64_t>(1, std::llround(1e-3 / s.dt));
     const auto report_every = std::max<std::int64_t>(1, std::llround(0.05 / s.dt));
-    const double t0 = s.time;
+    const double t0 = st.pour_start;
     const double slow = 0.1 * std::sqrt(kGravity * spec.mean_diameter());  // [m/s]
-    double z0 = rep.base_z + spec.drop_height;  // inlet bottom, rises with the pile [m]
+    double& z0 = st.inlet_z;  // inlet bottom, rises with the pile [m]
     // Grains enter as if they had fallen through the inlet's height from rest: the inlet then
     // passes far more than the default rate (at rest they would clog it at a few hundred /s).
     const double entry_speed = std::sqrt(2 * kGravity * inlet.height);  // [m/s]
-    while (poured() < spec.grains) {
+    while (!st.settling && poured() < spec.grains) {
         const double t = s.time - t0;
         const auto due = std::min<std::int64_t>(
             spec.grains, static_cast<std::int64_t>(std::floor(spec.pour_rate * t)) + 1);
@@ -268,19 +298,30 @@ SandpileReport pour_sandpile(System& s, const SandpileSpec& spec,
         run_steps(insert_every);
         if (progress && rep.steps % report_every < insert_every)
             progress("pouring", s.time - t0, poured(), ke_per_poured());
+        chunk_done();
     }
-    rep.pour_time = s.time - t0;
-    rep.poured = poured();
+    if (!st.settling) {
+        rep.pour_time = s.time - t0;
+        rep.poured = poured();
+        st.settling = true;
+        st.settle_start = s.time;
+    }
 
-    // Relax: never stop before the last grains have fallen from the inlet to the pile.
+    // Relax: never stop before the last grains have fallen from the inlet to the pile. A
+    // resumed relaxation first takes the convergence test of the check it stopped at.
     const double fall = std::sqrt(2 * (spec.drop_height + 2 * d_max) / kGravity);
-    const double t1 = s.time;
+    const double t1 = st.settle_start;
     const auto check_every = std::max<std::int64_t>(1, std::llround(0.002 / s.dt));
-    while (s.time - t1 < spec.max_settle_time) {
-        run_steps(check_every);
-        rep.kinetic_energy_per_grain = ke_per_poured();
-        if (progress && rep.steps % report_every < check_every)
-            progress("settling", s.time - t1, poured(), rep.kinetic_energy_per_grain);
+    bool checked = resumed_settling;
+    while (checked || s.time - t1 < spec.max_settle_time) {
+        if (!checked) {
+            run_steps(check_every);
+            rep.kinetic_energy_per_grain = ke_per_poured();
+            if (progress && rep.steps % report_every < check_every)
+                progress("settling", s.time - t1, poured(), rep.kinetic_energy_per_grain);
+            chunk_done();
+        }
+        checked = false;
         if (s.time - t1 >= 2 * fall &&
             rep.kinetic_energy_per_grain < spec.kinetic_energy_per_grain) {
             rep.settled = true;

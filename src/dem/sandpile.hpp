@@ -23,6 +23,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "core/scene.hpp"
@@ -88,9 +89,26 @@ System sandpile_system(const SandpileSpec& spec);
 // progress(phase, simulated time in the phase [s], poured grains, KE per poured grain [J])
 using SandpileProgress = std::function<void(const char*, double, std::int64_t, double)>;
 
-// Pours and settles the pile in `s` (made by sandpile_system for the same spec).
+// Where a pour stands after one of its chunks of steps (an insertion interval while pouring, a
+// kinetic-energy check while the pile settles): with the System of that moment, enough to
+// finish the pile as if it had never stopped (a checkpoint of `conepen simulate` saves both).
+struct SandpileState {
+    bool settling = false;    // the last grain is in and the pile relaxes
+    double pour_start = 0;    // s.time when the pour began [s]
+    double settle_start = 0;  // s.time when the relaxation began [s]
+    double inlet_z = 0;       // the inlet's bottom [m]
+    std::string inlet_rng;    // the inlet's generator (std::mt19937_64 in its text form)
+    SandpileReport report;    // so far
+};
+// Called after every chunk; it may throw to stop the pour, and the state it saw continues it.
+using SandpileCheck = std::function<void(const SandpileState&)>;
+
+// Pours and settles the pile in `s` (made by sandpile_system for the same spec). With `resume`
+// (a state passed to at_chunk, `s` restored to that moment) the pour goes on from there.
 SandpileReport pour_sandpile(System& s, const SandpileSpec& spec,
-                             const SandpileProgress& progress = {});
+                             const SandpileProgress& progress = {},
+                             const SandpileCheck& at_chunk = {},
+                             const SandpileState* resume = nullptr);
 
 // The poured grains as plain arrays: positions N x 3 row-major [m] and radii [m].
 struct PileGrains {

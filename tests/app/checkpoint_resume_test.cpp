@@ -278,6 +278,70 @@ TEST(Checkpoint, SigtermWhileTheBedSettlesSavesItAndResumesToTheSameRun) {
     fs::remove_all(d);
 }
 
+// Grains poured so far in a sandpile checkpoint (-1: none).
+std::int64_t checkpointed_pour(const fs::path& dir) {
+    const fs::path state = dir / "state.h5";
+    if (!fs::exists(state)) return -1;
+    h5::QuietErrors quiet;
+    h5::Handle f(H5Fopen(state.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+    if (!f.valid() || h5::read_attr_string(f.get(), "phase") != "sandpile") return -1;
+    h5::Handle g = h5::open_group(f.get(), "state");
+    h5::Handle s = h5::open_group(f.get(), "sandpile");
+    return static_cast<std::int64_t>(h5::read_ints(g.get(), "id").size()) -
+           h5::read_attr_int(s.get(), "base_grains");
+}
+
+// A sandpile killed with SIGKILL while it pours, then resumed: the pile (its one frame, /bed
+// and the phi fit) equals the uninterrupted one bit for bit.
+TEST(Checkpoint, KillNineWhileAPileIsPouredThenResumeEqualsAnUninterruptedRun) {
+    const std::string scene =
+        std::string(CONEPEN_SOURCE_DIR) + "/tests/app/checkpoint_sandpile_scene.toml";
+    const fs::path d = temp_dir("kill_pile");
+    const fs::path ref = d / "ref.h5", out = d / "run.h5", ck = d / "run.h5.checkpoint";
+    const auto r0 = run("--quiet --threads 1 simulate " + scene + " -o " + ref.string());
+    ASSERT_EQ(r0.status, 0) << r0.output;
+    EXPECT_FALSE(fs::exists(d / "ref.h5.checkpoint"));
+
+    const pid_t pid = spawn(
+        {"--threads", "1", "--checkpoint-every", "0.1", "simulate", scene, "-o", out.string()},
+        d / "killed.log");
+    const bool ready = wait_for(pid, [&] { return checkpointed_pour(ck) > 50; });
+    kill(pid, SIGKILL);
+    int st = 0;
+    waitpid(pid, &st, 0);
+    ASSERT_TRUE(ready) << "no checkpoint of the pour before the run ended:\n"
+                       << read_text(d / "killed.log");
+    std::printf("killed with %lld grains poured in the checkpoint\n",
+                static_cast<long long>(checkpointed_pour(ck)));
+    EXPECT_FALSE(fs::exists(out));
+
+    const auto r1 = run("--threads 1 simulate " + scene + " -o " + out.string() + " --resume");
+    ASSERT_EQ(r1.status, 0) << r1.output;
+    EXPECT_NE(r1.output.find("resuming from the checkpoint"), std::string::npos) << r1.output;
+    EXPECT_FALSE(fs::exists(ck));
+    const RunReader a(ref.string()), b(out.string());
+    ASSERT_EQ(a.frame_names(), b.frame_names());
+    const Frame x = a.read_frame(a.frame_names().front()), y = b.read_frame(b.frame_names().front());
+    EXPECT_EQ(x.step, y.step);
+    EXPECT_TRUE(same_bits(x.id, y.id));
+    EXPECT_TRUE(same_bits(x.position, y.position));
+    EXPECT_TRUE(same_bits(x.velocity, y.velocity));
+    EXPECT_TRUE(same_bits(x.angular_velocity, y.angular_velocity));
+    const ScalarTable ba = a.scalars("bed"), bb = b.scalars("bed");
+    ASSERT_EQ(ba.size(), bb.size());
+    for (const auto& [key, e] : ba) {
+        ASSERT_TRUE(bb.count(key)) << key;
+        EXPECT_EQ(std::memcmp(&e.value, &bb.at(key).value, sizeof(double)), 0) << key;
+    }
+    const ScalarTable pa = a.scalars("sandpile"), pb = b.scalars("sandpile");
+    ASSERT_FALSE(pa.empty());
+    for (const auto& [key, e] : pa) {
+        ASSERT_TRUE(pb.count(key)) << key;
+        EXPECT_EQ(std::memcmp(&e.value, &pb.at(key).value, sizeof(double)), 0) << key;
+    }
+    fs::remove_all(d);
+}
+
 TEST(Checkpoint, SigintSavesExitsWith130AndResumesToTheSameRun) {
     const fs::path d = temp_dir("sigint");
     const fs::path ref = d / "ref.h5", out = d / "run.h5", ck = d / "run.h5.checkpoint";

@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "core/config.hpp"
@@ -98,6 +99,68 @@ TEST(Sandpile, SlowTypeCPilesFarSteeperThanTypeA) {
     EXPECT_NEAR(a.phi_cone / kDeg, 7.3, 4.0);
     EXPECT_GT(c.phi_cone - a.phi_cone, 10 * kDeg);
     EXPECT_GT(c.height, 2 * a.height);
+}
+
+struct Stopped {};  // thrown by the chunk hook to stop a pour
+
+// A 200-grain Type B pile stopped after its `nth` chunk of `settling` (pouring or relaxing;
+// nth = 0: the stage's last chunk), then resumed from a copy of the System and the state the hook saw there (what a checkpoint
+// carries through a file): the pile equals the uninterrupted one bit for bit.
+void expect_resumed_pile_equals_uninterrupted(bool settling, int nth) {
+    const SandpileSpec spec = sandpile_spec_for(material("B"), 2.5, 200);
+    System whole = sandpile_system(spec);
+    int chunks = 0;
+    const SandpileReport uninterrupted = pour_sandpile(
+        whole, spec, {}, [&](const SandpileState& st) { chunks += st.settling == settling; });
+    if (nth == 0) nth = chunks;
+    ASSERT_GE(chunks, nth);
+
+    System stopped = sandpile_system(spec);
+    std::optional<System> saved_system;
+    SandpileState saved;
+    int seen = 0;
+    EXPECT_THROW(pour_sandpile(stopped, spec, {},
+                               [&](const SandpileState& st) {
+                                   if (st.settling == settling && ++seen == nth) {
+                                       saved_system = stopped;
+                                       saved = st;
+                                       throw Stopped{};
+                                   }
+                               }),
+                 Stopped);
+    ASSERT_TRUE(saved_system.has_value());
+    System resumed = *saved_system;
+    const SandpileReport after = pour_sandpile(resumed, spec, {}, {}, &saved);
+
+    ASSERT_EQ(resumed.particles.size(), whole.particles.size());
+    EXPECT_EQ(resumed.step, whole.step);
+    for (std::size_t i = 0; i < whole.particles.size(); ++i) {
+        ASSERT_EQ(resumed.particles.id[i], whole.particles.id[i]) << i;
+        ASSERT_EQ(resumed.particles.position[i].x, whole.particles.position[i].x) << i;
+        ASSERT_EQ(resumed.particles.position[i].z, whole.particles.position[i].z) << i;
+        ASSERT_EQ(resumed.particles.velocity[i].z, whole.particles.velocity[i].z) << i;
+    }
+    EXPECT_EQ(after.poured, uninterrupted.poured);
+    EXPECT_EQ(after.steps, uninterrupted.steps);
+    EXPECT_EQ(after.moving_particle_steps, uninterrupted.moving_particle_steps);
+    EXPECT_EQ(after.pour_time, uninterrupted.pour_time);
+    EXPECT_EQ(after.settle_time, uninterrupted.settle_time);
+    EXPECT_EQ(after.kinetic_energy_per_grain, uninterrupted.kinetic_energy_per_grain);
+    EXPECT_EQ(after.settled, uninterrupted.settled);
+    EXPECT_EQ(after.base_z, uninterrupted.base_z);
+}
+
+// The inlet's generator, its height and the pour's clock travel in the state: the grains
+// inserted after the resume are the ones the uninterrupted pour inserted.
+TEST(Sandpile, PourStoppedBetweenInsertionsResumesToTheSamePile) {
+    expect_resumed_pile_equals_uninterrupted(false, 40);
+}
+
+// Stopped while the pile relaxes, it resumes with the relaxation's own clock; stopped at the
+// check where it came to rest, it takes that check's test first and stops there.
+TEST(Sandpile, PileStoppedWhileItRelaxesResumesToTheSamePile) {
+    expect_resumed_pile_equals_uninterrupted(true, 3);
+    expect_resumed_pile_equals_uninterrupted(true, 0);
 }
 
 TEST(Sandpile, SpecDerivesGeometryAndRejectsBadValues) {
