@@ -17,8 +17,10 @@ the run's steps) and its error against the reference:
     err_beta_deg = mean over the scenes of |beta_meas - beta_meas,ref|     [deg], null when no
                    scene has a fitted beta in both runs
 
-and the rung `quick_seed2`, which repeats `quick` on another bed, gives the noise floor: the
-error that two equally good runs of the quick settings show against each other. The frozen*
+and the rungs `quick_seed2` .. `quick_seed4`, which repeat `quick` on other beds (seeds 2-4),
+give the quick settings' error on four beds and the noise floor: the error that two equally
+good runs of the quick settings show against each other, over the six pairs of the four beds
+(`noise_floor`: mean, smallest and largest pair, and the largest single scene). The frozen*
 rungs are `quick` with far-field freezing (numerics.freeze_beyond = 3, 2, 1.5 R); they are
 also compared with `quick` itself, on the same bed (`same_bed_*` keys).
 
@@ -40,10 +42,10 @@ import tomllib
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
-RUNGS = ["ref", "grains15", "soft", "quick", "quick_seed2", "grains20", "softer", "frozen3",
-         "frozen2", "frozen15", "release2_10", "release2_100"]
+RUNGS = ["ref", "grains15", "soft", "quick", "quick_seed2", "quick_seed3", "quick_seed4",
+         "grains20", "softer", "frozen3", "frozen2", "frozen15", "release2_10", "release2_100"]
 REFERENCE = "ref"
-NOISE = ("quick_seed2", "quick")  # this rung against that one: the noise floor
+NOISE = ("quick", "quick_seed2", "quick_seed3", "quick_seed4")  # one setting, four beds
 # Rungs that differ from another by one shortcut on the same bed: their error against that
 # rung is that shortcut's own cost (reported beside the error against the reference).
 SAME_BED = {"frozen3": "quick", "frozen2": "quick", "frozen15": "quick", "release2_10": "quick",
@@ -129,6 +131,36 @@ def errors(runs, ref):
     }
 
 
+def noise_floor(data):
+    """The error between two beds of the same settings, over every pair of the NOISE rungs."""
+    beds = [r for r in NOISE if r in data]
+    pairs = []
+    for k, a in enumerate(beds):
+        for b in beds[k + 1:]:
+            e = errors(data[a]["runs"], data[b]["runs"])
+            worst = max((v.get("err_D_MALT", 0) for v in e["per_run"].values()), default=None)
+            pairs.append({"settings": [a, b], "err_D_MALT": e["err_D_MALT"],
+                          "err_slope": e["err_slope"], "worst_scene_err_D_MALT": worst})
+    d = [p["err_D_MALT"] for p in pairs if finite(p["err_D_MALT"])]
+    s = [p["err_slope"] for p in pairs if finite(p["err_slope"])]
+    return {"settings": beds, "pairs": pairs,
+            "err_D_MALT": mean(d), "err_D_MALT_range": [min(d), max(d)] if d else None,
+            "err_slope": mean(s), "err_slope_range": [min(s), max(s)] if s else None,
+            "worst_scene_err_D_MALT": max((p["worst_scene_err_D_MALT"] for p in pairs
+                                           if finite(p["worst_scene_err_D_MALT"])), default=None)}
+
+
+def quick_error(rows):
+    """The quick settings' error against the reference on each of the NOISE rungs' beds."""
+    mine = [r for r in rows if r["setting"] in NOISE]
+    d = [r["err_D_MALT"] for r in mine if finite(r["err_D_MALT"])]
+    s = [r["err_slope"] for r in mine if finite(r["err_slope"])]
+    return {"settings": [r["setting"] for r in mine],
+            "err_D_MALT": mean(d), "err_D_MALT_range": [min(d), max(d)] if d else None,
+            "err_slope": mean(s), "err_slope_range": [min(s), max(s)] if s else None,
+            "wall_s": mean([r["wall_s"] for r in mine])}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--conepen", default=str(ROOT / "build" / "conepen"))
@@ -153,8 +185,7 @@ def main():
         d = data[rung]
         fid = d["study"]["fidelity"]
         runs = d["runs"]
-        base = data[NOISE[1]]["runs"] if rung == NOISE[0] and NOISE[1] in data else ref
-        e = errors(runs, base)
+        e = errors(runs, ref)
         wall = sum(r["push_wall_s"] for r in runs.values())
         steps = sum(r["push_steps"] * r["n_particles"] for r in runs.values())
         same = {}
@@ -168,7 +199,7 @@ def main():
         rows.append({
             "setting": rung,
             "description": description(rung),
-            "against": NOISE[1] if base is not ref else REFERENCE,
+            "against": REFERENCE,
             "grain_scale": fid.get("grain_scale"),
             "youngs_modulus_Pa": fid.get("youngs_modulus_Pa"),
             "dt_s": fid.get("dt_s"),
@@ -196,7 +227,8 @@ def main():
     result = {
         "reference": f"the rung '{REFERENCE}' ({description(REFERENCE)})",
         "scenes": sorted(ref),
-        "noise_floor": {"setting": NOISE[0], "against": NOISE[1]},
+        "noise_floor": noise_floor(data),
+        "quick_error": quick_error(rows),
         "command": "python3 data/reference/make_speed_error.py",
         "conepen": data[REFERENCE]["study"].get("provenance", {}),
         "rows": rows,
@@ -211,6 +243,15 @@ def main():
                  f"{f(r['same_bed_err_D_MALT'], 3)}, slope {f(r['same_bed_err_slope'], 2)}"
                  if "same_bed_against" in r else "")
               + (f"; frozen {100 * r['frozen_fraction']:.0f} %" if r["frozen_fraction"] else ""))
+    n, q = result["noise_floor"], result["quick_error"]
+    if n["err_D_MALT"] is not None:
+        print(f"noise floor over {len(n['pairs'])} pairs of {', '.join(n['settings'])}: D_MALT "
+              f"{n['err_D_MALT']:.3f} ({n['err_D_MALT_range'][0]:.3f}-{n['err_D_MALT_range'][1]:.3f}), "
+              f"slope {n['err_slope']:.2f}; worst scene {n['worst_scene_err_D_MALT']:.3f}")
+    if q["err_D_MALT"] is not None:
+        print(f"quick settings against the reference on {len(q['settings'])} beds: D_MALT "
+              f"{q['err_D_MALT']:.3f} ({q['err_D_MALT_range'][0]:.3f}-{q['err_D_MALT_range'][1]:.3f}), "
+              f"slope {q['err_slope']:.2f}")
 
 
 if __name__ == "__main__":

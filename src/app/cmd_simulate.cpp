@@ -145,16 +145,24 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
         Progress pr("bed", g.quiet);
         bool cached = false;
         schedule_checkpoint();
-        ck.bed = prepare_or_load_bed(
-            s, sc, bed_cache,
-            [&](const dem::BedPreparationState& b) {
-                pr.note(bed_progress_note(b));
-                ck.phase = dem::bed_stage_name(b.stage);
-                ck.preparation = b;
-                if (StopSignals::requested()) throw interrupted();
-                checkpoint_when_due();
-            },
-            &cached, from ? &*from : nullptr);
+        try {
+            ck.bed = prepare_or_load_bed(
+                s, sc, bed_cache,
+                [&](const dem::BedPreparationState& b) {
+                    pr.note(bed_progress_note(b));
+                    ck.phase = dem::bed_stage_name(b.stage);
+                    ck.preparation = b;
+                    if (StopSignals::requested()) throw interrupted();
+                    checkpoint_when_due();
+                },
+                &cached, from ? &*from : nullptr);
+        } catch (const RuntimeFailure& e) {
+            if (!has_checkpoint(dir)) throw;
+            throw RuntimeFailure(fmt::format(
+                "{}\n  the last checkpoint (of the settling bed) is kept in {} (--resume would "
+                "repeat the failure; delete it to start over with a changed scene)",
+                e.what(), dir));
+        }
         if (cached) pr.note("bed loaded from the cache");
         pr.done(fmt::format("{} grains, psi_bulk = {:.4f}, z_s = {:.2f} mm", ck.bed.grains,
                             ck.bed.psi_bulk, 1e3 * ck.bed.surface_z));
