@@ -38,7 +38,13 @@ named here are ignored; every named key is required unless marked with "?".
   speed_error: null | {reference: str, figure: path, command: str?,
                        rows: [ {setting: str, wall_s: num, particle_steps: num,
                                 err_D_MALT: num, err_slope: num, err_beta_deg: num,
-                                description: str?, against: str?, peak_overlap: num?} ]}
+                                description: str?, against: str?, peak_overlap: num?} ],
+                       quick_error?: null | SPREAD (one setting on several beds against the
+                                     reference), noise_floor?: null | SPREAD (the beds of
+                                     that setting against each other, pair by pair)}
+    SPREAD: {settings: [str], err_D_MALT: num, err_D_MALT_range: [num, num], err_slope: num,
+             err_slope_range: null | [num, num], pairs?: [ {settings: [str, str]} ],
+             worst_scene_err_D_MALT: num?}
   figures: {force_depth: {<material name>: path}, deviation: path, sandpiles: path,
             sections: {<run name>: path}, axisymmetric: {<run name>: path},
             bed_view: {<run name>: path}}

@@ -165,8 +165,16 @@ SPEED_ERROR_ROW = record(setting=text, wall_s=number, particle_steps=number, err
                          peak_overlap=optional(number), runs=optional(number),
                          failed_runs=optional(mapping_of(text), {}))
 
+# One setting run on several beds: its mean error and the range over the beds (quick_error,
+# against the reference), or over the pairs of beds (noise_floor, against each other).
+SPREAD = record(settings=list_of(text), err_D_MALT=number, err_D_MALT_range=list_of(number, 2),
+                err_slope=number, err_slope_range=or_null(list_of(number, 2)),
+                pairs=optional(list_of(record(settings=list_of(text, 2))), []),
+                worst_scene_err_D_MALT=optional(number))
+
 SPEED_ERROR = record(reference=text, rows=list_of(SPEED_ERROR_ROW), figure=text_or_null,
-                     command=optional(text_or_null))
+                     command=optional(text_or_null), noise_floor=optional(or_null(SPREAD)),
+                     quick_error=optional(or_null(SPREAD)))
 
 SZ_AT_EPS = record(eps=number, sz_grains=number, beta_meas_deg=or_null(number),
                    beta_ci_deg=or_null(list_of(number, 2)), beta_fit_points=number,

@@ -152,6 +152,14 @@ class HtmlReport(ReportFixture):
         self.assertIn("grain scale 2.5, C-75: unstable at step 900: overlap 15 %",
                       self.sections["speed-against-error"].text)
 
+    def test_noise_floor_and_spread_over_beds_stated(self):
+        text = self.sections["speed-against-error"].text
+        self.assertIn("Run on 2 beds (E = 10 MPa, E = 10 MPa, seed 2)", text)
+        self.assertIn("0.0871 in DMALT on average (0.0613–0.113 from bed to bed)", text)
+        self.assertIn("by 0.0542 in DMALT on average over 1 pair (0.0542–0.0542", text)
+        self.assertIn("0.222 for the worst single scene", text)
+        self.assertIn("noise floor", text)
+
     def test_sz_ladder_table_present(self):
         text = self.sections["speed-against-error"].text
         self.assertIn("compared with that of B_ref at the same ε", text)
