@@ -7,9 +7,10 @@ The quick study's cones are one or two grains wide at burial and form no stagnan
 ladder of make_speed_error.py has no beta_meas. This script measures it where there is one:
 Type B, 60 deg cone of R = 10 d (data/reference/sz/B_cone60_R10d.toml, the reference), the
 same scene on another bed (_s2: the scatter of one run), pushed twice as fast (_v0.2) and with
-grains at 0.7 of their size (R7d: R = 7 d); and Type C in the reference scene (C_cone60_R10d),
-for a second material. Each is pushed with `conepen simulate` (about 25 minutes for the five
-on 2 cores) and analysed with `conepen analyze --eps E` for
+grains at 0.7 of their size (R7d: R = 7 d); Type C in the reference scene (C_cone60_R10d),
+for a second material; and Types A, C and D in the R = 7 d scene (A/C/D_cone60_R7d), for every
+material at the size where B still forms a zone. Each is pushed with `conepen simulate` (about
+30 minutes for the eight on 2 cores) and analysed with `conepen analyze --eps E` for
 E = 0.1, 0.2, 0.3, 0.4 (grains moving with the cone within E of its speed form the zone). Its
 summary.json gives the zone's size and beta_meas with its 95 % interval at each E; the error
 of a Type B rung is |beta_meas - beta_meas,ref| at the same E, next to the reference's
