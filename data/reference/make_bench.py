@@ -75,7 +75,9 @@ def main():
         "speedup_2t": rates[2] / rates[1],
         "scene": "data/scenes/bench_reference.toml",
         "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
-        "command": "python3 data/reference/make_bench.py",
+        # The command as run: its --repeat decides how many samples the medians are of.
+        "command": "python3 data/reference/make_bench.py"
+                   + ("" if a.repeat == 3 else f" --repeat {a.repeat}"),
     }
     (HERE / "bench.json").write_text(json.dumps(bench, indent=1) + "\n")
     print(f"conepen 1 thread {rates[1]:.3g}, 2 threads {rates[2]:.3g} ({rates[2] / rates[1]:.2f}x); "
