@@ -41,7 +41,12 @@ named here are ignored; every named key is required unless marked with "?".
                                 description: str?, against: str?, peak_overlap: num?} ],
                        quick_error?: null | SPREAD (one setting on several beds against the
                                      reference), noise_floor?: null | SPREAD (the beds of
-                                     that setting against each other, pair by pair)}
+                                     that setting against each other, pair by pair),
+                       reference_noise_floor?: null | SPREAD (the reference's beds, alike),
+                       quick_bias?: null | {settings: [str], reference_settings: [str],
+                                     err_D_MALT: num, bias_se_mean: num, per_scene: {<scene>:
+                                     {bias: num, bias_se: num, quick_mean: num,
+                                     reference_mean: num}}} (the means over the beds)}
     SPREAD: {settings: [str], err_D_MALT: num, err_D_MALT_range: [num, num], err_slope: num,
              err_slope_range: null | [num, num], pairs?: [ {settings: [str, str]} ],
              worst_scene_err_D_MALT: num?}

@@ -20,7 +20,15 @@ the run's steps) and its error against the reference:
 and the rungs `quick_seed2` .. `quick_seed4`, which repeat `quick` on other beds (seeds 2-4),
 give the quick settings' error on four beds and the noise floor: the error that two equally
 good runs of the quick settings show against each other, over the six pairs of the four beds
-(`noise_floor`: mean, smallest and largest pair, and the largest single scene). The frozen*
+(`noise_floor`: mean, smallest and largest pair, and the largest single scene). `ref_seed2` ..
+`ref_seed4` do the same for the reference (`reference_noise_floor`), and `quick_bias` compares
+the means over the four beds of each, scene by scene, with the standard errors of the means:
+
+    bias = mean(D_MALT, quick beds) / mean(D_MALT, reference beds) - 1
+    se   = (1 + bias) sqrt((se_quick / mean_quick)^2 + (se_ref / mean_ref)^2)
+
+the error of the quick settings themselves, with the scatter of single beds averaged down. The
+frozen*
 rungs are `quick` with far-field freezing (numerics.freeze_beyond = 3, 2, 1.5 R); they are
 also compared with `quick` itself, on the same bed (`same_bed_*` keys).
 
@@ -42,10 +50,12 @@ import tomllib
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
-RUNGS = ["ref", "grains15", "soft", "quick", "quick_seed2", "quick_seed3", "quick_seed4",
-         "grains20", "softer", "frozen3", "frozen2", "frozen15", "release2_10", "release2_100"]
+RUNGS = ["ref", "ref_seed2", "ref_seed3", "ref_seed4", "grains15", "soft", "quick",
+         "quick_seed2", "quick_seed3", "quick_seed4", "grains20", "softer", "frozen3", "frozen2",
+         "frozen15", "release2_10", "release2_100"]
 REFERENCE = "ref"
-NOISE = ("quick", "quick_seed2", "quick_seed3", "quick_seed4")  # one setting, four beds
+REFERENCE_BEDS = ("ref", "ref_seed2", "ref_seed3", "ref_seed4")  # the reference, four beds
+NOISE = ("quick", "quick_seed2", "quick_seed3", "quick_seed4")  # the quick settings, four beds
 # Rungs that differ from another by one shortcut on the same bed: their error against that
 # rung is that shortcut's own cost (reported beside the error against the reference).
 SAME_BED = {"frozen3": "quick", "frozen2": "quick", "frozen15": "quick", "release2_10": "quick",
@@ -131,9 +141,9 @@ def errors(runs, ref):
     }
 
 
-def noise_floor(data):
-    """The error between two beds of the same settings, over every pair of the NOISE rungs."""
-    beds = [r for r in NOISE if r in data]
+def noise_floor(data, rungs=NOISE):
+    """The error between two beds of the same settings, over every pair of `rungs`."""
+    beds = [r for r in rungs if r in data]
     pairs = []
     for k, a in enumerate(beds):
         for b in beds[k + 1:]:
@@ -148,6 +158,37 @@ def noise_floor(data):
             "err_slope": mean(s), "err_slope_range": [min(s), max(s)] if s else None,
             "worst_scene_err_D_MALT": max((p["worst_scene_err_D_MALT"] for p in pairs
                                            if finite(p["worst_scene_err_D_MALT"])), default=None)}
+
+
+def mean_and_se(xs):
+    xs = [x for x in xs if finite(x)]
+    if not xs:
+        return None, None
+    m = sum(xs) / len(xs)
+    if len(xs) < 2:
+        return m, None
+    return m, math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1) / len(xs))
+
+
+def quick_bias(data):
+    """The means over the beds of NOISE against those of REFERENCE_BEDS, scene by scene."""
+    quick = [r for r in NOISE if r in data]
+    ref = [r for r in REFERENCE_BEDS if r in data]
+    if len(quick) < 2 or len(ref) < 2:
+        return None
+    per = {}
+    for scene in sorted(data[REFERENCE]["runs"]):
+        mq, sq = mean_and_se(data[r]["runs"].get(scene, {}).get("D_MALT") for r in quick)
+        mr, sr = mean_and_se(data[r]["runs"].get(scene, {}).get("D_MALT") for r in ref)
+        if mq is None or mr is None or sq is None or sr is None or mr == 0:
+            continue
+        bias = mq / mr - 1
+        se = (1 + bias) * math.sqrt((sq / mq) ** 2 + (sr / mr) ** 2)
+        per[scene] = {"quick_mean": mq, "quick_se": sq, "reference_mean": mr,
+                      "reference_se": sr, "bias": bias, "bias_se": se}
+    return {"settings": quick, "reference_settings": ref, "per_scene": per,
+            "err_D_MALT": mean(abs(v["bias"]) for v in per.values()),
+            "bias_se_mean": mean(v["bias_se"] for v in per.values())}
 
 
 def quick_error(rows):
@@ -228,7 +269,9 @@ def main():
         "reference": f"the rung '{REFERENCE}' ({description(REFERENCE)})",
         "scenes": sorted(ref),
         "noise_floor": noise_floor(data),
+        "reference_noise_floor": noise_floor(data, REFERENCE_BEDS),
         "quick_error": quick_error(rows),
+        "quick_bias": quick_bias(data),
         "command": "python3 data/reference/make_speed_error.py",
         "conepen": data[REFERENCE]["study"].get("provenance", {}),
         "rows": rows,
@@ -248,6 +291,18 @@ def main():
         print(f"noise floor over {len(n['pairs'])} pairs of {', '.join(n['settings'])}: D_MALT "
               f"{n['err_D_MALT']:.3f} ({n['err_D_MALT_range'][0]:.3f}-{n['err_D_MALT_range'][1]:.3f}), "
               f"slope {n['err_slope']:.2f}; worst scene {n['worst_scene_err_D_MALT']:.3f}")
+    r = result["reference_noise_floor"]
+    if r["err_D_MALT"] is not None:
+        print(f"reference's noise floor over {len(r['pairs'])} pairs: D_MALT {r['err_D_MALT']:.3f} "
+              f"({r['err_D_MALT_range'][0]:.3f}-{r['err_D_MALT_range'][1]:.3f})")
+    b = result["quick_bias"]
+    if b:
+        for scene, v in b["per_scene"].items():
+            print(f"  {scene}: quick {v['quick_mean']:.3f} +- {v['quick_se']:.3f}, reference "
+                  f"{v['reference_mean']:.3f} +- {v['reference_se']:.3f}: bias "
+                  f"{v['bias']:+.3f} +- {v['bias_se']:.3f}")
+        print(f"quick's mean against the reference's mean: |bias| {b['err_D_MALT']:.3f} on average "
+              f"(standard error {b['bias_se_mean']:.3f})")
     if q["err_D_MALT"] is not None:
         print(f"quick settings against the reference on {len(q['settings'])} beds: D_MALT "
               f"{q['err_D_MALT']:.3f} ({q['err_D_MALT_range'][0]:.3f}-{q['err_D_MALT_range'][1]:.3f}), "

@@ -159,6 +159,9 @@ class HtmlReport(ReportFixture):
         self.assertIn("by 0.0542 in DMALT on average over 1 pair (0.0542–0.0542", text)
         self.assertIn("0.222 for the worst single scene", text)
         self.assertIn("noise floor", text)
+        self.assertIn("The reference’s own 2 beds differ by 0.0311 pair by pair", text)
+        self.assertIn("the two means differ by 0.0733 in DMALT on average over the scenes "
+                      "(A-45 +0.07 ± 0.04; ± one standard error of the means)", text)
 
     def test_sz_ladder_table_present(self):
         text = self.sections["speed-against-error"].text
