@@ -155,7 +155,8 @@ SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path,
                        "conepen: resuming from the checkpoint in {} at step {} ({}, {} of {} "
                        "grains poured)\n",
                        dir, s.step, ck.sandpile.settling ? "settling" : "pouring",
-                       static_cast<std::int64_t>(s.particles.size()) - ck.sandpile.report.base_grains,
+                       static_cast<std::int64_t>(s.particles.size()) -
+                           ck.sandpile.report.base_grains,
                        spec.grains);
     }
     auto save = [&] {
@@ -169,36 +170,45 @@ SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path,
     const std::optional<dem::SandpileState> from =
         resumed ? std::optional(ck.sandpile) : std::nullopt;
     Progress pr("sandpile", g.quiet);
-    const dem::SandpileReport rep = dem::pour_sandpile(
-        s, spec,
-        [&](const char* phase, double t, std::int64_t poured, double ke) {
-            const std::string detail = fmt::format(
-                "{}: t = {:.3f} s, {} grains, KE/grain = "
-                "{:.2e} J",
-                phase, t, poured, ke);
-            if (std::string(phase) == "pouring")
-                pr.update(0.9 * static_cast<double>(poured) / static_cast<double>(spec.grains),
-                          detail);
-            else
-                pr.note(detail);
-        },
-        [&](const dem::SandpileState& st) {
-            ck.sandpile = st;
-            if (StopSignals::requested()) {
-                save();
-                throw Interrupted(fmt::format(
-                    "interrupted by signal {} at step {}; checkpoint saved in {}; resume with: "
-                    "conepen simulate {} -o {} --resume",
-                    StopSignals::signal(), s.step, dir,
-                    sc.source_path.empty() ? "SCENE.toml" : sc.source_path, out_path));
-            }
-            if (every > 0 && Clock::now() >= next_checkpoint) {
-                save();
-                next_checkpoint = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                     std::chrono::duration<double>(every));
-            }
-        },
-        from ? &*from : nullptr);
+    dem::SandpileReport rep;
+    try {
+        rep = dem::pour_sandpile(
+            s, spec,
+            [&](const char* phase, double t, std::int64_t poured, double ke) {
+                const std::string detail = fmt::format(
+                    "{}: t = {:.3f} s, {} grains, KE/grain = "
+                    "{:.2e} J",
+                    phase, t, poured, ke);
+                if (std::string(phase) == "pouring")
+                    pr.update(0.9 * static_cast<double>(poured) / static_cast<double>(spec.grains),
+                              detail);
+                else
+                    pr.note(detail);
+            },
+            [&](const dem::SandpileState& st) {
+                ck.sandpile = st;
+                if (StopSignals::requested()) {
+                    save();
+                    throw Interrupted(fmt::format(
+                        "interrupted by signal {} at step {}; checkpoint saved in {}; resume with: "
+                        "conepen simulate {} -o {} --resume",
+                        StopSignals::signal(), s.step, dir,
+                        sc.source_path.empty() ? "SCENE.toml" : sc.source_path, out_path));
+                }
+                if (every > 0 && Clock::now() >= next_checkpoint) {
+                    save();
+                    next_checkpoint = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                         std::chrono::duration<double>(every));
+                }
+            },
+            from ? &*from : nullptr);
+    } catch (const RuntimeFailure& e) {
+        if (!has_checkpoint(dir)) throw;
+        throw RuntimeFailure(fmt::format(
+            "{}\n  the last checkpoint of the pile is kept in {} (--resume would repeat the "
+            "failure; delete it to start over with a changed scene)",
+            e.what(), dir));
+    }
     const SandpileRecord rec = fit_sandpile(s, rep, sc);
     pr.done(rec.ok() ? fmt::format("phi = {:.1f} +- {:.1f} deg", rad_to_deg(rec.phi),
                                    rad_to_deg(rec.se()))
