@@ -356,6 +356,31 @@ bool decide_resume(const Scene& sc, int threads, const std::string& dir,
     return false;
 }
 
+CheckpointClock::CheckpointClock(double every_s)
+    : every_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(every_s > 0 ? every_s : 0.0))),
+      on_(every_s > 0) {
+    restart();
+}
+bool CheckpointClock::due() const { return on_ && std::chrono::steady_clock::now() >= next_; }
+void CheckpointClock::restart() { next_ = std::chrono::steady_clock::now() + every_; }
+
+Interrupted interrupted_run(int signal, std::int64_t step, const std::string& dir,
+                            const Scene& sc, const std::string& out_path) {
+    return Interrupted(fmt::format(
+        "interrupted by signal {} at step {}; checkpoint saved in {}; resume with: conepen "
+        "simulate {} -o {} --resume",
+        signal, step, dir, sc.source_path.empty() ? "SCENE.toml" : sc.source_path, out_path));
+}
+
+RuntimeFailure failure_keeping_checkpoint(const RuntimeFailure& e, const std::string& dir,
+                                          const std::string& of_what) {
+    return RuntimeFailure(fmt::format(
+        "{}\n  the last checkpoint{} is kept in {} (--resume would repeat the failure; delete "
+        "it to start over with a changed scene)",
+        e.what(), of_what, dir));
+}
+
 void remove_checkpoint(const std::string& dir) {
     std::error_code ec;
     fs::remove_all(dir, ec);

@@ -16,10 +16,12 @@
 // (RUN.h5.partial, renamed into place), and then the folder is removed.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <string>
 
 #include "app/commands.hpp"
+#include "core/error.hpp"
 #include "core/scene.hpp"
 #include "dem/sandpile.hpp"
 #include "dem/scene_setup.hpp"
@@ -78,5 +80,29 @@ void remove_checkpoint(const std::string& dir);
 // resume_or_restart; under refuse any checkpoint is an InputError (add --resume or delete it).
 bool decide_resume(const Scene& sc, int threads, const std::string& dir,
                    const std::string& out_path, CheckpointUse use, bool quiet);
+
+// The wall-clock schedule of --checkpoint-every: due() once `every` seconds have passed since
+// construction or the last restart(); never when every <= 0.
+class CheckpointClock {
+  public:
+    explicit CheckpointClock(double every_s);
+    bool due() const;
+    void restart();
+
+  private:
+    std::chrono::steady_clock::duration every_;
+    std::chrono::steady_clock::time_point next_;
+    bool on_;
+};
+
+// What a run stopped by `signal` at `step` says once its checkpoint is saved in `dir`: the
+// step, the folder and the command that resumes it.
+Interrupted interrupted_run(int signal, std::int64_t step, const std::string& dir,
+                            const Scene& sc, const std::string& out_path);
+
+// `e` with the note that the last checkpoint (`of_what`, e.g. " of the pile"; may be empty) is
+// kept in `dir` and that --resume would repeat the failure.
+RuntimeFailure failure_keeping_checkpoint(const RuntimeFailure& e, const std::string& dir,
+                                          const std::string& of_what = "");
 
 }  // namespace conepen::app

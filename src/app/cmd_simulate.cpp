@@ -37,11 +37,6 @@ double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-std::string resume_hint(const Scene& sc, const std::string& out_path) {
-    return fmt::format("conepen simulate {} -o {} --resume",
-                       sc.source_path.empty() ? "SCENE.toml" : sc.source_path, out_path);
-}
-
 // RUN.h5 from the checkpoint folder and the final state, written to RUN.h5.partial and
 // renamed into place.
 void write_run_file(const std::string& out_path, const std::string& dir, const Scene& sc,
@@ -99,24 +94,17 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
         ck.wall_s = wall_before + seconds_since(t0);
         save_checkpoint(dir, ck, s);
     };
-    const double every = g.checkpoint_every_s;
-    auto next_checkpoint = Clock::now();
-    auto schedule_checkpoint = [&] {
-        next_checkpoint = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                             std::chrono::duration<double>(every));
-    };
+    CheckpointClock clock(g.checkpoint_every_s);
     // A checkpoint when the wall time since the last one reached --checkpoint-every.
     auto checkpoint_when_due = [&] {
-        if (every > 0 && Clock::now() >= next_checkpoint) {
+        if (clock.due()) {
             save();
-            schedule_checkpoint();
+            clock.restart();
         }
     };
     auto interrupted = [&] {
         save();
-        return Interrupted(fmt::format(
-            "interrupted by signal {} at step {}; checkpoint saved in {}; resume with: {}",
-            StopSignals::signal(), s.step, dir, resume_hint(sc, out_path)));
+        return interrupted_run(StopSignals::signal(), s.step, dir, sc, out_path);
     };
     if (resumed) {
         ck = load_checkpoint(dir, s);
@@ -144,7 +132,7 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
             resumed ? std::optional(ck.preparation) : std::nullopt;
         Progress pr("bed", g.quiet);
         bool cached = false;
-        schedule_checkpoint();
+        clock.restart();
         try {
             ck.bed = prepare_or_load_bed(
                 s, sc, bed_cache,
@@ -158,10 +146,7 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
                 &cached, from ? &*from : nullptr);
         } catch (const RuntimeFailure& e) {
             if (!has_checkpoint(dir)) throw;
-            throw RuntimeFailure(fmt::format(
-                "{}\n  the last checkpoint (of the settling bed) is kept in {} (--resume would "
-                "repeat the failure; delete it to start over with a changed scene)",
-                e.what(), dir));
+            throw failure_keeping_checkpoint(e, dir, " (of the settling bed)");
         }
         if (cached) pr.note("bed loaded from the cache");
         pr.done(fmt::format("{} grains, psi_bulk = {:.4f}, z_s = {:.2f} mm", ck.bed.grains,
@@ -197,7 +182,7 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
             pr.update(f, fmt::format("z_p = {:.2f} mm, F_z = {:.3g} N",
                                      1e3 * (bed.surface_z - s.cone.tip_z), s.last.cone_force.z));
         };
-        schedule_checkpoint();
+        clock.restart();
         hooks.keep_going = [&](const dem::System&) {
             if (StopSignals::requested()) return false;
             checkpoint_when_due();
@@ -211,10 +196,7 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
         try {
             finished = dem::continue_penetration(s, sc, bed, ck.penetration, hooks);
         } catch (const RuntimeFailure& e) {
-            throw RuntimeFailure(fmt::format(
-                "{}\n  the last checkpoint is kept in {} (--resume would repeat the failure; "
-                "delete it to start over with a changed scene)",
-                e.what(), dir));
+            throw failure_keeping_checkpoint(e, dir);
         }
         if (!finished) throw interrupted();
         pr.done(fmt::format("z_p = {:.2f} mm, F_z = {:.3g} N", 1e3 * (bed.surface_z - s.cone.tip_z),

@@ -163,9 +163,7 @@ SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path,
         ck.wall_s = wall_before + std::chrono::duration<double>(Clock::now() - t0).count();
         save_checkpoint(dir, ck, s);
     };
-    const double every = g.checkpoint_every_s;
-    auto next_checkpoint = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                              std::chrono::duration<double>(every));
+    CheckpointClock clock(g.checkpoint_every_s);
 
     const std::optional<dem::SandpileState> from =
         resumed ? std::optional(ck.sandpile) : std::nullopt;
@@ -189,25 +187,17 @@ SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path,
                 ck.sandpile = st;
                 if (StopSignals::requested()) {
                     save();
-                    throw Interrupted(fmt::format(
-                        "interrupted by signal {} at step {}; checkpoint saved in {}; resume with: "
-                        "conepen simulate {} -o {} --resume",
-                        StopSignals::signal(), s.step, dir,
-                        sc.source_path.empty() ? "SCENE.toml" : sc.source_path, out_path));
+                    throw interrupted_run(StopSignals::signal(), s.step, dir, sc, out_path);
                 }
-                if (every > 0 && Clock::now() >= next_checkpoint) {
+                if (clock.due()) {
                     save();
-                    next_checkpoint = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                         std::chrono::duration<double>(every));
+                    clock.restart();
                 }
             },
             from ? &*from : nullptr);
     } catch (const RuntimeFailure& e) {
         if (!has_checkpoint(dir)) throw;
-        throw RuntimeFailure(fmt::format(
-            "{}\n  the last checkpoint of the pile is kept in {} (--resume would repeat the "
-            "failure; delete it to start over with a changed scene)",
-            e.what(), dir));
+        throw failure_keeping_checkpoint(e, dir, " of the pile");
     }
     const SandpileRecord rec = fit_sandpile(s, rep, sc);
     pr.done(rec.ok() ? fmt::format("phi = {:.1f} +- {:.1f} deg", rad_to_deg(rec.phi),
