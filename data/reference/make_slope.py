@@ -3,16 +3,23 @@
 
     python3 data/reference/make_slope.py [--build build] [--work out/slope] [--reuse]
 
-Pushes the 30 deg cone of every scene in data/reference/slope/ (R/d = 4 at three speeds and
-two seeds, R/d = 4 without friction at three seeds, R/d = 10 once; about 18 minutes on 2
-cores, most of it the R/d = 10 bed) with
-`conepen simulate`, reads each force series with `conepen info --json --series`, and fits
-ln F_z = ln c + n ln(z_p + z_0) by least squares over z_p tan(Theta) >= d up to base burial:
-n with z_0 = 0 (the log-log slope on conepen's surface z_s) and, with z_0 free (a grid of
-0.05 d steps up to 4 d), the origin that makes the curve straightest and its n. MALT predicts
-n = 3 (Eq. 5 of Iikawa & Katsuragi). Also K_DEM = F_z / (rho_g psi g V_p), the least-squares
-ratio over the deepest 80 % of the samples (the D estimator of the README with K = 1): MALT's
-K_phi, which is 1 for phi = 0. --reuse keeps run files already in the work folder.
+Pushes the cone of every scene in data/reference/slope/ (30 deg: R/d = 4 at three speeds and
+two seeds, R/d = 4 without friction at five seeds and, faster, three, R/d = 10 once; 45 deg:
+R/d = 4 without friction at four seeds; about 30 minutes on 2 cores, 9 of them the R/d = 10
+bed) with `conepen simulate`, reads each force series with `conepen info --json --series`,
+and fits ln F_z = ln c + n ln(z_p + z_0) by least squares over two windows:
+
+- z_p tan(Theta) >= d up to base burial: n with z_0 = 0 (the log-log slope on conepen's
+  surface z_s) and, with z_0 free (a grid of 0.05 d steps up to 4 d), the origin that makes
+  the curve straightest and its n;
+- the continuum window of models/loglog_slope.hpp (z_p tan(Theta) >= 2 d up to burial): n on
+  z_p, n on z_p + delta with the grain-scale origin delta = r (1/sin(Theta) - 1) of
+  grain_scale_origin (r the mean grain radius), and the origin z_3 that makes n = 3.
+
+MALT predicts n = 3 (Eq. 5 of Iikawa & Katsuragi). Also K_DEM = F_z / (rho_g psi g V_p), the
+least-squares ratio over the deepest 80 % of the samples (the D estimator of the README with
+K = 1): MALT's K_phi, which is 1 for phi = 0. Groups of runs that differ only in their seed
+are summarised (mean, standard deviation). --reuse keeps run files already in the work folder.
 """
 
 import argparse
@@ -61,6 +68,58 @@ def fit(z, F, lo, hi, z0):
     return n, sum((p[1] - my - n * (p[0] - mx)) ** 2 for p in pts)
 
 
+def frictionless(scene):
+    text = scene.read_text()
+    return all(f"{k} = 0.0" in text for k in ("friction_grain_grain", "friction_object_grain",
+                                              "rolling_chi"))
+
+
+def origin_for_cube(z, F, lo, hi, d):
+    """The z_0 in [-lo/2, 4 d] at which the fit over [lo, hi] gives n = 3 (bisection: n rises
+    with z_0), in mean diameters; None when n = 3 is outside that range."""
+    a, b = -0.5 * lo, 4 * d
+    na, nb = fit(z, F, lo, hi, a)[0], fit(z, F, lo, hi, b)[0]
+    if not (na <= 3 <= nb):
+        return None
+    for _ in range(60):
+        m = 0.5 * (a + b)
+        if fit(z, F, lo, hi, m)[0] < 3:
+            a = m
+        else:
+            b = m
+    return 0.5 * (a + b) / d
+
+
+def fmt_d(x):
+    return "not in range" if x is None else f"{x:.2f} d"
+
+
+def mean_sd(xs):
+    m = sum(xs) / len(xs)
+    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else float("nan")
+    return [m, sd, sd / math.sqrt(len(xs))]
+
+
+def seed_groups(results):
+    """Runs whose scene names differ only in their _s<seed> suffix: mean, SD and SE."""
+    by = {}
+    for r in results:
+        stem, _, seed = r["scene"].rpartition("_s")
+        if seed.isdigit():
+            by.setdefault(stem, []).append(r)
+    out = []
+    for stem, rs in sorted(by.items()):
+        if len(rs) < 2:
+            continue
+        g = {"group": stem, "runs": len(rs), "grain_origin_d": rs[0]["grain_origin_d"]}
+        for k in ("slope_continuum", "slope_continuum_grain_origin"):
+            g[k] = mean_sd([r[k] for r in rs])
+        z3 = [r["origin_for_n3_d"] for r in rs if r["origin_for_n3_d"] is not None]
+        g["origin_for_n3_d"] = mean_sd(z3) if len(z3) > 1 else [float("nan")] * 3
+        out.append(g)
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--build", default=str(ROOT / "build"))
@@ -82,18 +141,37 @@ def main():
         n0, _ = fit(z, F, lo, hi, 0.0)
         best = min((fit(z, F, lo, hi, k * 0.05 * d)[1], k * 0.05 * d) for k in range(81))
         n1, _ = fit(z, F, lo, hi, best[1])
-        row = {"scene": scene.stem, "R_over_d": R / d, "speed_m_s": v, "grains": grains,
+        c_lo = 2 * d / math.tan(theta)
+        delta = 0.5 * d * (1 / math.sin(theta) - 1)
+        row = {"scene": scene.stem, "theta_deg": math.degrees(theta), "R_over_d": R / d,
+               "speed_m_s": v, "grains": grains, "frictionless": frictionless(scene),
                "window_m": [lo, hi], "slope": n0, "offset_d": best[1] / d,
                "slope_with_offset": n1, "offset_at_grid_end": best[1] >= 4 * d - 1e-12,
+               "continuum_window_m": [c_lo, hi],
+               "slope_continuum": fit(z, F, c_lo, hi, 0.0)[0],
+               "grain_origin_d": delta / d,
+               "slope_continuum_grain_origin": fit(z, F, c_lo, hi, delta)[0],
+               "origin_for_n3_d": origin_for_cube(z, F, c_lo, hi, d),
                "K_DEM": k_dem(z, F, theta, R, rho_psi)}
         results.append(row)
         print(f"{scene.stem}: R/d = {R / d:.1f}, {v:g} m/s, window {1e3 * lo:.1f}-{1e3 * hi:.1f} mm: "
               f"n = {n0:.2f}; straightest with z_0 = {best[1] / d:.2f} d: n = {n1:.2f}; "
               f"K_DEM = {row['K_DEM']:.2f}"
-              f"{' (z_0 at the end of the grid: not determined)' if row['offset_at_grid_end'] else ''}",
+              f"{' (z_0 at the end of the grid: not determined)' if row['offset_at_grid_end'] else ''}"
+              f"; continuum window: n = {row['slope_continuum']:.2f}, "
+              f"{row['slope_continuum_grain_origin']:.2f} on z_p + {delta / d:.2f} d, "
+              f"n = 3 at z_0 = {fmt_d(row['origin_for_n3_d'])}",
               flush=True)
+    groups = seed_groups(results)
     (HERE / "slope" / "results.json").write_text(
-        json.dumps({"command": "python3 data/reference/make_slope.py", "runs": results}, indent=1) + "\n")
+        json.dumps({"command": "python3 data/reference/make_slope.py", "runs": results,
+                    "seed_groups": groups}, indent=1) + "\n")
+    for g in groups:
+        print(f"{g['group']} ({g['runs']} seeds): continuum window n = {g['slope_continuum'][0]:.2f} "
+              f"+- {g['slope_continuum'][1]:.2f} on z_p, {g['slope_continuum_grain_origin'][0]:.2f} "
+              f"+- {g['slope_continuum_grain_origin'][1]:.2f} on z_p + {g['grain_origin_d']:.2f} d; "
+              f"n = 3 at z_0 = {g['origin_for_n3_d'][0]:.2f} +- {g['origin_for_n3_d'][2]:.2f} d "
+              f"(standard error)", flush=True)
 
 
 if __name__ == "__main__":

@@ -12,13 +12,14 @@ namespace conepen::models {
 
 namespace {
 
-// OLS of ln F on ln z over the samples `idx` with F_z > 0; z_from / z_to already set.
+// OLS of ln F on ln(z + z_origin) over the samples `idx` with F_z > 0; z_from / z_to already
+// set.
 SlopeFit fit_indices(std::span<const double> z_p, std::span<const double> F_z,
-                     const std::vector<std::size_t>& idx, SlopeFit s) {
+                     const std::vector<std::size_t>& idx, SlopeFit s, double z_origin = 0.0) {
     std::vector<double> lx, ly;
     for (std::size_t i : idx) {
         if (F_z[i] > 0.0) {
-            lx.push_back(std::log(z_p[i]));
+            lx.push_back(std::log(z_p[i] + z_origin));
             ly.push_back(std::log(F_z[i]));
         }
     }
@@ -74,19 +75,31 @@ SlopeFit loglog_slope(std::span<const double> z_p, std::span<const double> F_z,
 }
 
 SlopeFit loglog_slope_between(std::span<const double> z_p, std::span<const double> F_z,
-                              double z_from, double z_to) {
+                              double z_from, double z_to, double z_origin) {
     check_force_series(z_p, F_z);
     if (!(z_from > 0.0) || !(z_to > z_from))
         throw InputError(InputLocation{"", 0, "z_from, z_to"},
                          fmt::format("{:g} m, {:g} m", z_from, z_to), "not a depth range",
                          "0 < z_from < z_to");
+    if (!(z_origin >= 0.0) || !std::isfinite(z_origin))
+        throw InputError(InputLocation{"", 0, "z_origin"}, fmt::format("{:g} m", z_origin),
+                         "not an origin below the tip", "0 <= z_origin < inf");
     std::vector<std::size_t> idx;
     for (std::size_t i = 0; i < z_p.size(); ++i)
         if (z_p[i] >= z_from && z_p[i] <= z_to) idx.push_back(i);
     SlopeFit s;
     s.z_from = z_from;
     s.z_to = z_to;
-    return fit_indices(z_p, F_z, idx, s);
+    return fit_indices(z_p, F_z, idx, s, z_origin);
+}
+
+double grain_scale_origin(double half_angle, double mean_radius) {
+    if (!(half_angle > 0.0 && half_angle <= 0.5 * M_PI) || !(mean_radius > 0.0) ||
+        !std::isfinite(mean_radius))
+        throw InputError(InputLocation{"", 0, "half_angle, mean_radius"},
+                         fmt::format("{:g} rad, {:g} m", half_angle, mean_radius),
+                         "not a cone and a grain", "0 < Theta <= pi/2, 0 < r < inf");
+    return mean_radius * (1.0 / std::sin(half_angle) - 1.0);
 }
 
 ContinuumWindow continuum_window(double half_angle, double radius, double mean_diameter,

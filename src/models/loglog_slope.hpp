@@ -33,9 +33,24 @@ SlopeFit loglog_slope(std::span<const double> z_p, std::span<const double> F_z,
                       double keep_fraction = kPaperFitFraction);
 
 // The same fit over the samples with z_from <= z_p <= z_to [m] (0 < z_from < z_to, else
-// InputError).
+// InputError), of ln F_z against ln(z_p + z_origin) (z_origin >= 0 [m], see
+// grain_scale_origin; 0 fits against z_p itself).
 SlopeFit loglog_slope_between(std::span<const double> z_p, std::span<const double> F_z,
-                              double z_from, double z_to);
+                              double z_from, double z_to, double z_origin = 0.0);
+
+// Where the cube law of a cone in grains has its origin, below the tip: with mean grain
+// radius r,
+//
+//   delta = r (1 / sin Theta - 1),   F_z ~ (z_p + delta)^3.
+//
+// The centres of the grains touching the cone lie on the cone dilated by r. Its conical part
+// extends to a virtual apex r / sin Theta below the tip, while the dilated body itself ends in
+// a cap only r below it; delta is the distance between the two, 0 for a flat punch
+// (Theta = 90 deg). It is an observation, not a derivation: on frictionless beds of
+// data/reference/slope/ (R = 4 d, 0.02 m/s) the origins that make n = 3 in the continuum
+// window are those of this formula within their seed scatter, and the full dilation
+// r / sin Theta overshoots (README, "Models"). Theta in (0, pi/2], r > 0, else InputError.
+double grain_scale_origin(double half_angle, double mean_radius);
 
 // Where the continuum picture behind n = 3 can hold for a cone of half-angle Theta and base
 // radius R in grains of mean diameter d: from the depth at which the cone's cross-section at

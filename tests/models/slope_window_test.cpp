@@ -32,6 +32,34 @@ TEST(SlopeWindow, FitsOnlyTheSamplesBetweenTheDepths) {
     EXPECT_FALSE(loglog_slope_between(z, F, 0.5, 0.6).ok());
 }
 
+// F = 2 (z + 1 mm)^3: against z_p the window [2, 10] mm sees a local exponent 3 z / (z + 1 mm)
+// (2 to 2.7); against z_p + 1 mm the cube again, exact to rounding.
+TEST(SlopeWindow, FitsAgainstTheDepthBelowAnOrigin) {
+    std::vector<double> z, F;
+    for (int i = 1; i <= 1000; ++i) {
+        z.push_back(1e-5 * i);
+        F.push_back(2.0 * std::pow(z.back() + 0.001, 3));
+    }
+    EXPECT_NEAR(loglog_slope_between(z, F, 0.002, 0.010, 0.001).slope, 3.0, 1e-12);
+    const double on_z = loglog_slope_between(z, F, 0.002, 0.010).slope;
+    EXPECT_GT(on_z, 2.0);
+    EXPECT_LT(on_z, 2.7);
+    EXPECT_THROW(loglog_slope_between(z, F, 0.002, 0.010, -1e-4), InputError);
+    EXPECT_THROW(loglog_slope_between(z, F, 0.002, 0.010, NAN), InputError);
+}
+
+// delta = r (1 / sin Theta - 1): r at 30 deg (sin = 1/2), (sqrt 2 - 1) r at 45 deg, none for a
+// flat punch.
+TEST(SlopeWindow, GrainScaleOriginOfACone) {
+    const double r = 0.001;
+    EXPECT_NEAR(grain_scale_origin(M_PI / 6, r), r, 1e-15);
+    EXPECT_NEAR(grain_scale_origin(M_PI / 4, r), (std::sqrt(2.0) - 1.0) * r, 1e-15);
+    EXPECT_EQ(grain_scale_origin(M_PI / 2, r), 0.0);
+    EXPECT_THROW(grain_scale_origin(0.0, r), InputError);
+    EXPECT_THROW(grain_scale_origin(M_PI / 4, 0.0), InputError);
+    EXPECT_THROW(grain_scale_origin(2.0, r), InputError);
+}
+
 // From the depth where 2 grains span the surface cross-section to the burial of the base.
 TEST(SlopeWindow, ContinuumWindowOfACone) {
     const double theta = M_PI / 4, R = 0.008, d = 0.002;
