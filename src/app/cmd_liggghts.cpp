@@ -33,9 +33,10 @@ namespace fs = std::filesystem;
 namespace {
 
 // LIGGGHTS 3.8.0 (Debian), hertz + tangential history + epsd3 rolling friction, one rank, on the
-// reference scene (tests/liggghts/bench_liggghts.sh) on one core of an idle 2-core x86-64
-// machine: 3.3-3.5e6 particle-steps/s at 4 655 grains.
-constexpr double kLiggghtsThroughput = 3.4e6;  // [particle-steps/s per core]
+// reference scene (tests/liggghts/bench_liggghts.sh) on one core of a 2-core x86-64 machine:
+// the median of five runs of data/reference/make_bench.py (data/reference/bench.json:
+// 3.2-4.1e6 particle-steps/s at 4 655 grains).
+constexpr double kLiggghtsThroughput = 3.9e6;  // [particle-steps/s per core]
 
 constexpr const char* kPaperCones[] = {"cone15", "cone30", "cone45", "cone60", "cone75"};
 constexpr const char* kPaperMaterials[] = {"A", "B", "C", "D"};
@@ -104,8 +105,9 @@ std::string cost_report(const std::vector<RunCost>& runs, double dt, double thro
         "|---|---:|---:|---:|---:|---:|\n",
         dt, throughput,
         throughput == kLiggghtsThroughput
-            ? " (LIGGGHTS 3.8.0 on one core, hertz + tangential history + epsd3, measured at "
-              "4 655 grains on one core of an idle 2-core x86-64 machine; tests/liggghts/bench_liggghts.sh)"
+            ? " (LIGGGHTS 3.8.0 on one core, hertz + tangential history + epsd3, the median of "
+              "five runs at 4 655 grains on one core of a 2-core x86-64 machine; "
+              "data/reference/make_bench.py, data/reference/bench.json)"
             : " (given with --throughput)",
         efficiency, efficiency, efficiency == 1.0 ? " (ideal strong scaling)" : "", ranks);
     double total_min = 0, total_max = 0;
@@ -202,7 +204,7 @@ void register_export_liggghts(CLI::App& cli, const GlobalOptions&, CommandAction
     sub->add_flag("--paper", a->paper, "the paper's 5 cones x 4 materials at full size");
     sub->add_option("--throughput", a->throughput,
                     "one-core throughput for the cost estimate [particle-steps/s] (default: "
-                    "LIGGGHTS 3.8.0 on one core, 3.4e6)")
+                    "LIGGGHTS 3.8.0 on one core, 3.9e6)")
         ->check(CLI::PositiveNumber);
     sub->add_option("--efficiency", a->efficiency, "MPI parallel efficiency for the estimate")
         ->check(CLI::Range(1e-3, 1.0));
