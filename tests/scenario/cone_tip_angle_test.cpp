@@ -18,11 +18,11 @@
 // D_MALT 2.02. The blunt cone's D_MALT counts V_p of the cone alone after burial (no shaft in
 // this scene), which is what makes it this large past z_p = h.
 //
-// Not asserted: the z_p^3 law. The 30 deg cone's log-log slope over its continuum window
+// Not asserted here: the z_p^3 law. The 30 deg cone's log-log slope over its continuum window
 // (models/loglog_slope.hpp: z_p tan Theta >= 2 d up to burial) is 3.04 with seed 1 (4.40 in
-// the run above), 1.10 with seed 2, and 2.11 / 1.99 / 1.14 over the paper's last-80 % window: at R/d = 4 single force
-// chains decide F_z, and a test of n = 3 +- 0.3 needs a larger cone in grains (or an
-// ensemble of beds) than a unit test can afford.
+// the run above), 1.10 with seed 2, and 2.11 / 1.99 / 1.14 over the paper's last-80 % window:
+// with Type C's friction single force chains decide F_z at R/d = 4. cube_law_test.cpp asserts
+// the law where a small bed can show it, on frictionless grains.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,0 +1,119 @@
+// The z_p^3 law of MALT (Iikawa & Katsuragi, Eq. 5 and Fig. 3) on a small bed, where it can be
+// told apart from the grains: F_z ~ (z_p + delta)^n with n = 3 +- 0.3.
+//
+// Scene: the frictionless bed of data/reference/slope/C0_cone30_R4d_s1.toml (Type C grains at
+// their own size, d = 1.7 / 2.0 / 2.3 mm, E 0.3 GPa, mu_gg = mu_og = chi = 0; 36 x 36 mm,
+// 22 mm high, 3951 grains), seed 1, pushed at 0.02 m/s by the 30 deg cone of R = 8 mm (= 4 d).
+// The fit window is the continuum window (models/loglog_slope.hpp: from z_p tan Theta = 2 d
+// to base burial, 3.5-6.9 d), the origin delta = r (1 / sin Theta - 1) = 0.5 d
+// (grain_scale_origin).
+//
+// Why this scene. With friction, single force chains decide F_z at R = 4 d (Type C: n = 1.7 to
+// 4.4 over six runs, data/reference/slope/results.json); without friction the seed scatter is
+// a fraction of that. Faster pushes add a drag ~ v^2 z_p^2 that lowers n, so the push is slow.
+// And against z_p itself n stays below 3 by the grain-scale origin: 3 z / (z + delta) is 2.73
+// at the window's mean depth.
+//
+// Measured (python3 data/reference/make_slope.py, the cone on the box's centre line): n on
+// z_p + delta 3.02 +- 0.19 over five beds at 30 deg (2.85-3.30), 2.89 +- 0.18 over four at
+// 45 deg; on z_p alone 2.74 +- 0.17 and 2.69 +- 0.17. The origins that make n = 3 are
+// 0.47 +- 0.15 d and 0.33 +- 0.10 d (standard errors) against delta = 0.50 d and 0.21 d. This
+// test, four pushes into seed 1's bed at the quarter points of the box: n = 2.75, 3.09, 2.64,
+// 3.12 on z_p + delta, mean 2.90 (2.63 on z_p).
+//
+// Tolerance: 0.3 is the issue's. One push's n scatters by 0.19-0.23 (SD), the mean of four by
+// about 0.1, so +- 0.3 is three of those: another engine version (another chaotic draw) stays
+// inside, while a change of the depth dependence of the force as large as the drag of a push
+// five times faster (0.1 m/s: n 0.3 lower over three beds, make_slope.py) is at its edge.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "core/scene.hpp"
+#include "core/units.hpp"
+#include "dem/scene_setup.hpp"
+#include "models/loglog_slope.hpp"
+
+namespace conepen {
+namespace {
+
+Scene frictionless_scene(const std::string& cone) {
+    const std::string text =
+        "name = \"cube_law_" + cone + "\"\n"
+        "[material]\nfrom = \"../materials/C.toml\"\nyoungs_modulus = \"0.3 GPa\"\n"
+        "friction_grain_grain = 0.0\nfriction_object_grain = 0.0\nrolling_chi = 0.0\n"
+        "[bed]\nwidth = \"36 mm\"\nheight = \"22 mm\"\ngrain_scale = 1.0\n"
+        "[intruder]\nfrom = \"../cones/" + cone + ".toml\"\nradius = \"8 mm\"\n"
+        "speed = \"0.02 m/s\"\n"
+        "[numerics]\ndt_rayleigh = 0.4\nforce_every = 10\nthreads = 1\nmax_overlap = 0.1\n"
+        "seed = 1\n";
+    return load_scene_string(text, std::string(CONEPEN_SOURCE_DIR) + "/data/scenes/test.toml");
+}
+
+struct CubeFit {
+    models::SlopeFit on_z_p, on_origin;
+};
+
+CubeFit push(const Scene& sc, const dem::System& deposited, const dem::SettleResult& deposition,
+             double axis_x, double axis_y) {
+    dem::System s = deposited;
+    s.cone.half_angle = sc.intruder.half_angle;
+    s.cone.radius = sc.intruder.radius;
+    s.cone.shaft_height = sc.intruder.shaft_height;
+    s.cone.axis_x = axis_x;
+    s.cone.axis_y = axis_y;
+    const dem::BedReport bed = dem::relax_bed(s, sc, deposition);
+    std::vector<double> z, F;
+    dem::PenetrationHooks hooks;
+    hooks.sample = [&](const dem::PenetrationSample& p) {
+        z.push_back(p.tip_depth);
+        F.push_back(p.force.z);
+    };
+    dem::run_penetration(s, sc, bed, hooks);
+
+    const double theta = sc.intruder.half_angle;
+    const auto w = models::continuum_window(theta, sc.intruder.radius, bed.mean_diameter);
+    const double delta = models::grain_scale_origin(theta, 0.5 * bed.mean_diameter);
+    CubeFit c;
+    c.on_z_p = models::loglog_slope_between(z, F, w.z_from, w.z_to);
+    c.on_origin = models::loglog_slope_between(z, F, w.z_from, w.z_to, delta);
+    std::printf("axis (%.0f, %.0f) mm, psi = %.4f, window %.2f-%.2f d, delta = %.2f d: "
+                "n = %.3f +- %.3f on z_p + delta, %.3f on z_p (%zu samples)\n",
+                1e3 * axis_x, 1e3 * axis_y, bed.psi_bulk, w.z_from / bed.mean_diameter,
+                w.z_to / bed.mean_diameter, delta / bed.mean_diameter, c.on_origin.slope,
+                c.on_origin.standard_error, c.on_z_p.slope, c.on_origin.n);
+    return c;
+}
+
+TEST(CubeLaw, SlowFrictionlessBedCarriesTheConeWithTheCubeOfItsDepth) {
+    const Scene sc = frictionless_scene("cone30");
+    dem::System s = dem::system_for_scene(sc, 1);
+    const dem::SettleResult deposition = dem::deposit_bed(s, sc);
+    // Four pushes into the one bed, at the quarter points of the periodic box (18 mm = 2.25 R
+    // apart): four draws of the grains under the tip for the cost of one deposition.
+    std::vector<double> n, n_on_z_p;
+    for (double fx : {0.25, 0.75})
+        for (double fy : {0.25, 0.75}) {
+            const CubeFit c = push(sc, s, deposition, fx * s.box.lx, fy * s.box.ly);
+            ASSERT_TRUE(c.on_origin.ok()) << c.on_origin.reason;
+            n.push_back(c.on_origin.slope);
+            n_on_z_p.push_back(c.on_z_p.slope);
+        }
+    double mean = 0, mean_on_z_p = 0;
+    for (std::size_t k = 0; k < n.size(); ++k) {
+        mean += n[k] / n.size();
+        mean_on_z_p += n_on_z_p[k] / n.size();
+    }
+    std::printf("n = %.3f on z_p + delta, %.3f on z_p (mean of %zu pushes)\n", mean,
+                mean_on_z_p, n.size());
+    EXPECT_NEAR(mean, 3.0, 0.3);
+    // Against z_p alone the same curves bend below 3 by the origin: 3 z / (z + delta) is 2.73
+    // at the window's mean depth.
+    EXPECT_LT(mean_on_z_p, mean);
+}
+
+}  // namespace
+}  // namespace conepen
