@@ -19,13 +19,15 @@ function(conepen_test_suite suite)
                        PROPERTIES ENVIRONMENT "DISPLAY=;OMP_WAIT_POLICY=PASSIVE")
 endfunction()
 
-# Label every discovered test whose name contains "Slow" as `slow` (ctest -LE slow skips them).
+# Label every discovered test whose name contains "Slow" as `slow` (ctest -LE slow skips them)
+# and give it a high COST, so that a build without ctest's timing file (a fresh clone) starts
+# the slow tests first instead of leaving one of them to run alone at the end.
 function(conepen_label_slow_tests)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/label_slow.cmake [=[
 get_property(tests DIRECTORY PROPERTY TESTS)
 foreach(t IN LISTS tests)
   if(t MATCHES "Slow")
-    set_tests_properties(${t} PROPERTIES LABELS slow)
+    set_tests_properties(${t} PROPERTIES LABELS slow COST 100)
   endif()
 endforeach()
 ]=])

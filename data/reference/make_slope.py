@@ -5,7 +5,7 @@
 
 Pushes the cone of every scene in data/reference/slope/ (30 deg: R/d = 4 at three speeds and
 two seeds, R/d = 4 without friction at five seeds and, faster, three, R/d = 10 once; 45 deg:
-R/d = 4 without friction at four seeds; about 30 minutes on 2 cores, 9 of them the R/d = 10
+R/d = 4 without friction at four seeds; about 25 minutes on 2 cores, 8 of them the R/d = 10
 bed) with `conepen simulate`, reads each force series with `conepen info --json --series`,
 and fits ln F_z = ln c + n ln(z_p + z_0) by least squares over two windows:
 
@@ -19,7 +19,8 @@ and fits ln F_z = ln c + n ln(z_p + z_0) by least squares over two windows:
 MALT predicts n = 3 (Eq. 5 of Iikawa & Katsuragi). Also K_DEM = F_z / (rho_g psi g V_p), the
 least-squares ratio over the deepest 80 % of the samples (the D estimator of the README with
 K = 1): MALT's K_phi, which is 1 for phi = 0. Groups of runs that differ only in their seed
-are summarised (mean, standard deviation). --reuse keeps run files already in the work folder.
+are summarised (mean, standard deviation, standard error of the mean). --reuse keeps run files
+already in the work folder.
 """
 
 import argparse
@@ -41,10 +42,12 @@ def series(conepen, run):
     z = [r[cols.index("tip_depth_m")] for r in rows]
     F = [r[cols.index("force_z_N")] for r in rows]
     sc = j["scene"]
+    frictionless = all(sc[f"material/{k}"]["value"] == 0 for k in
+                       ("friction_grain_grain", "friction_object_grain", "rolling_chi"))
     return (z, F, sc["intruder/half_angle"]["value"], sc["intruder/radius"]["value"],
             sc["intruder/speed"]["value"], j["bed"]["mean_diameter"]["value"],
             int(j["bed"]["grains"]["value"]),
-            sc["material/density"]["value"] * j["bed"]["psi_bulk"]["value"])
+            sc["material/density"]["value"] * j["bed"]["psi_bulk"]["value"], frictionless)
 
 
 def k_dem(z, F, theta, R, rho_psi):
@@ -68,15 +71,14 @@ def fit(z, F, lo, hi, z0):
     return n, sum((p[1] - my - n * (p[0] - mx)) ** 2 for p in pts)
 
 
-def frictionless(scene):
-    text = scene.read_text()
-    return all(f"{k} = 0.0" in text for k in ("friction_grain_grain", "friction_object_grain",
-                                              "rolling_chi"))
 
 
 def origin_for_cube(z, F, lo, hi, d):
-    """The z_0 in [-lo/2, 4 d] at which the fit over [lo, hi] gives n = 3 (bisection: n rises
-    with z_0), in mean diameters; None when n = 3 is outside that range."""
+    """The z_0 in [-lo/2, 4 d] at which the fit over [lo, hi] gives n = 3, in mean diameters;
+    None when n = 3 is not between the ends' n. Bisection, which assumes that n rises with z_0
+    (it does for a force that rises with depth; otherwise it finds one of the roots). A
+    negative z_0 says that n > 3 on z_p itself; models::loglog_slope_between takes z_0 >= 0
+    only."""
     a, b = -0.5 * lo, 4 * d
     na, nb = fit(z, F, lo, hi, a)[0], fit(z, F, lo, hi, b)[0]
     if not (na <= 3 <= nb):
@@ -95,13 +97,15 @@ def fmt_d(x):
 
 
 def mean_sd(xs):
+    """[mean, standard deviation, standard error of the mean] of two or more values."""
     m = sum(xs) / len(xs)
-    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else float("nan")
+    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1))
     return [m, sd, sd / math.sqrt(len(xs))]
 
 
 def seed_groups(results):
-    """Runs whose scene names differ only in their _s<seed> suffix: mean, SD and SE."""
+    """Runs whose scene names differ only in their _s<seed> suffix: mean, SD and SE of n on
+    z_p and on z_p + delta, and of z_3 over the runs that have one (origin_runs)."""
     by = {}
     for r in results:
         stem, _, seed = r["scene"].rpartition("_s")
@@ -115,7 +119,8 @@ def seed_groups(results):
         for k in ("slope_continuum", "slope_continuum_grain_origin"):
             g[k] = mean_sd([r[k] for r in rs])
         z3 = [r["origin_for_n3_d"] for r in rs if r["origin_for_n3_d"] is not None]
-        g["origin_for_n3_d"] = mean_sd(z3) if len(z3) > 1 else [float("nan")] * 3
+        g["origin_runs"] = len(z3)
+        g["origin_for_n3_d"] = mean_sd(z3) if len(z3) > 1 else None
         out.append(g)
     return out
 
@@ -136,7 +141,7 @@ def main():
             print("+ conepen simulate", scene.relative_to(ROOT), flush=True)
             if subprocess.run([conepen, "--quiet", "simulate", str(scene), "-o", str(run)]).returncode:
                 sys.exit(f"conepen simulate {scene} failed")
-        z, F, theta, R, v, d, grains, rho_psi = series(conepen, run)
+        z, F, theta, R, v, d, grains, rho_psi, no_friction = series(conepen, run)
         lo, hi = d / math.tan(theta), R / math.tan(theta)
         n0, _ = fit(z, F, lo, hi, 0.0)
         best = min((fit(z, F, lo, hi, k * 0.05 * d)[1], k * 0.05 * d) for k in range(81))
@@ -144,7 +149,7 @@ def main():
         c_lo = 2 * d / math.tan(theta)
         delta = 0.5 * d * (1 / math.sin(theta) - 1)
         row = {"scene": scene.stem, "theta_deg": math.degrees(theta), "R_over_d": R / d,
-               "speed_m_s": v, "grains": grains, "frictionless": frictionless(scene),
+               "speed_m_s": v, "grains": grains, "frictionless": no_friction,
                "window_m": [lo, hi], "slope": n0, "offset_d": best[1] / d,
                "slope_with_offset": n1, "offset_at_grid_end": best[1] >= 4 * d - 1e-12,
                "continuum_window_m": [c_lo, hi],
@@ -170,8 +175,9 @@ def main():
         print(f"{g['group']} ({g['runs']} seeds): continuum window n = {g['slope_continuum'][0]:.2f} "
               f"+- {g['slope_continuum'][1]:.2f} on z_p, {g['slope_continuum_grain_origin'][0]:.2f} "
               f"+- {g['slope_continuum_grain_origin'][1]:.2f} on z_p + {g['grain_origin_d']:.2f} d; "
-              f"n = 3 at z_0 = {g['origin_for_n3_d'][0]:.2f} +- {g['origin_for_n3_d'][2]:.2f} d "
-              f"(standard error)", flush=True)
+              + (f"n = 3 at z_0 = {g['origin_for_n3_d'][0]:.2f} +- {g['origin_for_n3_d'][2]:.2f} d "
+                 f"(standard error, {g['origin_runs']} runs)" if g["origin_for_n3_d"] else
+                 "n = 3 at no common z_0"), flush=True)
 
 
 if __name__ == "__main__":

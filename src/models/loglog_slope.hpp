@@ -49,9 +49,10 @@ SlopeFit loglog_slope_between(std::span<const double> z_p, std::span<const doubl
 // (Theta = 90 deg). It describes measurements; it is not derived: on the frictionless beds of
 // data/reference/slope/ (R = 4 d, 0.02 m/s) the origins that make n = 3 in the continuum
 // window are 0.47 +- 0.15 d at 30 deg (five beds) and 0.33 +- 0.10 d at 45 deg (four), against
-// delta = 0.50 d and 0.21 d; the full dilation r / sin Theta (1.0 d, 0.71 d) overshoots. With
-// friction the origin is larger (1.3 d for Type B at R = 10 d) and scatters more: delta is for
-// frictionless grains. Theta in (0, pi/2], r > 0, else InputError.
+// delta = 0.50 d and 0.21 d (a constant 0.4 d fits them as well); the full dilation
+// r / sin Theta (1.0 d, 0.71 d) overshoots. With friction the origin is larger and scatters
+// more (Type C at 0.02 m/s: 3.7 d and 1.0 d): delta is for frictionless grains. Theta in
+// (0, pi/2], r > 0, else InputError.
 double grain_scale_origin(double half_angle, double mean_radius);
 
 // Where the continuum picture behind n = 3 can hold for a cone of half-angle Theta and base
@@ -60,7 +61,8 @@ double grain_scale_origin(double half_angle, double mean_radius);
 // to the burial of the base (z = R / tan Theta). Shallower, a handful of grains carries the
 // cone and F_z follows them, not z_p^3. Even inside it a cone of R = 4 d in frictional grains
 // is too small for a stable n: two beds of tests/scenario gave 3.04 and 1.10 for the 30 deg
-// cone of Type C; frictionless grains scatter a third as much. Not usable when R < k d.
+// cone of Type C; frictionless grains scatter less (SD 0.17 over five beds). Not usable when
+// R < k d.
 struct ContinuumWindow {
     double z_from = 0.0, z_to = 0.0;  // [m]
     bool usable = false;

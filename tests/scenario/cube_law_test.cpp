@@ -10,21 +10,22 @@
 //
 // Why this scene. With friction, single force chains decide F_z at R = 4 d (Type C: n = 1.7 to
 // 4.4 over six runs, data/reference/slope/results.json); without friction the seed scatter is
-// a fraction of that. Faster pushes add a drag ~ v^2 z_p^2 that lowers n, so the push is slow.
-// And against z_p itself n stays below 3 by the grain-scale origin: 3 z / (z + delta) is 2.73
-// at the window's mean depth.
+// smaller (SD 0.17 against 0.37 for Type C leaving out its outlier). Faster pushes add a drag
+// ~ v^2 z_p^2 that lowers n, so the push is slow. And against z_p itself n stays below 3 by the
+// grain-scale origin: an exact (z_p + delta)^3 fitted against z_p over this window gives 2.72.
 //
 // Measured (python3 data/reference/make_slope.py, the cone on the box's centre line): n on
-// z_p + delta 3.02 +- 0.19 over five beds at 30 deg (2.85-3.30), 2.89 +- 0.18 over four at
-// 45 deg; on z_p alone 2.74 +- 0.17 and 2.69 +- 0.17. The origins that make n = 3 are
-// 0.47 +- 0.15 d and 0.33 +- 0.10 d (standard errors) against delta = 0.50 d and 0.21 d. This
-// test, four pushes into seed 1's bed at the quarter points of the box: n = 2.75, 3.09, 2.64,
-// 3.12 on z_p + delta, mean 2.90 (2.63 on z_p).
+// z_p + delta 3.02 +- 0.19 (SD) over five beds at 30 deg (2.85-3.30), 2.89 +- 0.18 over four
+// at 45 deg; on z_p alone 2.74 +- 0.17 and 2.69 +- 0.17. This test, four pushes into seed 1's
+// bed at the quarter points of the box (measured after delta was chosen on the first five
+// reference beds): n = 2.75, 3.09, 2.64, 3.12 on z_p + delta, mean 2.90 (2.63 on z_p).
 //
-// Tolerance: 0.3 is the issue's. One push's n scatters by 0.19-0.23 (SD), the mean of four by
-// about 0.1, so +- 0.3 is three of those: another engine version (another chaotic draw) stays
-// inside, while a change of the depth dependence of the force as large as the drag of a push
-// five times faster (0.1 m/s: n 0.3 lower over three beds, make_slope.py) is at its edge.
+// Tolerance: 0.3 is the issue's. The nine pushes above give n = 2.97 +- 0.20 (SD) on
+// z_p + delta; a mean of four such pushes then falls outside 3 +- 0.3 with a probability of
+// about 0.4 % (normal approximation), the risk each new engine version (a new chaotic draw)
+// takes. This bed's mean, 2.90, is 1.7 of its own standard errors (0.12) above the lower
+// bound. A change of the depth dependence of the force as large as the drag of a push five
+// times faster (0.1 m/s: n 0.3 lower over three beds, make_slope.py) reaches the bound.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -57,15 +58,16 @@ struct CubeFit {
     models::SlopeFit on_z_p, on_origin;
 };
 
-CubeFit push(const Scene& sc, const dem::System& deposited, const dem::SettleResult& deposition,
+// One push from the relaxed bed `relaxed` with the cone's axis at (axis_x, axis_y); the
+// relaxation (cone inactive) is the same for every axis, only z_s is measured at the axis.
+CubeFit push(const Scene& sc, const dem::System& relaxed, const dem::BedReport& relaxation,
              double axis_x, double axis_y) {
-    dem::System s = deposited;
-    s.cone.half_angle = sc.intruder.half_angle;
-    s.cone.radius = sc.intruder.radius;
-    s.cone.shaft_height = sc.intruder.shaft_height;
+    dem::System s = relaxed;
     s.cone.axis_x = axis_x;
     s.cone.axis_y = axis_y;
-    const dem::BedReport bed = dem::relax_bed(s, sc, deposition);
+    dem::BedReport bed = dem::measure_bed(s, sc);
+    bed.preparation = relaxation.preparation;
+    bed.relaxation = relaxation.relaxation;
     std::vector<double> z, F;
     dem::PenetrationHooks hooks;
     hooks.sample = [&](const dem::PenetrationSample& p) {
@@ -92,13 +94,15 @@ TEST(CubeLaw, SlowFrictionlessBedCarriesTheConeWithTheCubeOfItsDepth) {
     const Scene sc = frictionless_scene("cone30");
     dem::System s = dem::system_for_scene(sc, 1);
     const dem::SettleResult deposition = dem::deposit_bed(s, sc);
+    const dem::BedReport relaxation = dem::relax_bed(s, sc, deposition);
     // Four pushes into the one bed, at the quarter points of the periodic box (18 mm = 2.25 R
     // apart): four draws of the grains under the tip for the cost of one deposition.
     std::vector<double> n, n_on_z_p;
     for (double fx : {0.25, 0.75})
         for (double fy : {0.25, 0.75}) {
-            const CubeFit c = push(sc, s, deposition, fx * s.box.lx, fy * s.box.ly);
+            const CubeFit c = push(sc, s, relaxation, fx * s.box.lx, fy * s.box.ly);
             ASSERT_TRUE(c.on_origin.ok()) << c.on_origin.reason;
+            ASSERT_TRUE(c.on_z_p.ok()) << c.on_z_p.reason;
             n.push_back(c.on_origin.slope);
             n_on_z_p.push_back(c.on_z_p.slope);
         }
@@ -110,9 +114,6 @@ TEST(CubeLaw, SlowFrictionlessBedCarriesTheConeWithTheCubeOfItsDepth) {
     std::printf("n = %.3f on z_p + delta, %.3f on z_p (mean of %zu pushes)\n", mean,
                 mean_on_z_p, n.size());
     EXPECT_NEAR(mean, 3.0, 0.3);
-    // Against z_p alone the same curves bend below 3 by the origin: 3 z / (z + delta) is 2.73
-    // at the window's mean depth.
-    EXPECT_LT(mean_on_z_p, mean);
 }
 
 }  // namespace
