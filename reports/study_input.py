@@ -172,16 +172,20 @@ SPREAD = record(settings=list_of(text), err_D_MALT=number, err_D_MALT_range=list
                 pairs=optional(list_of(record(settings=list_of(text, 2))), []),
                 worst_scene_err_D_MALT=optional(number))
 
-# The means over several beds of one setting against those of the reference, scene by scene.
-BIAS = record(settings=list_of(text), reference_settings=list_of(text), err_D_MALT=number,
-              bias_se_mean=number,
-              per_scene=mapping_of(record(bias=number, bias_se=number, quick_mean=number,
-                                          reference_mean=number)))
+# The means over several beds of one setting against those of the reference, scene by scene
+# (quick_bias; setting_bias names the setting of each).
+BIAS_FIELDS = dict(settings=list_of(text), reference_settings=list_of(text), err_D_MALT=number,
+                   bias_se_mean=number,
+                   per_scene=mapping_of(record(bias=number, bias_se=number, quick_mean=number,
+                                               reference_mean=number)))
+BIAS = record(**BIAS_FIELDS)
+SETTING_BIAS = record(setting=text, **BIAS_FIELDS)
 
 SPEED_ERROR = record(reference=text, rows=list_of(SPEED_ERROR_ROW), figure=text_or_null,
                      command=optional(text_or_null), noise_floor=optional(or_null(SPREAD)),
                      reference_noise_floor=optional(or_null(SPREAD)),
-                     quick_error=optional(or_null(SPREAD)), quick_bias=optional(or_null(BIAS)))
+                     quick_error=optional(or_null(SPREAD)), quick_bias=optional(or_null(BIAS)),
+                     setting_bias=optional(list_of(SETTING_BIAS), []))
 
 SZ_AT_EPS = record(eps=number, sz_grains=number, beta_meas_deg=or_null(number),
                    beta_ci_deg=or_null(list_of(number, 2)), beta_fit_points=number,

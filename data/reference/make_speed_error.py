@@ -27,8 +27,10 @@ the means over the four beds of each, scene by scene, with the standard errors o
     bias = mean(D_MALT, quick beds) / mean(D_MALT, reference beds) - 1
     se   = (1 + bias) sqrt((se_quick / mean_quick)^2 + (se_ref / mean_ref)^2)
 
-the error of the quick settings themselves, with the scatter of single beds averaged down. The
-frozen*
+the error of the quick settings themselves, with the scatter of single beds averaged down.
+`grains15`, `soft`, `grains20` and `softer` have their `_seed2` .. `_seed4` repeats too, and
+`setting_bias` lists the same comparison for each of those settings and quick: the cost in
+error of each knob, told apart from the bed it ran on. The frozen*
 rungs are `quick` with far-field freezing (numerics.freeze_beyond = 3, 2, 1.5 R); they are
 also compared with `quick` itself, on the same bed (`same_bed_*` keys).
 
@@ -50,12 +52,20 @@ import tomllib
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
-RUNGS = ["ref", "ref_seed2", "ref_seed3", "ref_seed4", "grains15", "soft", "quick",
-         "quick_seed2", "quick_seed3", "quick_seed4", "grains20", "softer", "frozen3", "frozen2",
-         "frozen15", "release2_10", "release2_100"]
+
+def beds(rung):
+    """A rung and its repeats on the beds of seeds 2-4."""
+    return (rung,) + tuple(f"{rung}_seed{k}" for k in (2, 3, 4))
+
+
 REFERENCE = "ref"
-REFERENCE_BEDS = ("ref", "ref_seed2", "ref_seed3", "ref_seed4")  # the reference, four beds
-NOISE = ("quick", "quick_seed2", "quick_seed3", "quick_seed4")  # the quick settings, four beds
+REFERENCE_BEDS = beds("ref")  # the reference, four beds
+NOISE = beds("quick")  # the quick settings, four beds
+# Settings run on four beds, whose means are compared with the reference's (setting_bias).
+FAMILIES = {rung: beds(rung) for rung in ("grains15", "soft", "quick", "grains20", "softer")}
+RUNGS = [*REFERENCE_BEDS, *FAMILIES["grains15"], *FAMILIES["soft"], *NOISE,
+         *FAMILIES["grains20"], *FAMILIES["softer"], "frozen3", "frozen2", "frozen15",
+         "release2_10", "release2_100"]
 # Rungs that differ from another by one shortcut on the same bed: their error against that
 # rung is that shortcut's own cost (reported beside the error against the reference).
 SAME_BED = {"frozen3": "quick", "frozen2": "quick", "frozen15": "quick", "release2_10": "quick",
@@ -170,9 +180,9 @@ def mean_and_se(xs):
     return m, math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1) / len(xs))
 
 
-def quick_bias(data):
-    """The means over the beds of NOISE against those of REFERENCE_BEDS, scene by scene."""
-    quick = [r for r in NOISE if r in data]
+def bias_of_means(data, settings):
+    """The means over the beds `settings` against those of REFERENCE_BEDS, scene by scene."""
+    quick = [r for r in settings if r in data]
     ref = [r for r in REFERENCE_BEDS if r in data]
     if len(quick) < 2 or len(ref) < 2:
         return None
@@ -189,6 +199,20 @@ def quick_bias(data):
     return {"settings": quick, "reference_settings": ref, "per_scene": per,
             "err_D_MALT": mean(abs(v["bias"]) for v in per.values()),
             "bias_se_mean": mean(v["bias_se"] for v in per.values())}
+
+
+def quick_bias(data):
+    return bias_of_means(data, NOISE)
+
+
+def setting_bias(data):
+    """bias_of_means for every setting of FAMILIES that ran on two beds or more."""
+    out = []
+    for rung, settings in FAMILIES.items():
+        b = bias_of_means(data, settings)
+        if b:
+            out.append({"setting": rung, **b})
+    return out
 
 
 def quick_error(rows):
@@ -272,6 +296,7 @@ def main():
         "reference_noise_floor": noise_floor(data, REFERENCE_BEDS),
         "quick_error": quick_error(rows),
         "quick_bias": quick_bias(data),
+        "setting_bias": setting_bias(data),
         "command": "python3 data/reference/make_speed_error.py",
         "conepen": data[REFERENCE]["study"].get("provenance", {}),
         "rows": rows,
@@ -303,6 +328,11 @@ def main():
                   f"{v['bias']:+.3f} +- {v['bias_se']:.3f}")
         print(f"quick's mean against the reference's mean: |bias| {b['err_D_MALT']:.3f} on average "
               f"(standard error {b['bias_se_mean']:.3f})")
+    for sb in result["setting_bias"]:
+        print(f"{sb['setting']} ({len(sb['settings'])} beds) against the reference's mean: |bias| "
+              f"{sb['err_D_MALT']:.3f} on average (standard error {sb['bias_se_mean']:.3f}): "
+              + ", ".join(f"{scene} {v['bias']:+.3f} +- {v['bias_se']:.3f}"
+                          for scene, v in sb["per_scene"].items()))
     if q["err_D_MALT"] is not None:
         print(f"quick settings against the reference on {len(q['settings'])} beds: D_MALT "
               f"{q['err_D_MALT']:.3f} ({q['err_D_MALT_range'][0]:.3f}-{q['err_D_MALT_range'][1]:.3f}), "

@@ -163,6 +163,14 @@ class HtmlReport(ReportFixture):
         self.assertIn("the two means differ by 0.0733 in DMALT on average over the scenes "
                       "(A-45 +0.07 ± 0.04; ± one standard error of the means)", text)
 
+    def test_bias_of_each_setting_over_its_beds_tabulated(self):
+        row = self.sections["speed-against-error"].row("Setting on several beds",
+                                                       "grain scale 2.5")
+        self.assertEqual(row["Beds [–]"], "3")
+        self.assertEqual(row["Mean |bias| of DMALT [–]"], "0.215")
+        self.assertEqual(row["Mean standard error [–]"], "0.0512")
+        self.assertEqual(row["Bias per scene"], "A-45 -0.21 ± 0.05")
+
     def test_sz_ladder_table_present(self):
         text = self.sections["speed-against-error"].text
         self.assertIn("compared with that of B_ref at the same ε", text)

@@ -97,7 +97,13 @@ def study_document():
                            "reference_settings": ["ref", "ref, seed 2"], "err_D_MALT": 0.0733,
                            "bias_se_mean": 0.041,
                            "per_scene": {"A-45": {"bias": 0.0733, "bias_se": 0.041,
-                                                  "quick_mean": 1.61, "reference_mean": 1.5}}}},
+                                                  "quick_mean": 1.61, "reference_mean": 1.5}}},
+            "setting_bias": [
+                {"setting": "grain scale 2.5", "settings": ["grain scale 2.5", "seed 2", "seed 3"],
+                 "reference_settings": ["ref", "ref, seed 2"], "err_D_MALT": 0.2146,
+                 "bias_se_mean": 0.0512,
+                 "per_scene": {"A-45": {"bias": -0.2146, "bias_se": 0.0512, "quick_mean": 1.18,
+                                        "reference_mean": 1.5}}}]},
         "figures": {
             "force_depth": {"A": "figures/force_depth_A.png", "B": "figures/force_depth_B.png"},
             "deviation": "figures/deviation.png",
