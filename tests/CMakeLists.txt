@@ -23,12 +23,17 @@ endfunction()
 # and give it a high COST, so that a build without ctest's timing file (a fresh clone) starts
 # the slow tests first instead of leaving one of them to run alone at the end.
 function(conepen_label_slow_tests)
+  # Runs in ctest after the suites' discovered tests are read; gtest_discover_tests leaves each
+  # suite's test names in <suite>_tests_TESTS (the DIRECTORY property TESTS is empty there).
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/label_slow.cmake [=[
-get_property(tests DIRECTORY PROPERTY TESTS)
-foreach(t IN LISTS tests)
-  if(t MATCHES "Slow")
-    set_tests_properties(${t} PROPERTIES LABELS slow COST 100)
-  endif()
+get_cmake_property(suite_lists VARIABLES)
+list(FILTER suite_lists INCLUDE REGEX "_tests_TESTS$")
+foreach(suite IN LISTS suite_lists)
+  foreach(t IN LISTS ${suite})
+    if(t MATCHES "Slow")
+      set_tests_properties(${t} PROPERTIES LABELS slow COST 100)
+    endif()
+  endforeach()
 endforeach()
 ]=])
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
