@@ -63,6 +63,7 @@ ChartImage render_speed_error_chart(const SpeedErrorPlot& plot, const std::files
     const LayoutHook labels_at_points = [&](vtkChartXY&, vtkRenderer& renderer,
                                             const ChartMapping& m) {
         for (std::size_t i = 0; i < t.size(); ++i) {
+            if (labels[i].empty()) continue;
             auto text = vtkSmartPointer<vtkTextActor>::New();
             text->SetInput(labels[i].c_str());
             vtkTextProperty* p = text->GetTextProperty();

@@ -11,7 +11,7 @@
 namespace conepen::render {
 
 struct SpeedErrorPoint {
-    std::string label;       // e.g. "d = 2 mm, dt = 4 us"
+    std::string label;       // e.g. "d = 2 mm, dt = 4 us"; empty: the marker alone
     double wall_time = 0.0;  // [s], > 0
     double error = 0.0;      // in the units of SpeedErrorPlot::error_title
 };

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <regex>
+#include <set>
 
 #include "app/run_views.hpp"
 #include "app/sandpile_summary.hpp"
@@ -193,6 +195,17 @@ std::vector<std::string> render_study_figures(const json& index, const std::stri
             // Errors over more than a decade: a log axis, on which the reference (0) is left
             // out, as it is the point the others are measured from.
             plot.log_error = hi > 10 * lo;
+            // A setting's repeats on other beds ("<setting>_seed<k>") stand beside it without a
+            // label of their own, which would only pile up on its label; those of a setting
+            // that is not drawn (the reference on a log axis) keep theirs.
+            std::set<std::string> drawn;
+            for (const auto& p : plot.points)
+                if (std::isfinite(p.error) && (!plot.log_error || p.error > 0)) drawn.insert(p.label);
+            static const std::regex repeat("(.*)_seed[0-9]+");
+            for (auto& p : plot.points) {
+                std::smatch m;
+                if (std::regex_match(p.label, m, repeat) && drawn.count(m[1].str())) p.label.clear();
+            }
             return render::render_speed_error_chart(plot, png).image.seconds;
         });
     } else {

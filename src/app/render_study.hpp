@@ -7,7 +7,8 @@
 //   sandpiles.png               Fig. 2: the sandpile profiles and their fitted flanks (when the
 //                               study has sandpiles)
 //   speed_error.png             wall time against the error of D_MALT (when the study has a
-//                               speed_error comparison)
+//                               speed_error comparison); a setting's repeats on other beds
+//                               (<setting>_seed<k>) are unlabelled points
 // A figure without data (no run of a material with a force curve, no D values) is skipped
 // with a line that says why, not an error.
 #pragma once

@@ -51,6 +51,28 @@ TEST(SpeedErrorChart, PointsAndLabelsWhereTheMappingPutsThem) {
     EXPECT_THROW(render_speed_error_chart(plot, dir / "t.png"), InputError);
 }
 
+// A point without a label (a setting's repeat on another bed) gets its marker and no text:
+// the band right of it stays as empty as the background (the grid lines give a few dark
+// pixels at most), while the labelled point beside it has its text.
+TEST(SpeedErrorChart, UnlabelledPointsHaveNoText) {
+    const auto dir = make_test_dir("speed_error_unlabelled");
+    SpeedErrorPlot plot;
+    plot.title = "Synthetic, one repeat";
+    plot.points = {{"coarse", 30.0, 12.0}, {"", 300.0, 5.0}, {"fine", 3000.0, 1.5}};
+    const ChartImage out = render_speed_error_chart(plot, dir / "u.png");
+    const RgbImage image = read_png(dir / "u.png");
+    const ChartMapping& m = out.mapping;
+    const auto text_beside = [&](const SpeedErrorPoint& p) {
+        const double col = m.column(p.wall_time), row = m.row(p.error);
+        EXPECT_TRUE(colour_near(image, col, row, material_colour(0), 2));
+        const int x0 = static_cast<int>(col) + 15;
+        return dark_pixels(image, x0, static_cast<int>(row) - 33, x0 + 185,
+                           static_cast<int>(row) + 33);
+    };
+    EXPECT_GT(text_beside(plot.points[0]), 60u);
+    EXPECT_LT(text_beside(plot.points[1]), 20u);
+}
+
 TEST(SpeedErrorChart, LogErrorAxisSpreadsDecadesAndLeavesTheReferenceOut) {
     const auto dir = make_test_dir("speed_error_log");
     SpeedErrorPlot plot;
