@@ -200,11 +200,13 @@ std::vector<std::string> render_study_figures(const json& index, const std::stri
             // that is not drawn (the reference on a log axis) keep theirs.
             std::set<std::string> drawn;
             for (const auto& p : plot.points)
-                if (std::isfinite(p.error) && (!plot.log_error || p.error > 0)) drawn.insert(p.label);
+                if (std::isfinite(p.error) && (!plot.log_error || p.error > 0))
+                    drawn.insert(p.label);
             static const std::regex repeat("(.*)_seed[0-9]+");
             for (auto& p : plot.points) {
                 std::smatch m;
-                if (std::regex_match(p.label, m, repeat) && drawn.count(m[1].str())) p.label.clear();
+                if (std::regex_match(p.label, m, repeat) && drawn.count(m[1].str()))
+                    p.label.clear();
             }
             return render::render_speed_error_chart(plot, png).image.seconds;
         });

@@ -23,6 +23,15 @@ std::size_t dark_pixels(const RgbImage& image, int x0, int y0, int x1, int y1) {
     return n;
 }
 
+// Text pixels where the chart puts a point's label: right of its marker, or left of it for
+// points in the right quarter of the plot, within 2.5 font heights (~66 px) vertically.
+std::size_t label_pixels(const RgbImage& image, const ChartMapping& m, const SpeedErrorPoint& p) {
+    const double col = m.column(p.wall_time), row = m.row(p.error);
+    const bool left = col > m.box[0] + 0.75 * (m.box[2] - m.box[0]);
+    const int x0 = left ? static_cast<int>(col) - 200 : static_cast<int>(col) + 15;
+    return dark_pixels(image, x0, static_cast<int>(row) - 33, x0 + 185, static_cast<int>(row) + 33);
+}
+
 TEST(SpeedErrorChart, PointsAndLabelsWhereTheMappingPutsThem) {
     const auto dir = make_test_dir("speed_error");
     SpeedErrorPlot plot;
@@ -38,14 +47,7 @@ TEST(SpeedErrorChart, PointsAndLabelsWhereTheMappingPutsThem) {
     for (const auto& p : plot.points) {
         const double col = m.column(p.wall_time), row = m.row(p.error);
         EXPECT_TRUE(colour_near(image, col, row, material_colour(0), 2)) << p.label;
-        // The label: a run of text pixels beside the marker (right of it, or left of it for
-        // points in the right quarter), within 2.5 font heights (~66 px) vertically.
-        const bool left = col > m.box[0] + 0.75 * (m.box[2] - m.box[0]);
-        const int x0 = left ? static_cast<int>(col) - 200 : static_cast<int>(col) + 15;
-        EXPECT_GT(dark_pixels(image, x0, static_cast<int>(row) - 33, x0 + 185,
-                              static_cast<int>(row) + 33),
-                  60u)
-            << p.label;
+        EXPECT_GT(label_pixels(image, m, p), 60u) << p.label;
     }
     plot.points = {{"bad", 0.0, 1.0}};
     EXPECT_THROW(render_speed_error_chart(plot, dir / "t.png"), InputError);
@@ -62,15 +64,11 @@ TEST(SpeedErrorChart, UnlabelledPointsHaveNoText) {
     const ChartImage out = render_speed_error_chart(plot, dir / "u.png");
     const RgbImage image = read_png(dir / "u.png");
     const ChartMapping& m = out.mapping;
-    const auto text_beside = [&](const SpeedErrorPoint& p) {
-        const double col = m.column(p.wall_time), row = m.row(p.error);
-        EXPECT_TRUE(colour_near(image, col, row, material_colour(0), 2));
-        const int x0 = static_cast<int>(col) + 15;
-        return dark_pixels(image, x0, static_cast<int>(row) - 33, x0 + 185,
-                           static_cast<int>(row) + 33);
-    };
-    EXPECT_GT(text_beside(plot.points[0]), 60u);
-    EXPECT_LT(text_beside(plot.points[1]), 20u);
+    for (const auto& p : plot.points)
+        EXPECT_TRUE(
+            colour_near(image, m.column(p.wall_time), m.row(p.error), material_colour(0), 2));
+    EXPECT_GT(label_pixels(image, m, plot.points[0]), 60u);
+    EXPECT_LT(label_pixels(image, m, plot.points[1]), 20u);
 }
 
 TEST(SpeedErrorChart, LogErrorAxisSpreadsDecadesAndLeavesTheReferenceOut) {
@@ -78,7 +76,8 @@ TEST(SpeedErrorChart, LogErrorAxisSpreadsDecadesAndLeavesTheReferenceOut) {
     SpeedErrorPlot plot;
     plot.title = "Synthetic, errors over three decades";
     plot.log_error = true;
-    plot.points = {{"reference", 400.0, 0.0}, {"a", 10.0, 40.0}, {"b", 60.0, 0.4}, {"c", 100.0, 0.05}};
+    plot.points = {
+        {"reference", 400.0, 0.0}, {"a", 10.0, 40.0}, {"b", 60.0, 0.4}, {"c", 100.0, 0.05}};
     const ChartImage out = render_speed_error_chart(plot, dir / "l.png");
     const RgbImage image = read_png(dir / "l.png");
     const ChartMapping& m = out.mapping;
@@ -86,7 +85,8 @@ TEST(SpeedErrorChart, LogErrorAxisSpreadsDecadesAndLeavesTheReferenceOut) {
     // The points a decade apart sit visibly apart, each where the mapping puts it.
     for (std::size_t k = 1; k < plot.points.size(); ++k) {
         const auto& p = plot.points[k];
-        EXPECT_TRUE(colour_near(image, m.column(p.wall_time), m.row(p.error), material_colour(0), 2))
+        EXPECT_TRUE(
+            colour_near(image, m.column(p.wall_time), m.row(p.error), material_colour(0), 2))
             << p.label;
     }
     EXPECT_GT(m.row(0.4) - m.row(0.05), 0.2 * (m.box[3] - m.box[1]));

@@ -41,13 +41,13 @@
 namespace conepen {
 namespace {
 
-Scene frictionless_scene(const std::string& cone) {
+Scene frictionless_scene() {
     const std::string text =
-        "name = \"cube_law_" + cone + "\"\n"
+        "name = \"cube_law\"\n"
         "[material]\nfrom = \"../materials/C.toml\"\nyoungs_modulus = \"0.3 GPa\"\n"
         "friction_grain_grain = 0.0\nfriction_object_grain = 0.0\nrolling_chi = 0.0\n"
         "[bed]\nwidth = \"36 mm\"\nheight = \"22 mm\"\ngrain_scale = 1.0\n"
-        "[intruder]\nfrom = \"../cones/" + cone + ".toml\"\nradius = \"8 mm\"\n"
+        "[intruder]\nfrom = \"../cones/cone30.toml\"\nradius = \"8 mm\"\n"
         "speed = \"0.02 m/s\"\n"
         "[numerics]\ndt_rayleigh = 0.4\nforce_every = 10\nthreads = 1\nmax_overlap = 0.1\n"
         "seed = 1\n";
@@ -82,37 +82,32 @@ CubeFit push(const Scene& sc, const dem::System& relaxed, const dem::BedReport& 
     CubeFit c;
     c.on_z_p = models::loglog_slope_between(z, F, w.z_from, w.z_to);
     c.on_origin = models::loglog_slope_between(z, F, w.z_from, w.z_to, delta);
-    std::printf("axis (%.0f, %.0f) mm, psi = %.4f, window %.2f-%.2f d, delta = %.2f d: "
-                "n = %.3f +- %.3f on z_p + delta, %.3f on z_p (%zu samples)\n",
-                1e3 * axis_x, 1e3 * axis_y, bed.psi_bulk, w.z_from / bed.mean_diameter,
-                w.z_to / bed.mean_diameter, delta / bed.mean_diameter, c.on_origin.slope,
-                c.on_origin.standard_error, c.on_z_p.slope, c.on_origin.n);
+    std::printf(
+        "axis (%.0f, %.0f) mm, psi = %.4f, window %.2f-%.2f d, delta = %.2f d: "
+        "n = %.3f +- %.3f on z_p + delta, %.3f on z_p (%zu samples)\n",
+        1e3 * axis_x, 1e3 * axis_y, bed.psi_bulk, w.z_from / bed.mean_diameter,
+        w.z_to / bed.mean_diameter, delta / bed.mean_diameter, c.on_origin.slope,
+        c.on_origin.standard_error, c.on_z_p.slope, c.on_origin.n);
     return c;
 }
 
 TEST(CubeLaw, SlowFrictionlessBedCarriesTheConeWithTheCubeOfItsDepth) {
-    const Scene sc = frictionless_scene("cone30");
+    const Scene sc = frictionless_scene();
     dem::System s = dem::system_for_scene(sc, 1);
     const dem::SettleResult deposition = dem::deposit_bed(s, sc);
     const dem::BedReport relaxation = dem::relax_bed(s, sc, deposition);
     // Four pushes into the one bed, at the quarter points of the periodic box (18 mm = 2.25 R
     // apart): four draws of the grains under the tip for the cost of one deposition.
-    std::vector<double> n, n_on_z_p;
+    double mean = 0, mean_on_z_p = 0;
     for (double fx : {0.25, 0.75})
         for (double fy : {0.25, 0.75}) {
             const CubeFit c = push(sc, s, relaxation, fx * s.box.lx, fy * s.box.ly);
             ASSERT_TRUE(c.on_origin.ok()) << c.on_origin.reason;
             ASSERT_TRUE(c.on_z_p.ok()) << c.on_z_p.reason;
-            n.push_back(c.on_origin.slope);
-            n_on_z_p.push_back(c.on_z_p.slope);
+            mean += c.on_origin.slope / 4;
+            mean_on_z_p += c.on_z_p.slope / 4;
         }
-    double mean = 0, mean_on_z_p = 0;
-    for (std::size_t k = 0; k < n.size(); ++k) {
-        mean += n[k] / n.size();
-        mean_on_z_p += n_on_z_p[k] / n.size();
-    }
-    std::printf("n = %.3f on z_p + delta, %.3f on z_p (mean of %zu pushes)\n", mean,
-                mean_on_z_p, n.size());
+    std::printf("n = %.3f on z_p + delta, %.3f on z_p (mean of 4 pushes)\n", mean, mean_on_z_p);
     EXPECT_NEAR(mean, 3.0, 0.3);
 }
 
