@@ -1,8 +1,9 @@
 // `conepen bench`: engine throughput on the fixed reference scene (data/scenes/
 // bench_reference.toml): particle-steps per second of the penetration phase for 1 and 2
-// threads, from one settled bed, plus the memory per grain. `--scaling`: wall time per
-// particle-step at about 1e4, 1e5 and 1e6 grains and the fitted exponent of wall time against
-// N. A benchmark prints figures; it asserts nothing.
+// threads, from one settled bed, plus the memory per grain, and the 2-thread speed-up of one
+// more push run in alternating 1- and 2-thread segments (paired_speedup). `--scaling`: wall
+// time per particle-step at about 1e4, 1e5 and 1e6 grains on 1 and 2 threads and the fitted
+// exponent of wall time against N. A benchmark prints figures; it asserts nothing.
 //
 // The large beds are the settled reference bed tiled kx x ky times in x and y: the tile is
 // periodic, so the copies join without a seam and every grain has the contacts of a settled
@@ -146,47 +147,61 @@ double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) 
 int bench_scaling(const std::string& scene_path, int steps, const std::vector<double>& sizes,
                   const std::string& cache_dir, const GlobalOptions& g) {
     if (steps <= 0) steps = 200;
-    const int threads = g.threads > 0 ? g.threads : 1;
+    // One thread and two, in turn at each size from the same tiled bed (the speed-up against
+    // N), unless --threads names one count.
+    const std::vector<int> counts =
+        g.threads > 0 ? std::vector<int>{g.threads} : std::vector<int>{1, 2};
     Scene sc = load_scene(scene_path);
-    dem::System tile = dem::system_for_scene(sc, threads);
+    dem::System tile = dem::system_for_scene(sc, counts.back());
     const dem::BedReport bed = prepare_or_load_bed_reporting(
         tile, sc, cache_dir, "bench: settling the reference bed", g.quiet);
     const std::size_t n0 = tile.particles.size();
-    fmt::print("conepen bench --scaling: tiles of the reference bed ({} grains, {:.0f} x {:.0f} "
-               "mm), {} steps of the cone push each, {} thread(s)\n",
-               n0, 1e3 * tile.box.lx, 1e3 * tile.box.ly, steps, threads);
-    std::vector<ScalingPoint> points;
+    fmt::print(
+        "conepen bench --scaling: tiles of the reference bed ({} grains, {:.0f} x {:.0f} "
+        "mm), {} steps of the cone push each, {} thread(s)\n",
+        n0, 1e3 * tile.box.lx, 1e3 * tile.box.ly, steps,
+        counts.size() == 1 ? std::to_string(counts.front()) : "1 and 2");
+    std::vector<std::vector<ScalingPoint>> points(counts.size());
     for (double target : sizes) {
         const double tiles = std::max(1.0, target / n0);
         const int kx = std::max(1, static_cast<int>(std::lround(std::sqrt(tiles))));
         const int ky = std::max(1, static_cast<int>(std::lround(tiles / kx)));
-        dem::System s = tiled_bed(tile, kx, ky);
-        s.threads = threads;
-        s.cone.tip_z = free_tip_height(s, bed.surface_z);
-        s.cone.active = true;
-        dem::initialize(s);
-        const auto t0 = std::chrono::steady_clock::now();
-        dem::advance(s, steps);
-        ScalingPoint pt;
-        pt.wall_s = seconds_since(t0);
-        pt.grains = s.particles.size();
-        pt.bytes_per_grain = bytes_per_grain(s);
-        pt.contacts_per_grain = static_cast<double>(s.last.contact_count) / pt.grains;
-        points.push_back(pt);
-        fmt::print("  N = {:>8} ({:>2} x {:>2} tiles, {:.0f} x {:.0f} mm): {:.2f} s, {:.3e} "
-                   "s per particle-step ({:.3e} particle-steps/s), {:.0f} bytes/grain, {:.2f} "
-                   "contacts/grain\n",
-                   pt.grains, kx, ky, 1e3 * s.box.lx, 1e3 * s.box.ly, pt.wall_s,
-                   pt.wall_s / (static_cast<double>(pt.grains) * steps),
-                   static_cast<double>(pt.grains) * steps / pt.wall_s, pt.bytes_per_grain,
-                   pt.contacts_per_grain);
-        std::fflush(stdout);
+        dem::System start = tiled_bed(tile, kx, ky);
+        start.cone.tip_z = free_tip_height(start, bed.surface_z);
+        start.cone.active = true;
+        for (std::size_t c = 0; c < counts.size(); ++c) {
+            dem::System s = start;
+            s.threads = counts[c];
+            dem::initialize(s);
+            const auto t0 = std::chrono::steady_clock::now();
+            dem::advance(s, steps);
+            ScalingPoint pt;
+            pt.wall_s = seconds_since(t0);
+            pt.grains = s.particles.size();
+            pt.bytes_per_grain = bytes_per_grain(s);
+            pt.contacts_per_grain = static_cast<double>(s.last.contact_count) / pt.grains;
+            points[c].push_back(pt);
+            const std::string speedup =
+                c > 0 ? fmt::format(", speed-up {:.2f}x", points[0].back().wall_s / pt.wall_s) : "";
+            fmt::print(
+                "  N = {:>8} ({:>2} x {:>2} tiles, {:.0f} x {:.0f} mm), {} thread(s): "
+                "{:.2f} s, {:.3e} s per particle-step ({:.3e} particle-steps/s{}), {:.0f} "
+                "bytes/grain, {:.2f} contacts/grain\n",
+                pt.grains, kx, ky, 1e3 * s.box.lx, 1e3 * s.box.ly, counts[c], pt.wall_s,
+                pt.wall_s / (static_cast<double>(pt.grains) * steps),
+                static_cast<double>(pt.grains) * steps / pt.wall_s, speedup, pt.bytes_per_grain,
+                pt.contacts_per_grain);
+            std::fflush(stdout);
+        }
     }
-    if (points.size() >= 2) {
+    for (std::size_t c = 0; c < counts.size(); ++c) {
+        if (points[c].size() < 2) continue;
         std::vector<double> n, t;
-        for (const auto& p : points) n.push_back(p.grains), t.push_back(p.wall_s);
-        fmt::print("  wall time ~ N^{:.3f} (least squares over {} sizes; 1.0 = linear)\n",
-                   loglog_slope(n, t), points.size());
+        for (const auto& p : points[c]) n.push_back(p.grains), t.push_back(p.wall_s);
+        fmt::print(
+            "  {} thread(s): wall time ~ N^{:.3f} (least squares over {} sizes; 1.0 = "
+            "linear)\n",
+            counts[c], loglog_slope(n, t), points[c].size());
     }
     return 0;
 }
@@ -207,6 +222,53 @@ void print_phases(const dem::System& s, int threads, double wall) {
     }
     fmt::print("    outside the phases (list builds, the serial loop): {:.3f} s of {:.3f} s\n",
                wall - busiest, wall);
+}
+
+// The 2-thread speed-up from one push run in alternating segments of `segment` steps on one and
+// on two threads. Two whole pushes a minute apart see different spells of a shared machine: here
+// one thread's rate alone varies by a third from one push to the next, and the ratio of two
+// pushes with it. Alternating segments of about a second give both counts the same stretches of
+// the push (depth, contacts) and the same spells; the ratio of their summed rates is the
+// estimate, and the spread of the ratios of neighbouring segment pairs shows the noise left.
+struct PairedSpeedup {
+    double rate1 = 0, rate2 = 0;          // particle-steps per second over each count's segments
+    std::vector<double> ratios;           // rate2 / rate1 of each pair of neighbouring segments
+    std::int64_t steps1 = 0, steps2 = 0;  // the push's steps on 1 and on 2 threads
+};
+
+PairedSpeedup paired_speedup(const dem::System& bed_system, const Scene& sc,
+                             const dem::BedReport& bed, double skin, std::int64_t segment) {
+    dem::System s = bed_system;
+    s.threads = 1;
+    if (skin > 0) dem::prepare_neighbors(s, skin * bed.mean_diameter);
+    dem::PenetrationState st = dem::begin_penetration(s, sc, bed, {});
+    double wall[2] = {0, 0};
+    std::int64_t done[2] = {0, 0};
+    double last_rate1 = 0;
+    PairedSpeedup out;
+    for (int which = 0; !st.finished(); which ^= 1) {
+        s.threads = which + 1;
+        const std::int64_t before = st.steps_done, stop_at = before + segment;
+        dem::PenetrationHooks hooks;
+        hooks.keep_going = [&st, stop_at](const dem::System&) { return st.steps_done < stop_at; };
+        const auto t0 = std::chrono::steady_clock::now();
+        dem::continue_penetration(s, sc, bed, st, hooks);
+        const double w = seconds_since(t0);
+        const auto n = st.steps_done - before;
+        wall[which] += w;
+        done[which] += n;
+        const double rate = static_cast<double>(s.particles.size()) * n / w;
+        if (which == 0)
+            last_rate1 = rate;
+        else if (n * 2 >= segment)
+            out.ratios.push_back(rate / last_rate1);  // not a short tail
+    }
+    const auto grains = static_cast<double>(s.particles.size());
+    out.rate1 = wall[0] > 0 ? grains * done[0] / wall[0] : 0;
+    out.rate2 = wall[1] > 0 ? grains * done[1] / wall[1] : 0;
+    out.steps1 = done[0];
+    out.steps2 = done[1];
+    return out;
 }
 
 int bench(const std::string& scene_path, int steps, double skin, const std::string& cache_dir,
@@ -241,6 +303,18 @@ int bench(const std::string& scene_path, int steps, double skin, const std::stri
         if (phases) print_phases(s, dem::worker_threads(s), wall);
         std::fflush(stdout);
     }
+    if (g.threads > 0) return 0;
+    constexpr std::int64_t kSegment = 2000;
+    const PairedSpeedup p = paired_speedup(bed_system, sc, bed, skin, kSegment);
+    std::vector<double> r = p.ratios;
+    std::sort(r.begin(), r.end());
+    fmt::print(
+        "  alternating: {} steps in segments of {} on 1 and 2 threads ({} and {} steps): "
+        "{:.3e} and {:.3e} particle-steps/s, paired speed-up {:.2f}x ({} pairs: {:.2f} to "
+        "{:.2f}, median {:.2f})\n",
+        p.steps1 + p.steps2, kSegment, p.steps1, p.steps2, p.rate1, p.rate2, p.rate2 / p.rate1,
+        r.size(), r.empty() ? 0.0 : r.front(), r.empty() ? 0.0 : r.back(),
+        r.empty() ? 0.0 : r[r.size() / 2]);
     return 0;
 }
 
@@ -261,7 +335,8 @@ void register_bench(CLI::App& cli, const GlobalOptions& g, CommandAction& action
     sub->add_option("--bed-cache", a->cache, "folder to keep the settled bed in (reused next time)");
     sub->add_flag("--scaling", a->scaling,
                   "wall time per particle-step at N = --sizes grains (tiles of the reference "
-                  "bed) and its exponent in N; one thread unless --threads");
+                  "bed) and its exponent in N; 1 and 2 threads in turn (the speed-up at each N) "
+                  "unless --threads");
     sub->add_flag("--phases", a->phases,
                   "also the wall time of each thread in each phase of the step");
     sub->add_option("--sizes", a->sizes, "grain counts for --scaling")

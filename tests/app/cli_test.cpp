@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 #include "io/run_file.hpp"
 #include "run_conepen.hpp"
@@ -101,6 +102,35 @@ TEST(Cli, SimulateWritesACompleteRunWithSeriesAndFrames) {
     EXPECT_EQ(i.status, 0);
     EXPECT_NE(i.output.find("complete"), std::string::npos) << i.output;
     fs::remove_all(d);
+}
+
+// The bench's paired measurement pushes the same cone through the whole push in segments of
+// 2000 steps, one thread count after the other: it must cover exactly the steps of a whole
+// push (none lost or repeated at a switch) and count only full-length pairs. The tiny bed
+// runs both counts on one thread (too few grains for two), so the ratios stay near 1.
+TEST(Cli, BenchAlternatesThreadCountsOverTheWholePush) {
+    const Result r = run("bench --scene " + kTests + "tiny_scene.toml --steps 5000");
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::smatch whole, paired;
+    ASSERT_TRUE(std::regex_search(r.output, whole, std::regex(R"(threads 1: (\d+) steps)")))
+        << r.output;
+    ASSERT_TRUE(std::regex_search(
+        r.output, paired,
+        std::regex(
+            R"(alternating: (\d+) steps in segments of 2000 on 1 and 2 threads \((\d+) and (\d+) steps\): .* paired speed-up ([0-9.]+)x \((\d+) pairs)")))
+        << r.output;
+    const long steps = std::stol(whole[1]), on1 = std::stol(paired[2]), on2 = std::stol(paired[3]);
+    EXPECT_EQ(std::stol(paired[1]), steps);
+    EXPECT_EQ(on1 + on2, steps);
+    // Segments 1, 2, 1, 2, ... of 2000 steps (a segment ends at the first sample at or after
+    // its 2000th step, less than 200 later), the last one short: the counts differ by less
+    // than a segment, and every 2-thread segment but a short last one makes a pair.
+    EXPECT_LT(std::abs(on1 - on2), 2200);
+    const long pairs = std::stol(paired[5]);
+    EXPECT_GE(pairs, on2 / 2200);
+    EXPECT_LE(pairs, (on2 + 1000) / 2000);
+    EXPECT_GT(std::stod(paired[4]), 0.5);
+    EXPECT_LT(std::stod(paired[4]), 2.0);
 }
 
 }  // namespace
