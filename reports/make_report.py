@@ -54,7 +54,8 @@ named here are ignored; every named key is required unless marked with "?".
             sections: {<run name>: path}, axisymmetric: {<run name>: path},
             bed_view: {<run name>: path}}
   bench: null | {particle_steps_per_s_1t: num, particle_steps_per_s_2t: num,
-                 liggghts_particle_steps_per_s: num, bytes_per_grain: num}
+                 liggghts_particle_steps_per_s: num, bytes_per_grain: num,
+                 speedup_2t_paired?: null | num}
   sz_ladder (optional): null | {reference: str, command: str,
                  runs: {<run name>: {grains: num, R_over_d: num, speed_m_s: num, wall_s: num,
                         by_eps: [ {eps: num, sz_grains: num, beta_meas_deg: num, beta_ci_deg:

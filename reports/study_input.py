@@ -201,7 +201,8 @@ FIGURES = record(force_depth=mapping_of(text_or_null), deviation=text_or_null,
                  axisymmetric=mapping_of(text_or_null), bed_view=mapping_of(text_or_null))
 
 BENCH = record(particle_steps_per_s_1t=number, particle_steps_per_s_2t=number,
-               liggghts_particle_steps_per_s=number, bytes_per_grain=number)
+               liggghts_particle_steps_per_s=number, bytes_per_grain=number,
+               speedup_2t_paired=optional(or_null(number), None))
 
 STUDY = record(name=text, description=text, created=iso_date, provenance=PROVENANCE,
                materials=list_of(MATERIAL), cones=list_of(CONE), fidelity=FIDELITY,

@@ -7,7 +7,9 @@ Runs, --repeat times in turn, `conepen bench` (the reference scene of
 data/scenes/bench_reference.toml, 1 and 2 threads, from one settled bed) and
 tests/liggghts/bench_liggghts.sh (the same scene in the Debian LIGGGHTS 3.8 on one rank), so
 that both engines see the same load on a shared machine, and writes the medians of their
-particle-steps per second, the ratio of the medians and conepen's bytes per grain into
+particle-steps per second, the ratio of the medians, the median of the paired 2-thread
+speed-ups (`conepen bench` also runs one push in alternating 1- and 2-thread segments) and
+conepen's bytes per grain into
 data/reference/bench.json, the `bench` object of every study report. Run it on an otherwise
 idle machine: the figures are absolute.
 """
@@ -45,6 +47,8 @@ def main():
     conepen = str(pathlib.Path(a.build) / "conepen")
 
     samples = {1: [], 2: []}
+    paired = []  # the paired speed-up of each `conepen bench` (its alternating segments)
+    pair_ratios = []  # the ratio of every pair of neighbouring segments, over all runs
     lig_samples = []
     sizes = {}
     (work / "liggghts").mkdir(parents=True, exist_ok=True)
@@ -53,6 +57,12 @@ def main():
         for t, r in re.findall(r"threads (\d+): \d+ steps in [0-9.]+ s = ([0-9.e+]+) particle-steps/s", text):
             samples.setdefault(int(t), []).append(float(r))
         sizes.update({int(t): float(b) for t, b in re.findall(r"threads (\d+):.*?; (\d+) bytes/grain", text)})
+        m = re.search(r"paired speed-up ([0-9.]+)x \((\d+) pairs: ([0-9.]+) to ([0-9.]+), median ([0-9.]+)\)",
+                      text)
+        if not m:
+            sys.exit("could not read the paired speed-up from conepen bench")
+        paired.append(float(m.group(1)))
+        pair_ratios.append([float(m.group(3)), float(m.group(5)), float(m.group(4))])
         lig = run([str(ROOT / "tests" / "liggghts" / "bench_liggghts.sh"), a.build,
                    str(work / "liggghts"), "1"])
         m = re.search(r"LIGGGHTS penetration: .* = ([0-9.e+]+) particle-steps/s", lig)
@@ -73,6 +83,13 @@ def main():
         "samples_2t": samples[2],
         "samples_liggghts": lig_samples,
         "speedup_2t": rates[2] / rates[1],
+        # One push in alternating 2000-step segments on 1 and 2 threads (cmd_bench.cpp,
+        # paired_speedup): the estimate that the machine's drift from one push to the next
+        # does not move. Per run: the summed rates' ratio; [lowest, median, highest] of its
+        # neighbouring segment pairs.
+        "speedup_2t_paired": statistics.median(paired),
+        "samples_speedup_2t_paired": paired,
+        "segment_pair_ratios": pair_ratios,
         "scene": "data/scenes/bench_reference.toml",
         "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         # The command as run: its --repeat decides how many samples the medians are of.
@@ -80,7 +97,8 @@ def main():
                    + ("" if a.repeat == 3 else f" --repeat {a.repeat}"),
     }
     (HERE / "bench.json").write_text(json.dumps(bench, indent=1) + "\n")
-    print(f"conepen 1 thread {rates[1]:.3g}, 2 threads {rates[2]:.3g} ({rates[2] / rates[1]:.2f}x); "
+    print(f"conepen 1 thread {rates[1]:.3g}, 2 threads {rates[2]:.3g} ({rates[2] / rates[1]:.2f}x; "
+          f"paired {statistics.median(paired):.2f}x); "
           f"LIGGGHTS {lig_rate:.3g}; ratio {rates[1] / lig_rate:.2f}x; {sizes.get(1)} bytes/grain")
 
 

@@ -180,6 +180,17 @@ class HtmlReport(ReportFixture):
         self.assertIn("7.2", text)         # |β − β_ref| of the fast run
         self.assertIn("python3 data/reference/make_sz.py", text)
 
+    def test_benchmark_states_both_speed_ups(self):
+        costs = self.sections["run-costs"]
+        header = "Measure"  # the benchmark table's first column
+        self.assertEqual(costs.row(header, "conepen, 2 threads [particle steps/s]")["Value"],
+                         "4.12 × 106")  # 10 and a superscript 6, as text
+        whole = "Speed-up of 2 threads, whole pushes (ratio of the medians) [–]"
+        self.assertEqual(costs.row(header, whole)["Value"], "1.78")
+        paired = ("Speed-up of 2 threads, alternating 1- and 2-thread segments of one push "
+                  "(median) [–]")
+        self.assertEqual(costs.row(header, paired)["Value"], "1.83")
+
     def test_no_temporary_files_are_left(self):
         leftovers = [p.name for p in self.study_dir.iterdir() if p.name.startswith(".report-")]
         self.assertEqual(leftovers, [])

@@ -114,7 +114,8 @@ def study_document():
             "bed_view": {"A-45": "A-45/bed_view.png"},
         },
         "bench": {"particle_steps_per_s_1t": 2.31e6, "particle_steps_per_s_2t": 4.12e6,
-                  "liggghts_particle_steps_per_s": 1.87e6, "bytes_per_grain": 412.0},
+                  "liggghts_particle_steps_per_s": 1.87e6, "bytes_per_grain": 412.0,
+                  "speedup_2t_paired": 1.83},
         "sz_ladder": {
             "reference": "B_ref", "command": "python3 data/reference/make_sz.py",
             "runs": {
