@@ -34,8 +34,9 @@ namespace {
 
 // LIGGGHTS 3.8.0 (Debian), hertz + tangential history + epsd3 rolling friction, one rank, on the
 // reference scene (tests/liggghts/bench_liggghts.sh) on one core of a 2-core x86-64 machine:
-// the median of five runs of data/reference/make_bench.py (data/reference/bench.json:
-// 3.2-4.1e6 particle-steps/s at 4 655 grains).
+// the lower of the medians of two runs of five of data/reference/make_bench.py (3.90e6 and
+// 4.01e6 particle-steps/s at 4 655 grains, single runs 3.0-4.1e6; the later one is in
+// data/reference/bench.json), so the estimate errs towards more core-hours.
 constexpr double kLiggghtsThroughput = 3.9e6;  // [particle-steps/s per core]
 
 constexpr const char* kPaperCones[] = {"cone15", "cone30", "cone45", "cone60", "cone75"};
@@ -105,8 +106,9 @@ std::string cost_report(const std::vector<RunCost>& runs, double dt, double thro
         "|---|---:|---:|---:|---:|---:|\n",
         dt, throughput,
         throughput == kLiggghtsThroughput
-            ? " (LIGGGHTS 3.8.0 on one core, hertz + tangential history + epsd3, the median of "
-              "five runs at 4 655 grains on one core of a 2-core x86-64 machine; "
+            ? " (LIGGGHTS 3.8.0 on one core, hertz + tangential history + epsd3, the lower of "
+              "the medians of two runs of five, 3.90e6 and 4.01e6, at 4 655 grains on one core "
+              "of a 2-core x86-64 machine; "
               "data/reference/make_bench.py, data/reference/bench.json)"
             : " (given with --throughput)",
         efficiency, efficiency, efficiency == 1.0 ? " (ideal strong scaling)" : "", ranks);
