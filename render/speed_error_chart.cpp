@@ -1,9 +1,16 @@
 #include "speed_error_chart.hpp"
 
 #include <fmt/format.h>
+#include <vtkActor2D.h>
 #include <vtkAxis.h>
+#include <vtkCellArray.h>
+#include <vtkChartLegend.h>
 #include <vtkChartXY.h>
 #include <vtkPlotPoints.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
 #include <vtkRenderer.h>
 #include <vtkTable.h>
 #include <vtkTextActor.h>
@@ -11,6 +18,7 @@
 #include <vtkVariant.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "core/error.hpp"
@@ -18,35 +26,103 @@
 
 namespace conepen::render {
 
+namespace {
+
+bool drawable(double wall_time, double error, bool log_error) {
+    return wall_time > 0.0 && std::isfinite(wall_time) && std::isfinite(error) &&
+           (!log_error || error > 0.0);
+}
+
+vtkPlotPoints* add_markers(vtkChartXY& chart, const std::vector<double>& t,
+                           const std::vector<double>& e, bool log_error, std::size_t colour,
+                           int style, float size, const std::string& legend) {
+    auto* dots = vtkPlotPoints::SafeDownCast(chart.AddPlot(vtkChart::POINTS));
+    dots->SetInputData(xy_table("error", t, e, 1.0, 1.0, true, log_error), 0, 1);
+    const Rgb c = material_colour(colour);
+    dots->SetColor(static_cast<unsigned char>(255 * c[0]), static_cast<unsigned char>(255 * c[1]),
+                   static_cast<unsigned char>(255 * c[2]), 255);
+    dots->SetMarkerStyle(style);
+    dots->SetMarkerSize(size);
+    dots->SetLabel(legend);
+    return dots;
+}
+
+// A vertical bar with end caps from `lo` to `hi` (display px) at column `col`.
+void add_bar(vtkRenderer& renderer, double col, double lo, double hi, double cap, const Rgb& colour,
+             double width) {
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    for (auto [x, y] : {std::pair{col, lo},
+                        {col, hi},
+                        {col - cap, lo},
+                        {col + cap, lo},
+                        {col - cap, hi},
+                        {col + cap, hi}})
+        points->InsertNextPoint(x, y, 0.0);
+    auto lines = vtkSmartPointer<vtkCellArray>::New();
+    for (vtkIdType k = 0; k < 6; k += 2) {
+        const vtkIdType ids[2] = {k, k + 1};
+        lines->InsertNextCell(2, ids);
+    }
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(points);
+    poly->SetLines(lines);
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper2D>::New();
+    mapper->SetInputData(poly);
+    auto actor = vtkSmartPointer<vtkActor2D>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+    actor->GetProperty()->SetLineWidth(static_cast<float>(width));
+    renderer.AddActor2D(actor);
+}
+
+}  // namespace
+
 ChartImage render_speed_error_chart(const SpeedErrorPlot& plot, const std::filesystem::path& png) {
-    auto chart =
-        make_chart(plot.title, "wall time (s)", plot.error_title, true, plot.log_error, plot.height);
-    chart->SetShowLegend(false);  // every point carries its own label
+    auto chart = make_chart(plot.title, "wall time (s)", plot.error_title, true, plot.log_error,
+                            plot.height);
     std::vector<double> t, e;
     std::vector<std::string> labels;
     for (const auto& p : plot.points) {
-        if (!(p.wall_time > 0.0) || !std::isfinite(p.wall_time) || !std::isfinite(p.error)) {
-            continue;
-        }
-        if (plot.log_error && !(p.error > 0.0)) continue;
+        if (!drawable(p.wall_time, p.error, plot.log_error)) continue;
         t.push_back(p.wall_time);
         e.push_back(p.error);
         labels.push_back(p.label);
     }
-    if (t.empty()) {
+    std::vector<double> mt, me, mse;
+    std::vector<std::string> mlabels;
+    for (const auto& p : plot.means) {
+        if (!drawable(p.wall_time, p.error, plot.log_error)) continue;
+        mt.push_back(p.wall_time);
+        me.push_back(p.error);
+        mse.push_back(std::isfinite(p.standard_error) ? std::max(0.0, p.standard_error) : 0.0);
+        mlabels.push_back(p.label);
+    }
+    if (t.empty() && mt.empty()) {
         throw InputError(
             {"", 0, "speed_error_plot.points"}, fmt::format("{} points", plot.points.size()),
             "no point with a positive wall time and a finite error", "wall_time > 0 s");
     }
-    auto* dots = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
-    dots->SetInputData(xy_table("error", t, e, 1.0, 1.0, true, plot.log_error), 0, 1);
-    dots->SetColor(static_cast<unsigned char>(255 * material_colour(0)[0]),
-                   static_cast<unsigned char>(255 * material_colour(0)[1]),
-                   static_cast<unsigned char>(255 * material_colour(0)[2]), 255);
-    dots->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-    dots->SetMarkerSize(static_cast<float>(std::max(8.0, plot.height / 60.0)));
-    const auto [t_lo, t_hi] = std::minmax_element(t.begin(), t.end());
-    const auto [e_lo, e_hi] = std::minmax_element(e.begin(), e.end());
+    // Every marker carries its own label; a legend only tells the two kinds apart.
+    chart->SetShowLegend(!mt.empty());
+    // Top right, where the slowest and most accurate settings leave room.
+    chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+    chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+    const float size = static_cast<float>(std::max(8.0, plot.height / 60.0));
+    if (!t.empty())
+        add_markers(*chart, t, e, plot.log_error, 0, vtkPlotPoints::CIRCLE, size,
+                    plot.points_legend);
+    if (!mt.empty())
+        add_markers(*chart, mt, me, plot.log_error, 1, vtkPlotPoints::SQUARE, 1.2f * size,
+                    plot.means_legend);
+    // The ranges hold every marker and the bars' ends (on a log axis, the ends above 0).
+    std::vector<double> all_t = t, all_e = e;
+    for (std::size_t k = 0; k < mt.size(); ++k) {
+        all_t.push_back(mt[k]);
+        for (double y : {me[k] - mse[k], me[k], me[k] + mse[k]})
+            if (!plot.log_error || y > 0.0) all_e.push_back(y);
+    }
+    const auto [t_lo, t_hi] = std::minmax_element(all_t.begin(), all_t.end());
+    const auto [e_lo, e_hi] = std::minmax_element(all_e.begin(), all_e.end());
     set_range(*chart->GetAxis(vtkAxis::BOTTOM), *t_lo, *t_hi * 1.0, true);
     vtkAxis* e_axis = chart->GetAxis(vtkAxis::LEFT);
     if (plot.log_error) {
@@ -62,10 +138,10 @@ ChartImage render_speed_error_chart(const SpeedErrorPlot& plot, const std::files
     const double font = font_px(plot.height, 0.022);  // [px]
     const LayoutHook labels_at_points = [&](vtkChartXY&, vtkRenderer& renderer,
                                             const ChartMapping& m) {
-        for (std::size_t i = 0; i < t.size(); ++i) {
-            if (labels[i].empty()) continue;
+        auto label = [&](const std::string& what, double x, double y) {
+            if (what.empty()) return;
             auto text = vtkSmartPointer<vtkTextActor>::New();
-            text->SetInput(labels[i].c_str());
+            text->SetInput(what.c_str());
             vtkTextProperty* p = text->GetTextProperty();
             p->SetFontFamilyToArial();
             p->SetFontSize(static_cast<int>(std::lround(font)));
@@ -73,14 +149,24 @@ ChartImage render_speed_error_chart(const SpeedErrorPlot& plot, const std::files
             p->ShadowOff();
             p->BoldOff();
             // Labels right of the point, or left of it in the right quarter of the plot.
-            const double col = m.column(t[i]);
+            const double col = m.column(x);
             const bool left = col > m.box[0] + 0.75 * (m.box[2] - m.box[0]);
             p->SetJustification(left ? VTK_TEXT_RIGHT : VTK_TEXT_LEFT);
             p->SetVerticalJustificationToCentered();
             const double offset = 0.9 * font;  // [px], clear of the marker
             text->SetDisplayPosition(static_cast<int>(col + (left ? -offset : offset)),
-                                     static_cast<int>(m.row(e[i])));
+                                     static_cast<int>(m.row(y)));
             renderer.AddActor2D(text);
+        };
+        for (std::size_t i = 0; i < t.size(); ++i) label(labels[i], t[i], e[i]);
+        const double y_bottom = m.y_min;  // a bar's end below the axis stops at it
+        for (std::size_t i = 0; i < mt.size(); ++i) {
+            label(mlabels[i], mt[i], me[i]);
+            if (!(mse[i] > 0.0)) continue;
+            const double lo = me[i] - mse[i];
+            const double lo_row = plot.log_error && !(lo > y_bottom) ? m.box[1] : m.row(lo);
+            add_bar(renderer, m.column(mt[i]), lo_row, m.row(me[i] + mse[i]), 0.5 * size,
+                    material_colour(1), std::max(2.0, plot.height / 500.0));
         }
         return true;
     };

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <map>
 #include <regex>
 #include <set>
 
@@ -208,6 +209,32 @@ std::vector<std::string> render_study_figures(const json& index, const std::stri
                 if (std::regex_match(p.label, m, repeat) && drawn.count(m[1].str()))
                     p.label.clear();
             }
+            // A setting that ran on several beds: its mean error over them against the
+            // reference's mean (setting_bias), at the mean wall time of its beds, carries the
+            // setting's name; its single beds stand unlabelled around it.
+            std::map<std::string, double> wall_of;
+            for (const json& row : speed.value("rows", json::array()))
+                wall_of[text_or(row, "setting", "")] = number_or_nan(row, "wall_s");
+            std::set<std::string> averaged;
+            for (const json& b : speed.value("setting_bias", json::array())) {
+                const json beds = b.value("settings", json::array());
+                double wall = 0;
+                int n = 0;
+                for (const json& bed : beds) {
+                    const auto it =
+                        bed.is_string() ? wall_of.find(bed.get<std::string>()) : wall_of.end();
+                    if (it == wall_of.end() || !std::isfinite(it->second)) continue;
+                    wall += it->second;
+                    ++n;
+                    averaged.insert(it->first);
+                }
+                if (n == 0) continue;
+                plot.means.push_back({fmt::format("{} ({} beds)", text_or(b, "setting", ""), n),
+                                      wall / n, number_or_nan(b, "err_D_MALT"),
+                                      number_or_nan(b, "bias_se_mean")});
+            }
+            for (auto& p : plot.points)
+                if (averaged.count(p.label)) p.label.clear();
             return render::render_speed_error_chart(plot, png).image.seconds;
         });
     } else {

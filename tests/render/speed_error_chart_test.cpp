@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.hpp"
 #include "png_file.hpp"
 #include "render/chart_checks.hpp"
@@ -69,6 +71,34 @@ TEST(SpeedErrorChart, UnlabelledPointsHaveNoText) {
             colour_near(image, m.column(p.wall_time), m.row(p.error), material_colour(0), 2));
     EXPECT_GT(label_pixels(image, m, plot.points[0]), 60u);
     EXPECT_LT(label_pixels(image, m, plot.points[1]), 20u);
+}
+
+// A setting's mean over its beds is a labelled square in the second colour with a bar of
+// +- one standard error through it: the bar's colour is drawn above and below the square
+// (past the marker's half-size of 12 px, at 1 of the bar's 2 units) and not past its ends.
+TEST(SpeedErrorChart, MeansOfSeveralBedsCarryTheirStandardErrorAsABar) {
+    const auto dir = make_test_dir("speed_error_means");
+    SpeedErrorPlot plot;
+    plot.title = "Synthetic, one setting on several beds";
+    plot.points = {{"", 30.0, 12.0}, {"", 300.0, 5.0}, {"fine", 3000.0, 1.5}};
+    plot.means = {{"coarse (4 beds)", 40.0, 6.0, 2.0}};
+    const ChartImage out = render_speed_error_chart(plot, dir / "m.png");
+    const RgbImage image = read_png(dir / "m.png");
+    const ChartMapping& m = out.mapping;
+    const SpeedErrorMean& mean = plot.means.front();
+    const double col = m.column(mean.wall_time);
+    EXPECT_TRUE(colour_near(image, col, m.row(mean.error), material_colour(1), 2));
+    ASSERT_GT(m.row(7.0) - m.row(6.0), 30.0);  // one unit is well past the marker
+    for (double e : {4.5, 5.0, 7.0, 7.5})
+        EXPECT_TRUE(colour_near(image, col, m.row(e), material_colour(1), 1)) << e;
+    for (double e : {3.0, 9.0})
+        EXPECT_FALSE(colour_near(image, col, m.row(e), material_colour(1), 3)) << e;
+    EXPECT_GT(label_pixels(image, m, {mean.label, mean.wall_time, mean.error}), 60u);
+    // A mean alone is a chart too; without a finite error it is not drawn.
+    plot.points.clear();
+    EXPECT_NO_THROW(render_speed_error_chart(plot, dir / "n.png"));
+    plot.means = {{"broken", 40.0, std::nan(""), 1.0}};
+    EXPECT_THROW(render_speed_error_chart(plot, dir / "o.png"), InputError);
 }
 
 TEST(SpeedErrorChart, LogErrorAxisSpreadsDecadesAndLeavesTheReferenceOut) {
