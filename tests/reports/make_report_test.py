@@ -170,6 +170,9 @@ class HtmlReport(ReportFixture):
         self.assertEqual(row["Mean |bias| of DMALT [–]"], "0.215")
         self.assertEqual(row["Mean standard error [–]"], "0.0512")
         self.assertEqual(row["Bias per scene"], "A-45 -0.21 ± 0.05")
+        # The Pareto plot's caption says what its squares and bars are.
+        self.assertIn("Squares: a setting’s beds averaged against the reference’s",
+                      self.sections["speed-against-error"].text)
 
     def test_sz_ladder_table_present(self):
         text = self.sections["speed-against-error"].text
