@@ -47,19 +47,20 @@ vtkPlotPoints* add_markers(vtkChartXY& chart, const std::vector<double>& t,
     return dots;
 }
 
-// A vertical bar with end caps from `lo` to `hi` (display px) at column `col`.
-void add_bar(vtkRenderer& renderer, double col, double lo, double hi, double cap, const Rgb& colour,
-             double width) {
+// A vertical bar from `lo` to `hi` (display px) at column `col` with end caps, but none at the
+// lower end when the axis cuts the bar there.
+void add_bar(vtkRenderer& renderer, double col, double lo, double hi, double cap, bool lo_cut,
+             const Rgb& colour, double width) {
     auto points = vtkSmartPointer<vtkPoints>::New();
     for (auto [x, y] : {std::pair{col, lo},
                         {col, hi},
-                        {col - cap, lo},
-                        {col + cap, lo},
                         {col - cap, hi},
-                        {col + cap, hi}})
+                        {col + cap, hi},
+                        {col - cap, lo},
+                        {col + cap, lo}})
         points->InsertNextPoint(x, y, 0.0);
     auto lines = vtkSmartPointer<vtkCellArray>::New();
-    for (vtkIdType k = 0; k < 6; k += 2) {
+    for (vtkIdType k = 0; k < (lo_cut ? 4 : 6); k += 2) {
         const vtkIdType ids[2] = {k, k + 1};
         lines->InsertNextCell(2, ids);
     }
@@ -114,12 +115,14 @@ ChartImage render_speed_error_chart(const SpeedErrorPlot& plot, const std::files
     if (!mt.empty())
         add_markers(*chart, mt, me, plot.log_error, 1, vtkPlotPoints::SQUARE, 1.2f * size,
                     plot.means_legend);
-    // The ranges hold every marker and the bars' ends (on a log axis, the ends above 0).
+    // The ranges hold every marker and the bars' ends; on a log axis a bar's lower end does
+    // not stretch the axis (an end near 0 would take decades): the axis cuts the bar.
     std::vector<double> all_t = t, all_e = e;
     for (std::size_t k = 0; k < mt.size(); ++k) {
         all_t.push_back(mt[k]);
-        for (double y : {me[k] - mse[k], me[k], me[k] + mse[k]})
-            if (!plot.log_error || y > 0.0) all_e.push_back(y);
+        all_e.push_back(me[k]);
+        all_e.push_back(me[k] + mse[k]);
+        if (!plot.log_error) all_e.push_back(me[k] - mse[k]);
     }
     const auto [t_lo, t_hi] = std::minmax_element(all_t.begin(), all_t.end());
     const auto [e_lo, e_hi] = std::minmax_element(all_e.begin(), all_e.end());
@@ -159,14 +162,13 @@ ChartImage render_speed_error_chart(const SpeedErrorPlot& plot, const std::files
             renderer.AddActor2D(text);
         };
         for (std::size_t i = 0; i < t.size(); ++i) label(labels[i], t[i], e[i]);
-        const double y_bottom = m.y_min;  // a bar's end below the axis stops at it
         for (std::size_t i = 0; i < mt.size(); ++i) {
             label(mlabels[i], mt[i], me[i]);
             if (!(mse[i] > 0.0)) continue;
             const double lo = me[i] - mse[i];
-            const double lo_row = plot.log_error && !(lo > y_bottom) ? m.box[1] : m.row(lo);
-            add_bar(renderer, m.column(mt[i]), lo_row, m.row(me[i] + mse[i]), 0.5 * size,
-                    material_colour(1), std::max(2.0, plot.height / 500.0));
+            const bool cut = plot.log_error && !(lo > m.y_min);
+            add_bar(renderer, m.column(mt[i]), cut ? m.box[1] : m.row(lo), m.row(me[i] + mse[i]),
+                    0.5 * size, cut, material_colour(1), std::max(2.0, plot.height / 500.0));
         }
         return true;
     };

@@ -123,6 +123,16 @@ TEST(SpeedErrorChart, LogErrorAxisSpreadsDecadesAndLeavesTheReferenceOut) {
     // The zero-error reference is not drawn (a log axis has no 0) and the axis starts near c.
     EXPECT_GT(m.y_min, 0.0);
     EXPECT_LE(m.y_min, 0.05);
+    // A mean whose bar reaches a decade below the lowest marker (0.2 - 0.195 = 0.005) does
+    // not stretch the log axis: the axis cuts the bar and still starts near c.
+    plot.means = {{"m", 30.0, 0.2, 0.195}};
+    const ChartImage cut = render_speed_error_chart(plot, dir / "c.png");
+    const RgbImage cut_image = read_png(dir / "c.png");
+    EXPECT_GT(cut.mapping.y_min, 0.02) << cut.mapping.y_min;
+    EXPECT_LE(cut.mapping.y_min, 0.05);
+    EXPECT_TRUE(colour_near(cut_image, cut.mapping.column(30.0), cut.mapping.row(0.06),
+                            material_colour(1), 1));
+    plot.means.clear();
     plot.points = {{"reference", 400.0, 0.0}};
     EXPECT_THROW(render_speed_error_chart(plot, dir / "z.png"), InputError);
 }
