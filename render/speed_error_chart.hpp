@@ -32,8 +32,7 @@ struct SpeedErrorPlot {
     std::vector<SpeedErrorPoint> points;
     // With means, the chart gets a legend naming the two kinds of marker.
     std::vector<SpeedErrorMean> means;
-    std::string points_legend = "one bed, against the reference's first",
-                means_legend = "a setting's beds averaged, against the reference's (bar: 1 SE)";
+    std::string points_legend = "one run", means_legend = "mean over repeats (bar: 1 SE)";
     // Error on a log axis (for errors spanning decades); points with error <= 0, such as the
     // reference itself, are then left out.
     bool log_error = false;

@@ -215,6 +215,8 @@ std::vector<std::string> render_study_figures(const json& index, const std::stri
             std::map<std::string, double> wall_of;
             for (const json& row : speed.value("rows", json::array()))
                 wall_of[text_or(row, "setting", "")] = number_or_nan(row, "wall_s");
+            plot.points_legend = "one bed, against the reference's first";
+            plot.means_legend = "a setting's beds averaged, against the reference's (bar: 1 SE)";
             std::set<std::string> averaged;
             for (const json& b : speed.value("setting_bias", json::array())) {
                 const json beds = b.value("settings", json::array());
