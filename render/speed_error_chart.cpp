@@ -33,9 +33,9 @@ bool drawable(double wall_time, double error, bool log_error) {
            (!log_error || error > 0.0);
 }
 
-vtkPlotPoints* add_markers(vtkChartXY& chart, const std::vector<double>& t,
-                           const std::vector<double>& e, bool log_error, std::size_t colour,
-                           int style, float size, const std::string& legend) {
+void add_markers(vtkChartXY& chart, const std::vector<double>& t, const std::vector<double>& e,
+                 bool log_error, std::size_t colour, int style, float size,
+                 const std::string& legend) {
     auto* dots = vtkPlotPoints::SafeDownCast(chart.AddPlot(vtkChart::POINTS));
     dots->SetInputData(xy_table("error", t, e, 1.0, 1.0, true, log_error), 0, 1);
     const Rgb c = material_colour(colour);
@@ -44,7 +44,6 @@ vtkPlotPoints* add_markers(vtkChartXY& chart, const std::vector<double>& t,
     dots->SetMarkerStyle(style);
     dots->SetMarkerSize(size);
     dots->SetLabel(legend);
-    return dots;
 }
 
 // A vertical bar from `lo` to `hi` (display px) at column `col` with end caps, but none at the

@@ -187,9 +187,11 @@ std::vector<std::string> render_study_figures(const json& index, const std::stri
             plot.title = "Speed against error of D_MALT";
             plot.error_title = "error of D_MALT against the reference (-)";
             double lo = INFINITY, hi = 0;
+            std::map<std::string, double> wall_of;  // a setting's wall time, by its name
             for (const json& row : speed.value("rows", json::array())) {
                 plot.points.push_back({text_or(row, "setting", ""), number_or_nan(row, "wall_s"),
                                        number_or_nan(row, "err_D_MALT")});
+                wall_of[plot.points.back().label] = plot.points.back().wall_time;
                 const double e = plot.points.back().error;
                 if (e > 0 && std::isfinite(e)) lo = std::min(lo, e), hi = std::max(hi, e);
             }
@@ -212,9 +214,6 @@ std::vector<std::string> render_study_figures(const json& index, const std::stri
             // A setting that ran on several beds: its mean error over them against the
             // reference's mean (setting_bias), at the mean wall time of its beds, carries the
             // setting's name; its single beds stand unlabelled around it.
-            std::map<std::string, double> wall_of;
-            for (const json& row : speed.value("rows", json::array()))
-                wall_of[text_or(row, "setting", "")] = number_or_nan(row, "wall_s");
             plot.points_legend = "one bed, against the reference's first";
             plot.means_legend = "a setting's beds averaged, against the reference's (bar: 1 SE)";
             std::set<std::string> averaged;
