@@ -96,6 +96,10 @@ json to_json(const AnalysisResult& r, bool with_grids) {
     for (const StagnantZone& v : r.sz_variants) by_eps.push_back(to_json(v));
     for (json& e : by_eps) e.erase("sz_boundary_rz_m");
     j["by_eps"] = by_eps;
+    j["face_layer"] = {{"grains", r.face.grains},
+                       {"speed_min", number_or_null(r.face.speed_min)},
+                       {"speed_q25", number_or_null(r.face.speed_q25)},
+                       {"speed_median", number_or_null(r.face.speed_median)}};
     j["window"] = {{"frames", r.frames},
                    {"time_first_s", r.time_first},
                    {"time_last_s", r.time_last},

@@ -5,7 +5,9 @@
 // beta_meas_deg and beta_ci_deg [lo, hi] (null unless the fit succeeded, see beta_fit_status),
 // beta_pred_deg {measured_phi, paper_phi}, phi_deg {measured, paper}, sz_expected
 // {measured_phi, paper_phi} (Theta > beta_pred; null without that phi), theta_deg, by_eps
-// (the same SZ keys for each eps variant), window and, unless left out, grids {slab,
+// (the same SZ keys for each eps variant), face_layer {grains, speed_min (eps*), speed_q25,
+// speed_median} (relative speeds |v - v_cone| / |v_cone| of the grains on the face, null
+// without any; face_layer.hpp), window and, unless left out, grids {slab,
 // axisymmetric}. A grid gives its section, status, origin and spacing [m], shape, layout
 // (index = j nu + i, z' rows) and channels v_u, v_z, v_z_rel, speed_rel [m/s], empty cells null.
 #pragma once

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "analysis/quantile.hpp"
 #include "core/error.hpp"
 
 namespace conepen::analysis {
@@ -59,10 +60,7 @@ Line fit_line(std::span<const double> r, std::span<const double> z,
 
 double quantile(std::vector<double> v, double q) {
     std::sort(v.begin(), v.end());
-    const double pos = q * static_cast<double>(v.size() - 1);
-    const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
-    const std::size_t hi = std::min(lo + 1, v.size() - 1);
-    return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+    return quantile_of_sorted(v, q);
 }
 
 }  // namespace

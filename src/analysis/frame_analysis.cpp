@@ -37,6 +37,7 @@ void find_stagnant_zones(const Frame& mean, const ConeGeometry& cone, const Peri
     res.sz = find_stagnant_zone(mean, cone, box, sz_options(options, options.eps, d));
     for (double e : options.eps_variants)
         res.sz_variants.push_back(find_stagnant_zone(mean, cone, box, sz_options(options, e, d)));
+    res.face = face_layer(mean, cone, box, options.seed_gap_d * d, 0.5 * d);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // One analysis of a window of frames: velocity fields on the slab and axisymmetric sections,
-// the stagnant zone at eps and its variants, and beta_meas against beta_pred = pi/4 - phi/2
+// the stagnant zone at eps and its variants, the face layer's relative speeds (the eps* at which
+// an SZ first attaches, face_layer.hpp), and beta_meas against beta_pred = pi/4 - phi/2
 // (Iikawa & Katsuragi, Sec. 3.2). An SZ is expected when Theta > beta_pred (their Eq. 7).
 // Works on frames in memory, so conepen's and imported LIGGGHTS runs are treated alike.
 #pragma once
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "analysis/cone_frame.hpp"
+#include "analysis/face_layer.hpp"
 #include "analysis/grid.hpp"
 #include "analysis/stagnant_zone.hpp"
 #include "io/frame.hpp"
@@ -62,6 +64,7 @@ struct AnalysisResult {
     GridField slab, axisymmetric;
     StagnantZone sz;                        // at options.eps
     std::vector<StagnantZone> sz_variants;  // at options.eps_variants
+    FaceLayer face;                         // the grains the SZ would be seeded from
     BetaPrediction measured_phi, paper_phi;
 };
 

@@ -118,6 +118,8 @@ RunAnalysis record_of(const analysis::AnalysisResult& r, const FrameStamp& last)
     a.sz = record_of(r.sz);
     a.by_eps.push_back(a.sz);
     for (const analysis::StagnantZone& v : r.sz_variants) a.by_eps.push_back(record_of(v));
+    a.face_layer = FaceLayerRecord{static_cast<double>(r.face.grains), r.face.speed_min,
+                                   r.face.speed_q25, r.face.speed_median};
     a.slab = record_of(r.slab);
     a.axisymmetric = record_of(r.axisymmetric);
     return a;
@@ -141,6 +143,11 @@ json summary_of(const analysis::AnalysisResult& r, double wall_s) {
         s["sz_expected_measured_phi"] = j["sz_expected"]["measured_phi"];
     }
     s["sz_by_eps"] = j["by_eps"];
+    const json& face = j["face_layer"];
+    s["face_grains"] = face["grains"];
+    s["face_speed_min"] = face["speed_min"];
+    s["face_speed_q25"] = face["speed_q25"];
+    s["face_speed_median"] = face["speed_median"];
     s["analysis_window"] = j["window"];
     s["analysis_wall_s"] = wall_s;
     return s;
@@ -259,6 +266,13 @@ int analyze(const AnalyzeArgs& args, const GlobalOptions& g) {
     else
         fmt::print("beta_meas  none ({})\n",
                    r.sz.found ? analysis::to_string(r.sz.beta.status) : "no attached SZ");
+    if (r.face.grains > 0)
+        fmt::print(
+            "face       {} grains on the face, |v - v_cone| / |v_cone|: min {:.2f} (an SZ "
+            "attaches at eps above it), quartile {:.2f}, median {:.2f}\n",
+            r.face.grains, r.face.speed_min, r.face.speed_q25, r.face.speed_median);
+    else
+        fmt::print("face       no grain on the face\n");
     print_prediction("paper's", r.paper_phi, r.theta);
     print_prediction("measured", r.measured_phi, r.theta);
     if (!r.sz.found &&

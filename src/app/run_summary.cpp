@@ -140,6 +140,12 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
                                ? nlohmann::json::array({rad_to_deg(sz.beta_ci_lo),
                                                         rad_to_deg(sz.beta_ci_hi)})
                                : nlohmann::json();
+        if (a->face_layer) {
+            j["face_grains"] = a->face_layer->grains;
+            j["face_speed_min"] = number(a->face_layer->speed_min);
+            j["face_speed_q25"] = number(a->face_layer->speed_q25);
+            j["face_speed_median"] = number(a->face_layer->speed_median);
+        }
         return j;
     }
 #ifdef CONEPEN_HAVE_ANALYSIS
@@ -150,6 +156,10 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
     for (const char* key : {"beta_meas_deg", "beta_ci_deg", "sz_found", "sz_status", "sz_depth_m",
                             "sz_volume_m3", "eps"})
         if (a.contains(key)) j[key] = a[key];
+    j["face_grains"] = a["face_layer"]["grains"];
+    j["face_speed_min"] = a["face_layer"]["speed_min"];
+    j["face_speed_q25"] = a["face_layer"]["speed_q25"];
+    j["face_speed_median"] = a["face_layer"]["speed_median"];
 #endif
     return j;
 }

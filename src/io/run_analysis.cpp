@@ -110,6 +110,13 @@ void write_analysis_group(hid_t file, const RunAnalysis& a, const std::string& p
     }
     write_sz(id, "sz", a.sz, path);
     for (const StagnantZoneRecord& s : a.by_eps) write_sz(id, "by_eps/" + eps_name(s.eps), s, path);
+    if (a.face_layer) {
+        h5::Handle f = h5::create_group(id, "face_layer");
+        h5::write_scalar(f.get(), "grains", a.face_layer->grains, "1");
+        h5::write_scalar(f.get(), "speed_min", a.face_layer->speed_min, "1");
+        h5::write_scalar(f.get(), "speed_q25", a.face_layer->speed_q25, "1");
+        h5::write_scalar(f.get(), "speed_median", a.face_layer->speed_median, "1");
+    }
     write_grid(id, "grids/slab", a.slab, path);
     write_grid(id, "grids/axisymmetric", a.axisymmetric, path);
 }
@@ -297,6 +304,12 @@ std::optional<RunAnalysis> read_run_analysis(const std::string& run_path) {
         std::sort(
             a.by_eps.begin(), a.by_eps.end(),
             [](const StagnantZoneRecord& x, const StagnantZoneRecord& y) { return x.eps < y.eps; });
+    }
+    if (h5::exists(id, "face_layer")) {
+        h5::Handle f = h5::open_group(id, "face_layer");
+        a.face_layer =
+            FaceLayerRecord{scalar(f.get(), "grains"), scalar(f.get(), "speed_min"),
+                            scalar(f.get(), "speed_q25"), scalar(f.get(), "speed_median")};
     }
     a.slab = read_grid(id, "grids/slab", run_path);
     a.axisymmetric = read_grid(id, "grids/axisymmetric", run_path);

@@ -17,6 +17,10 @@
 //                               of the SZ region at r >= 0); attrs status ("attached SZ" or
 //                               "no attached SZ"), region_status, beta_fit_status
 //     by_eps/eps_<eps>/       one SZ record per eps (the main one and its variants)
+//     face_layer/             grains [1] on the face (surface within the SZ seed gap),
+//                             speed_min [1] (eps*, the threshold at which an SZ first
+//                             attaches), speed_q25, speed_median [1] of their |v - v_cone| /
+//                             |v_cone| (NaN without grains); absent in files analysed before it
 //     grids/slab/, grids/axisymmetric/
 //                             origin [m] (u, z' of the centre of cell (0, 0)), spacing [m],
 //                             shape [1] (nu, nz), v_u, v_z, v_z_rel, speed_rel [m/s] and
@@ -55,6 +59,14 @@ struct AnalysisGridRecord {
     std::size_t cells() const { return static_cast<std::size_t>(nu) * nz; }
 };
 
+// The grains on the cone's face and their speeds relative to the cone, |v - v_cone| / |v_cone|.
+struct FaceLayerRecord {
+    double grains = 0.0;                 // [1]
+    double speed_min = std::nan("");     // eps* [1]
+    double speed_q25 = std::nan("");     // [1]
+    double speed_median = std::nan("");  // [1]
+};
+
 // One stagnant zone at one threshold eps.
 struct StagnantZoneRecord {
     double eps = 0.0;  // [1]
@@ -85,6 +97,7 @@ struct RunAnalysis {
     std::optional<double> beta_pred_paper, beta_pred_measured;  // [rad]
     StagnantZoneRecord sz;                                      // at the main eps
     std::vector<StagnantZoneRecord> by_eps;                     // every eps, the main one included
+    std::optional<FaceLayerRecord> face_layer;                  // absent in older files
     AnalysisGridRecord slab, axisymmetric;
 };
 

@@ -151,8 +151,8 @@ TEST_F(AnalyzeRender, AnalyzeWritesAnalysisWithUnitsAndMergesSummary) {
     EXPECT_FALSE(fs::exists(run_file.string() + ".partial"));
     const UnitsCheck units = check_units(run_file);
     // 7 top-level scalars (both phi and both beta_pred), 6 of the window, 10 per SZ record
-    // (sz and three eps variants), 8 per grid (slab, axisymmetric).
-    EXPECT_EQ(units.datasets, 7 + 6 + 10 * 4 + 8 * 2);
+    // (sz and three eps variants), 4 of the face layer, 8 per grid (slab, axisymmetric).
+    EXPECT_EQ(units.datasets, 7 + 6 + 10 * 4 + 4 + 8 * 2);
     EXPECT_TRUE(units.missing.empty()) << units.missing.front();
     const auto a = read_run_analysis(run_file.string());
     ASSERT_TRUE(a.has_value());
@@ -179,13 +179,21 @@ TEST_F(AnalyzeRender, AnalyzeWritesAnalysisWithUnitsAndMergesSummary) {
     if (!s["sz_found"].get<bool>()) {
         EXPECT_EQ(s["sz_volume_m3"], 0.0);
     }
+    // The face layer: a pushed cone has grains on its face, and the slowest of them bounds the
+    // SZ: one is attached at eps only where some face grain is slower than eps.
+    ASSERT_TRUE(a->face_layer.has_value());
+    EXPECT_GT(s["face_grains"].get<double>(), 0.0);
+    const double eps_star = s["face_speed_min"].get<double>();
+    EXPECT_LE(eps_star, s["face_speed_q25"].get<double>());
+    EXPECT_LE(s["face_speed_q25"].get<double>(), s["face_speed_median"].get<double>());
+    for (const StagnantZoneRecord& z : a->by_eps) EXPECT_EQ(z.found, z.eps > eps_star) << z.eps;
 
     // Again without a measured phi: the measured-phi keys of the first analysis go.
     ASSERT_EQ(run("analyze " + run_file.string()).status, 0);
     s = read_json(summary);
     EXPECT_FALSE(s.contains("beta_pred_measured_phi_deg"));
     EXPECT_EQ(s["run"], "tiny");
-    EXPECT_EQ(check_units(run_file).datasets, 5 + 6 + 10 * 4 + 8 * 2);
+    EXPECT_EQ(check_units(run_file).datasets, 5 + 6 + 10 * 4 + 4 + 8 * 2);
 }
 
 TEST_F(AnalyzeRender, AnalyzeRefusesAnIncompleteRunWithExitTwo) {

@@ -61,6 +61,8 @@ constexpr const char* kRunKeys[] = {"run",
                                     "sz_depth_m",
                                     "sz_volume_m3",
                                     "eps",
+                                    "face_speed_q25",
+                                    "face_speed_median",
                                     "beta_ci_deg",
                                     "sz_found",
                                     "status"};

@@ -127,6 +127,7 @@ RunAnalysis analysis_record(double beta, std::vector<double> eps_list, int nu, i
     for (double e : eps_list) a.by_eps.push_back(sz_record(e, beta));
     a.slab = grid_record("slab", nu, nz, 1e-3);
     a.axisymmetric = grid_record("axisymmetric", nu / 2, nz, 2e-3);
+    a.face_layer = FaceLayerRecord{42.0, 0.27, 0.41, 0.63};
     return a;
 }
 
@@ -191,11 +192,16 @@ TEST(RunAnalysis, RoundTripsEveryRecordWithUnitsOnEveryDataset) {
     EXPECT_DOUBLE_EQ(b->slab.v_z[599], -0.599);
     EXPECT_DOUBLE_EQ(b->axisymmetric.v_u[299], 0.598);
     EXPECT_EQ(b->axisymmetric.u_name, "r");
+    ASSERT_TRUE(b->face_layer.has_value());
+    EXPECT_DOUBLE_EQ(b->face_layer->grains, 42.0);
+    EXPECT_DOUBLE_EQ(b->face_layer->speed_min, 0.27);
+    EXPECT_DOUBLE_EQ(b->face_layer->speed_q25, 0.41);
+    EXPECT_DOUBLE_EQ(b->face_layer->speed_median, 0.63);
 
     // 5 top-level scalars (no measured phi) + 6 of the window + 10 per SZ record (sz and three
-    // by_eps) + 8 per grid (two).
+    // by_eps) + 4 of the face layer + 8 per grid (two).
     const UnitsCheck units = check_units(run);
-    EXPECT_EQ(units.datasets, 5 + 6 + 10 * 4 + 8 * 2);
+    EXPECT_EQ(units.datasets, 5 + 6 + 10 * 4 + 4 + 8 * 2);
     EXPECT_TRUE(units.missing.empty()) << units.missing.front();
 
     const auto stamps = frame_stamps(run.string());
@@ -219,9 +225,12 @@ TEST(RunAnalysis, ReplacesAnOlderAnalysisCompletely) {
     // analysis's 113 kB (+73 %). 10 % separates the two.
     EXPECT_LT(static_cast<double>(fs::file_size(run)), 1.10 * static_cast<double>(size_once));
 
-    write_run_analysis(run.string(), analysis_record(0.70, {0.2}, 8, 6));
+    RunAnalysis older = analysis_record(0.70, {0.2}, 8, 6);
+    older.face_layer.reset();  // as written before the face layer was measured
+    write_run_analysis(run.string(), older);
     const auto b = read_run_analysis(run.string());
     ASSERT_TRUE(b.has_value());
+    EXPECT_FALSE(b->face_layer.has_value());  // none survives from the replaced analysis
     EXPECT_DOUBLE_EQ(b->sz.beta_meas, 0.70);
     ASSERT_EQ(b->by_eps.size(), 1u);  // no eps group of the older analysis survives
     EXPECT_DOUBLE_EQ(b->by_eps[0].eps, 0.2);
