@@ -157,6 +157,7 @@ RUN_NUMBERS = ("theta_deg", "R_m", "phi_deg", "phi_measured_deg", "K_phi", "beta
 
 RUN = record(run=text, material=text, cone=text, beta_ci_deg=or_null(list_of(number, 2)),
              sz_found=flag, status=text, peak_overlap=optional(number),
+             face_speed_q25=optional(number), face_speed_median=optional(number),
              **{k: number for k in RUN_NUMBERS})
 
 SPEED_ERROR_ROW = record(setting=text, wall_s=number, particle_steps=number, err_D_MALT=number,
@@ -192,7 +193,8 @@ SZ_AT_EPS = record(eps=number, sz_grains=number, beta_meas_deg=or_null(number),
                    beta_pred_deg=number, error_deg=or_null(number))
 
 SZ_RUN = record(grains=number, R_over_d=number, speed_m_s=number, wall_s=or_null(number),
-                by_eps=list_of(SZ_AT_EPS))
+                by_eps=list_of(SZ_AT_EPS), face_speed_q25=optional(number),
+                face_speed_median=optional(number))
 
 SZ_LADDER = record(reference=text, command=text, runs=mapping_of(SZ_RUN))
 

@@ -14,7 +14,9 @@ material at the size where B still forms a zone. Each is pushed with `conepen si
 E = 0.1, 0.2, 0.3, 0.4 (grains moving with the cone within E of its speed form the zone). Its
 summary.json gives the zone's size and beta_meas with its 95 % interval at each E; the error
 of a Type B rung is |beta_meas - beta_meas,ref| at the same E, next to the reference's
-interval.
+interval. Each run also records its face layer (the grains on the cone's face, where a zone
+starts: the smallest, lower-quartile and median |v - v_cone| / |v_cone|), which does not
+depend on E.
 --reuse keeps run files already in the work folder.
 """
 
@@ -64,13 +66,17 @@ def main():
                 sys.exit(f"conepen simulate {scene} failed")
         j = info(conepen, run)
         sc, prov = j["scene"], j.get("provenance", {})
+        by_eps = [analyse(conepen, run, e) for e in EPS]
+        s = json.loads((run.parent / "summary.json").read_text())
         rows[scene.stem] = {
             "scene": str(scene.relative_to(ROOT)),
             "grains": int(j["bed"]["grains"]["value"]),
             "R_over_d": sc["intruder/radius"]["value"] / j["bed"]["mean_diameter"]["value"],
             "speed_m_s": sc["intruder/speed"]["value"],
             "wall_s": prov.get("wall_s"),
-            "by_eps": [analyse(conepen, run, e) for e in EPS]}
+            "face_grains": s["face_grains"], "face_speed_min": s["face_speed_min"],
+            "face_speed_q25": s["face_speed_q25"], "face_speed_median": s["face_speed_median"],
+            "by_eps": by_eps}
     ref = rows[REFERENCE]["by_eps"]
     for name, row in rows.items():
         same_material = name.split("_")[0] == REFERENCE.split("_")[0]
@@ -84,7 +90,9 @@ def main():
                     f"{e['beta_meas_deg']:.1f}" if e["beta_meas_deg"] is not None else "none")
                  for e in row["by_eps"]]
         print(f"{name}: {row['grains']} grains, R/d = {row['R_over_d']:.1f}, "
-              f"{row['speed_m_s']:g} m/s, {row['wall_s'] or 0:.0f} s; " + "; ".join(cells),
+              f"{row['speed_m_s']:g} m/s, {row['wall_s'] or 0:.0f} s; face layer of "
+              f"{row['face_grains']} grains at {row['face_speed_q25']:.2f} (quartile), "
+              f"{row['face_speed_median']:.2f} (median); " + "; ".join(cells),
               flush=True)
     (HERE / "sz" / "results.json").write_text(json.dumps(
         {"command": "python3 data/reference/make_sz.py", "reference": REFERENCE,

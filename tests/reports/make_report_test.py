@@ -104,6 +104,13 @@ class HtmlReport(ReportFixture):
     def test_null_values_show_a_dash(self):
         self.assertEqual(self.sections["d-malt-and-d-ts"].row("Run", "B-75")["DTS [–]"], "—")
 
+    def test_face_layer_speeds_appear_where_measured(self):
+        section = self.sections["stagnant-zone"]
+        a45 = section.row("Run", "A-45")
+        self.assertEqual((a45["face layer, quartile [–]"], a45["face layer, median [–]"]),
+                         ("0.43", "0.68"))
+        self.assertEqual(section.row("Run", "A-15")["face layer, median [–]"], "—")
+
     def test_no_attached_sz_is_stated_plainly(self):
         section = self.sections["stagnant-zone"]
         self.assertEqual(section.row("Run", "A-15")["SZ"], "no attached SZ")
@@ -181,6 +188,9 @@ class HtmlReport(ReportFixture):
         self.assertIn("31.3–62.7", text)  # the reference's interval at ε = 0.4
         self.assertIn("47.2", text)
         self.assertIn("7.2", text)         # |β − β_ref| of the fast run
+        # The reference's face layer; B_fast, without one, says nothing of it.
+        self.assertIn("face layer 0.35 (quartile), 0.47 (median)", text)
+        self.assertEqual(text.count("(quartile)"), 1)
         self.assertIn("python3 data/reference/make_sz.py", text)
 
     def test_benchmark_states_both_speed_ups(self):

@@ -58,6 +58,10 @@ def study_document():
         _run("B-75", "B", 75, 0.0429, 5.5, None, None, None, None, 222222, 1900.0, 32.5, 20.0,
              25.0),
     ]
+    # The face layer's relative speeds, for one run only: the others are studies analysed
+    # before conepen measured them (the keys are optional).
+    runs[1]["face_speed_q25"] = 0.4321
+    runs[1]["face_speed_median"] = 0.6789
     return {
         "name": SCENE_NAME,
         "description": "Synthetic study for the report tests",
@@ -120,6 +124,7 @@ def study_document():
             "reference": "B_ref", "command": "python3 data/reference/make_sz.py",
             "runs": {
                 "B_ref": {"grains": 49384, "R_over_d": 10.0, "speed_m_s": 0.1, "wall_s": 320.0,
+                          "face_speed_q25": 0.3462, "face_speed_median": 0.4713,
                           "by_eps": [
                               {"eps": 0.1, "sz_grains": 3, "beta_meas_deg": None,
                                "beta_ci_deg": None, "beta_fit_points": 0,
