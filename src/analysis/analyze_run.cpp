@@ -44,7 +44,9 @@ AnalysisResult analyze_run(const RunReader& run, const AnalysisOptions& options,
     }
     // Newest first: the end frame, then older ones while the tip stays within the travel.
     std::vector<Frame> window;
-    const double travel = o.window_travel_d * d;  // [m]
+    // A frame is written at the first step past its depth, so a scene's window frames
+    // (core/scene.hpp) span the travel give or take one step: 0.1 % of it takes them all in.
+    const double travel = o.window_travel_d * d * (1.0 + 1e-3);  // [m]
     for (std::size_t k = last; k-- > 0;) {
         Frame f = run.read_frame(names[k]);
         if (!std::isfinite(f.tip_z)) {

@@ -14,6 +14,7 @@
 #include "analysis/face_layer.hpp"
 #include "analysis/grid.hpp"
 #include "analysis/stagnant_zone.hpp"
+#include "core/scene.hpp"
 #include "io/frame.hpp"
 
 namespace conepen::analysis {
@@ -41,7 +42,8 @@ struct AnalysisOptions {
 
     std::optional<double> phi_measured;  // angle of repose measured for this material [rad]
     std::optional<double> phi_paper;     // the paper's angle of repose [rad]
-    double window_travel_d = 1.5;        // tip travel of the averaging window [d] (run files)
+    // Tip travel of the averaging window [d] (run files); a scene's window_frames fill it.
+    double window_travel_d = kWindowTravelDiameters;
     // Grain velocities of a window of frames: its displacement over the window (true) or the
     // mean of the frames' instantaneous velocities (false); see frame_window.hpp.
     bool displacement_velocity = true;

@@ -63,6 +63,7 @@ StudySpec load_study(const std::string& path) {
     const double release = f.quantity_or("freeze_release", dim::none, Range::closed(0.0, 1e6), 0.0);
     const auto force_every = f.integer_or("force_every", 1, 1000000, 25);
     const auto frames = f.integer_or("frames_per_run", 0, 1000, 3);
+    const auto window_frames = f.integer_or("window_frames", 0, 1000, 0);
     const double skin = f.quantity_or("skin", dim::none, Range::left_open(0.0, 2.0), 0.25);
     const auto seed = f.integer_or("seed", 0, INT64_MAX, 1);
     const double prep = f.quantity_or("preparation_friction", dim::none, Range::non_negative(),
@@ -125,6 +126,8 @@ StudySpec load_study(const std::string& path) {
                              "freeze_release = {:.17g}\n",
                              dt_r, force_every, skin, seed, max_overlap, freeze, release);
             s += fmt::format("\n[outputs]\nframes_per_run = {}\n", frames);
+            // Only when asked for, so that the scenes of older studies stay as they were.
+            if (window_frames > 0) s += fmt::format("window_frames = {}\n", window_frames);
             run.scene_toml = s;
             st.runs.push_back(std::move(run));
         }

@@ -5,7 +5,9 @@
 //   cones     = ["cone15", ..., "cone75"]     files in data/cones/ (or paths)
 //   [fidelity]  name, grain_scale, cone_scale (R multiplied by this), width, height,
 //               youngs_modulus (replaces E; omit to keep Table 1's), speed, dt_rayleigh,
-//               margin, force_every, frames_per_run, skin, seed, preparation_friction,
+//               margin, force_every, frames_per_run, window_frames (frames over the last
+//               1.5 mean diameters of each push, the analysis window), skin, seed,
+//               preparation_friction,
 //               sandpile_grains (0, the default: no sandpiles), sandpile_grain_scale (default:
 //               grain_scale), sandpile_pour_rate (grains per sqrt(d/g), default 8)
 //

@@ -26,6 +26,26 @@ std::vector<double> Scene::scaled_diameters() const {
     return d;
 }
 
+double Scene::mean_diameter() const {
+    const std::vector<double> d = scaled_diameters();
+    double m = 0;
+    for (std::size_t k = 0; k < d.size(); ++k) m += material.number_ratio[k] * d[k];
+    return m;
+}
+
+std::vector<double> window_frame_depths(const Scene& sc, double final_depth) {
+    const int n = sc.outputs.window_frames;
+    const double travel = sc.outputs.window_travel > 0
+                              ? sc.outputs.window_travel
+                              : kWindowTravelDiameters * sc.mean_diameter();
+    std::vector<double> depths;
+    for (int k = n - 1; k >= 0; --k) {
+        const double z = n > 1 ? final_depth - travel * k / (n - 1) : final_depth;
+        if (z > 0) depths.push_back(z);
+    }
+    return depths;
+}
+
 namespace {
 
 constexpr double kGravity = 9.81;  // [m/s^2]
@@ -237,6 +257,9 @@ OutputSpec outputs_from_table(const ConfigTable& t) {
                                               10000)
                         .value_or(std::vector<double>{});
     o.frames_per_run = static_cast<int>(t.integer_or("frames_per_run", 0, 100000, 0));
+    o.window_frames = static_cast<int>(t.integer_or("window_frames", 0, 1000, 0));
+    o.window_travel =
+        t.optional_quantity("window_travel", dim::length, Range::positive()).value_or(0.0);
     if (t.has("fields")) {
         const std::vector<std::string> allowed = {"position", "velocity", "angular_velocity"};
         o.fields = t.string_array("fields", 0, 3);

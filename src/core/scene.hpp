@@ -117,10 +117,19 @@ struct NumericsSpec {
     double freeze_release = 0.0;
 };
 
+// The default length of the analysis window: `conepen analyze` averages the frames over the
+// last 1.5 mean grain diameters of tip travel (analysis/frame_analysis.hpp), so that the
+// intermittent stagnant zone is seen through displacements rather than at one instant.
+inline constexpr double kWindowTravelDiameters = 1.5;
+
 struct OutputSpec {
     std::vector<double> frame_depths;  // write a frame when z_p passes each of these [m]
     std::vector<double> frame_times;   // and at these times after the push started [s]
     int frames_per_run = 0;            // and this many frames evenly spaced in depth
+    // And this many frames evenly spaced over the last window_travel of the push, the last at
+    // its final depth: the analysis window (window_frame_depths below).
+    int window_frames = 0;
+    double window_travel = 0.0;  // [m]; 0: kWindowTravelDiameters mean diameters
     // Per-grain fields stored in frames (id and radius always are): any of "position",
     // "velocity", "angular_velocity". All by default.
     std::vector<std::string> fields = {"position", "velocity", "angular_velocity"};
@@ -142,7 +151,14 @@ struct Scene {
 
     // Grain diameters after grain_scale [m].
     std::vector<double> scaled_diameters() const;
+    // Their number mean [m].
+    double mean_diameter() const;
 };
+
+// The depths z_p of the window frames of a push that ends at final_depth [m]: window_frames of
+// them from final_depth - travel to final_depth, ascending (one frame: final_depth alone),
+// those above the surface (z_p <= 0) left out.
+std::vector<double> window_frame_depths(const Scene& sc, double final_depth);
 
 // Reads, validates and resolves a scene file. Throws InputError (exit status 2) on bad input.
 Scene load_scene(const std::string& path);

@@ -49,19 +49,10 @@ System system_for_scene(const Scene& sc, int threads) {
     return s;
 }
 
-namespace {
-double mean_diameter(const Scene& sc) {
-    const auto d = sc.scaled_diameters();
-    double m = 0;
-    for (std::size_t k = 0; k < d.size(); ++k) m += sc.material.number_ratio[k] * d[k];
-    return m;
-}
-}  // namespace
-
 BedReport measure_bed(const System& s, const Scene& sc) {
     BedReport b;
     b.grains = static_cast<std::int64_t>(s.particles.size());
-    b.mean_diameter = mean_diameter(sc);
+    b.mean_diameter = sc.mean_diameter();
     b.axis_x = s.cone.axis_x;
     b.axis_y = s.cone.axis_y;
     // Bulk packing: first from the global surface, then the surface at the axis with it.
@@ -114,7 +105,7 @@ SettleResult deposit_bed(System& s, const Scene& sc, const BedProgress& progress
                                                sc.bed.packing_fraction, d, sc.material.number_ratio);
         if (n < 1) throw RuntimeFailure("the bed would hold no grain");
         insert_lattice(s, d, sc.material.number_ratio, n, sc.numerics.seed);
-        prepare_neighbors(s, sc.numerics.skin * mean_diameter(sc));
+        prepare_neighbors(s, sc.numerics.skin * sc.mean_diameter());
         initialize(s);
         // The grains need about sqrt(2 h_insert / g) to land; never stop settling before that.
         double z_top = 0;
@@ -153,11 +144,17 @@ namespace {
 
 constexpr std::int64_t kReleaseCheckEvery = 10;  // steps between far-field release checks
 
+// The frame depths of a push, ascending; depths within 1 nm of each other (the last of
+// frames_per_run and of the window frames are both final_depth) give one frame.
 std::vector<double> sorted_frame_depths(const Scene& sc, double final_depth) {
     std::vector<double> depths = sc.outputs.frame_depths;
     for (int k = 1; k <= sc.outputs.frames_per_run; ++k)
         depths.push_back(final_depth * k / sc.outputs.frames_per_run);
+    for (double z : window_frame_depths(sc, final_depth)) depths.push_back(z);
     std::sort(depths.begin(), depths.end());
+    depths.erase(
+        std::unique(depths.begin(), depths.end(), [](double a, double b) { return b - a < 1e-9; }),
+        depths.end());
     return depths;
 }
 

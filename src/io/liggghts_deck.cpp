@@ -110,6 +110,8 @@ DeckPlan plan_liggghts_deck(const Scene& scene, const DeckOptions& o) {
         const auto s = std::llround((c.start_gap + z) / per_step);
         if (s <= p.penetration_steps) steps.push_back(s);  // deeper frames are never reached
     }
+    for (const double z : window_frame_depths(scene, c.final_depth()))
+        steps.push_back(std::llround((c.start_gap + z) / per_step));
     const int n = scene.outputs.frames_per_run;
     for (int k = 1; k <= n; ++k) steps.push_back(p.penetration_steps * k / n);
     std::sort(steps.begin(), steps.end());

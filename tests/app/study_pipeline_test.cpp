@@ -83,6 +83,7 @@ dt_rayleigh = 0.4
 margin = "2 mm"
 force_every = 20
 frames_per_run = 2
+window_frames = 3
 notes = "the CLI test's study"
 sandpile_grains = 500
 )";
@@ -177,8 +178,14 @@ void expect_study_json_follows_the_contract(const fs::path& dir) {
         EXPECT_GT(r["peak_overlap"].get<double>(), 0.0);
         EXPECT_LE(r["peak_overlap"].get<double>(), 0.05);
         EXPECT_TRUE(fs::exists(dir / r["path"].get<std::string>()));
-        EXPECT_EQ(json_of(dir / r["run"].get<std::string>() / "summary.json")["D_MALT"],
-                  r["D_MALT"]);
+        const json summary = json_of(dir / r["run"].get<std::string>() / "summary.json");
+        EXPECT_EQ(summary["D_MALT"], r["D_MALT"]);
+        // The window frames fill the analysis window: at least the three of window_frames,
+        // within its 1.5 d = 7.5 mm (the 60 deg cone's 6.7 mm push holds two of them).
+        const json& w = summary["analysis_window"];
+        EXPECT_GE(w["frames"].get<int>(), 3) << r["run"];
+        EXPECT_GT(w["tip_travel_m"].get<double>(), 0.003) << r["run"];
+        EXPECT_LE(w["tip_travel_m"].get<double>(), 0.0075 * (1 + 1e-3)) << r["run"];
     }
     // speed_error and bench come from data/reference when those files exist.
     const fs::path reference = fs::path(CONEPEN_SOURCE_DIR) / "data" / "reference";

@@ -107,6 +107,31 @@ TEST(Scene, OutOfRangeValuesSayTheAllowedRange) {
     expect_contains(error_of(base_scene() + "max_overlap = 0\n"), {"numerics.max_overlap"});
 }
 
+// Window frames: evenly spaced over the last 1.5 mean diameters of the push by default (Type B:
+// d = 0.25 1.7 + 0.5 2.0 + 0.25 2.3 = 2.0 mm, so 3 mm), or over window_travel; none above the
+// surface; one frame is the final depth alone.
+TEST(Scene, WindowFramesSpanTheLastTravelOfThePush) {
+    const std::string out = base_scene() + "[outputs]\nwindow_frames = 4\n";
+    const Scene s = load(out);
+    EXPECT_NEAR(s.mean_diameter(), 2.0e-3, 1e-15);
+    const std::vector<double> z = window_frame_depths(s, 0.010);
+    ASSERT_EQ(z.size(), 4u);
+    EXPECT_NEAR(z[0], 0.007, 1e-15);
+    EXPECT_NEAR(z[1], 0.008, 1e-15);
+    EXPECT_NEAR(z[2], 0.009, 1e-15);
+    EXPECT_DOUBLE_EQ(z[3], 0.010);
+    const Scene own = load(out + "window_travel = \"6 mm\"\n");
+    EXPECT_EQ(window_frame_depths(own, 0.004),
+              (std::vector<double>{0.002, 0.004}));  // 0, -2 mm left out
+    const Scene one = load(base_scene() + "[outputs]\nwindow_frames = 1\n");
+    EXPECT_EQ(window_frame_depths(one, 0.010), std::vector<double>{0.010});
+    EXPECT_TRUE(window_frame_depths(load(base_scene()), 0.010).empty());  // off by default
+    expect_contains(error_of(base_scene() + "[outputs]\nwindow_frames = -1\n"),
+                    {"outputs.window_frames", "-1"});
+    expect_contains(error_of(out + "window_travel = \"0 mm\"\n"),
+                    {"outputs.window_travel", "> 0 m"});
+}
+
 TEST(Scene, HalfAngleOutsideZeroToNinetyDegrees) {
     const std::string s = replace(base_scene(), "radius = \"15 mm\"", "radius = \"15 mm\"\nhalf_angle = \"90 deg\"");
     expect_contains(error_of(s), {"intruder.half_angle", "(0, 90) deg"});

@@ -94,6 +94,17 @@ TEST(LiggghtsDeck, PlanFollowsFromTheScene) {
     // Insertion at psi = 0.3 fills twice the settled height.
     EXPECT_NEAR(p.insert_height, 0.04, 1e-4);
     EXPECT_GE(p.box_height, p.insert_height);
+
+    // Window frames over the last 1.5 d = 3 mm of the push, z_p = 8, 9.5, 11 mm: steps 50000,
+    // 57500 and the last, 65000.
+    Scene w = small_scene();
+    w.outputs.window_frames = 3;
+    const DeckPlan q = plan_liggghts_deck(w, {});
+    ASSERT_EQ(q.frames.size(), 5u);
+    EXPECT_EQ(q.frames[2].step, 50000);
+    EXPECT_EQ(q.frames[3].step, 57500);
+    EXPECT_EQ(q.frames[4].step, 65000);
+    EXPECT_NEAR(q.frames[4].tip_depth, 0.011, 1e-12);
 }
 
 TEST(LiggghtsDeck, WritesTheExpectedCommands) {
