@@ -118,6 +118,20 @@ def cost_totals(runs):
     }
 
 
+def sz_by_expectation(runs):
+    """The SZ outcome of the runs blunter than beta_pred (an SZ expected) and of the sharper ones
+    (the negative control): for each, the runs with an SZ result, those with an attached SZ, and
+    the extent of the face layer's median relative speed (None without one)."""
+    out = {}
+    for name, expected in (("blunt", True), ("sharp", False)):
+        rs = [r for r in runs if r["sz_found"] is not None and r["beta_pred_deg"] is not None
+              and r["theta_deg"] is not None
+              and (r["theta_deg"] > r["beta_pred_deg"]) == expected]
+        out[name] = {"known": len(rs), "found": sum(1 for r in rs if r["sz_found"]),
+                     "face_median": extent(rs, "face_speed_median")}
+    return out
+
+
 def findings(study):
     by_material = runs_by_material(study)
     runs = study["runs"]
@@ -135,6 +149,7 @@ def findings(study):
         "slope_extent": extent(runs, "loglog_slope"),
         "sz_found": sum(1 for r in sz_known if r["sz_found"]),
         "sz_known": len(sz_known),
+        "sz_by_expectation": sz_by_expectation(runs),
         "beta_agreement": beta_agreement(runs),
         "status_counts": status_counts(runs),
         "totals": cost_totals(runs),

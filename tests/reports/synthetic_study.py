@@ -62,6 +62,8 @@ def study_document():
     # before conepen measured them (the keys are optional).
     runs[1]["face_speed_q25"] = 0.4321
     runs[1]["face_speed_median"] = 0.6789
+    runs[2]["face_speed_q25"] = 0.4012
+    runs[2]["face_speed_median"] = 0.6012
     return {
         "name": SCENE_NAME,
         "description": "Synthetic study for the report tests",
