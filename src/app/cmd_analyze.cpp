@@ -277,8 +277,12 @@ int analyze(const AnalyzeArgs& args, const GlobalOptions& g) {
     print_prediction("measured", r.measured_phi, r.theta);
     if (!r.sz.found &&
         (r.paper_phi.sz_expected.value_or(false) || r.measured_phi.sz_expected.value_or(false)))
-        fmt::print("           no attached SZ at eps = {:.2f}, although one is expected\n",
-                   r.sz.eps);
+        fmt::print("           no attached SZ at eps = {:.2f}, although one is expected: {}\n",
+                   r.sz.eps,
+                   r.face.grains > 0
+                       ? fmt::format("the slowest face grain is {:.2f} off the cone's velocity",
+                                     r.face.speed_min)
+                       : std::string("no grain touches the face"));
     if (!r.paper_phi.phi && !r.measured_phi.phi)
         fmt::print("beta_pred  unknown: the run gives no phi (pass --phi-measured DEG)\n");
     fmt::print("analysis   {:.2f} s; wrote /analysis into {} and {}\n", wall_s, args.run,
