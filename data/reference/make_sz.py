@@ -8,13 +8,16 @@ ladder of make_speed_error.py has no beta_meas. This script measures it where th
 Type B, 60 deg cone of R = 10 d (data/reference/sz/B_cone60_R10d.toml, the reference), the
 same scene on another bed (_s2: the scatter of one run), pushed twice as fast (_v0.2) and with
 grains at 0.7 of their size (R7d: R = 7 d); Type C in the reference scene (C_cone60_R10d),
-for a second material; and Types A, C and D in the R = 7 d scene (A/C/D_cone60_R7d), for every
-material at the size where B still forms a zone. Each is pushed with `conepen simulate` (about
-30 minutes for the eight on 2 cores) and analysed with `conepen analyze --eps E` for
+for a second material; Types A, C and D in the R = 7 d scene (A/C/D_cone60_R7d), for every
+material at the size where B still forms a zone; and two changes of the R = 7 d scene that ask
+what makes a zone ride with the cone: a rough cone, mu_og = 1 instead of 0.3
+(B_cone60_R7d_rough), and the 75 deg cone, whose face is 15 deg from the horizontal, flatter
+than mu_og = 0.3 can hold a grain on (B_cone75_R7d). Each is pushed with `conepen simulate`
+(about 32 minutes for the ten on 2 cores) and analysed with `conepen analyze --eps E` for
 E = 0.1, 0.2, 0.3, 0.4 (grains moving with the cone within E of its speed form the zone). Its
 summary.json gives the zone's size and beta_meas with its 95 % interval at each E; the error
-of a Type B rung is |beta_meas - beta_meas,ref| at the same E, next to the reference's
-interval. Each run also records its face layer (the grains on the cone's face, where a zone
+of a rung of the reference's material, cone angle and cone friction is |beta_meas -
+beta_meas,ref| at the same E, next to the reference's interval (other runs are not compared). Each run also records its face layer (the grains on the cone's face, where a zone
 starts: the smallest, lower-quartile and median |v - v_cone| / |v_cone|), which does not
 depend on E.
 --reuse keeps run files already in the work folder.
@@ -70,6 +73,9 @@ def main():
         s = json.loads((run.parent / "summary.json").read_text())
         rows[scene.stem] = {
             "scene": str(scene.relative_to(ROOT)),
+            "material": scene.stem.split("_")[0],  # scenes are named <material>_<cone>_...
+            "theta_rad": sc["intruder/half_angle"]["value"],
+            "mu_og": sc["material/friction_object_grain"]["value"],
             "grains": int(j["bed"]["grains"]["value"]),
             "R_over_d": sc["intruder/radius"]["value"] / j["bed"]["mean_diameter"]["value"],
             "speed_m_s": sc["intruder/speed"]["value"],
@@ -79,10 +85,12 @@ def main():
             "by_eps": by_eps}
     ref = rows[REFERENCE]["by_eps"]
     for name, row in rows.items():
-        same_material = name.split("_")[0] == REFERENCE.split("_")[0]
+        # A rung changes a knob of the reference scene, not its physics: same material, cone
+        # angle and cone friction.
+        comparable = all(row[k] == rows[REFERENCE][k] for k in ("material", "theta_rad", "mu_og"))
         for mine, theirs in zip(row["by_eps"], ref):
             b, r = mine["beta_meas_deg"], theirs["beta_meas_deg"]
-            mine["error_deg"] = (abs(b - r) if same_material and b is not None and r is not None
+            mine["error_deg"] = (abs(b - r) if comparable and b is not None and r is not None
                                  else None)
         cells = [f"eps {e['eps']:.1f}: {e['sz_grains']} grains, beta "
                  + (f"{e['beta_meas_deg']:.1f} [{e['beta_ci_deg'][0]:.1f}, {e['beta_ci_deg'][1]:.1f}]"
