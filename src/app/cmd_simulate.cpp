@@ -49,8 +49,14 @@ void write_run_file(const std::string& out_path, const std::string& dir, const S
     bed["released_grains"] = {static_cast<double>(ck.penetration.released_grains), "1"};
     w.write_group_scalars("bed", bed);
     w.write_series(ck.series);
-    for (std::int64_t k = 0; k < ck.frames; ++k) w.write_frame(load_checkpoint_frame(dir, k));
-    w.write_frame(frame_of(s, ck.bed.surface_z, sc.outputs));  // the end state
+    std::int64_t last_step = -1;
+    for (std::int64_t k = 0; k < ck.frames; ++k) {
+        const Frame f = load_checkpoint_frame(dir, k);
+        last_step = f.step;
+        w.write_frame(f);
+    }
+    // The end state, unless the last frame holds it already (a frame at the final depth).
+    if (last_step != s.step) w.write_frame(frame_of(s, ck.bed.surface_z, sc.outputs));
     w.write_provenance(provenance_now(threads, wall));
     w.finish();
 }

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "io/run_analysis.hpp"
 #include "png_pixels.hpp"
 #include "run_conepen.hpp"
 
@@ -186,6 +187,10 @@ void expect_study_json_follows_the_contract(const fs::path& dir) {
         EXPECT_GE(w["frames"].get<int>(), 3) << r["run"];
         EXPECT_GT(w["tip_travel_m"].get<double>(), 0.003) << r["run"];
         EXPECT_LE(w["tip_travel_m"].get<double>(), 0.0075 * (1 + 1e-3)) << r["run"];
+        // The last frame, at the final depth, is the end state: it is not stored twice.
+        const auto stamps = frame_stamps((dir / r["path"].get<std::string>()).string());
+        for (std::size_t k = 1; k < stamps.size(); ++k)
+            EXPECT_LT(stamps[k - 1].step, stamps[k].step) << r["run"] << " frame " << k;
     }
     // speed_error and bench come from data/reference when those files exist.
     const fs::path reference = fs::path(CONEPEN_SOURCE_DIR) / "data" / "reference";
