@@ -12,8 +12,9 @@ for a second material; Types A, C and D in the R = 7 d scene (A/C/D_cone60_R7d),
 material at the size where B still forms a zone; and two changes of the R = 7 d scene that ask
 what makes a zone ride with the cone: a rough cone, mu_og = 1 instead of 0.3
 (B_cone60_R7d_rough), and the 75 deg cone, whose face is 15 deg from the horizontal, flatter
-than mu_og = 0.3 can hold a grain on (B_cone75_R7d). Each is pushed with `conepen simulate`
-(about 32 minutes for the ten on 2 cores) and analysed with `conepen analyze --eps E` for
+than mu_og = 0.3 can hold a grain on (B_cone75_R7d, and B_cone75_R10d at the reference's
+size). Each is pushed with `conepen simulate` (about 37 minutes for the eleven on 2 cores) and
+analysed with `conepen analyze --eps E` for
 E = 0.1, 0.2, 0.3, 0.4 (grains moving with the cone within E of its speed form the zone). Its
 summary.json gives the zone's size and beta_meas with its 95 % interval at each E; the error
 of a rung of the reference's material, cone angle and cone friction is |beta_meas -
