@@ -20,18 +20,37 @@ bool OutputSpec::stores(const std::string& field) const {
 double IntruderSpec::base_depth() const { return radius / std::tan(half_angle); }
 double IntruderSpec::final_depth() const { return stop_depth.value_or(base_depth() + margin); }
 
-std::vector<double> Scene::scaled_diameters() const {
-    std::vector<double> d = material.diameters;
-    for (double& x : d) x *= bed.grain_scale;
+std::vector<double> scaled_diameters(const MaterialSpec& m, double grain_scale) {
+    std::vector<double> d = m.diameters;
+    for (double& x : d) x *= grain_scale;
     return d;
 }
 
-double Scene::mean_diameter() const {
-    const std::vector<double> d = scaled_diameters();
-    double m = 0;
-    for (std::size_t k = 0; k < d.size(); ++k) m += material.number_ratio[k] * d[k];
-    return m;
+double mean_diameter(const MaterialSpec& m, double grain_scale) {
+    const std::vector<double> d = scaled_diameters(m, grain_scale);
+    double sum = 0, weight = 0;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+        sum += m.number_ratio[k] * d[k];
+        weight += m.number_ratio[k];
+    }
+    return sum / weight;
 }
+
+double mean_grain_volume(const MaterialSpec& m, double grain_scale) {
+    const std::vector<double> d = scaled_diameters(m, grain_scale);
+    double sum = 0, weight = 0;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+        sum += m.number_ratio[k] * kPi / 6.0 * d[k] * d[k] * d[k];
+        weight += m.number_ratio[k];
+    }
+    return sum / weight;
+}
+
+std::vector<double> Scene::scaled_diameters() const {
+    return conepen::scaled_diameters(material, bed.grain_scale);
+}
+
+double Scene::mean_diameter() const { return conepen::mean_diameter(material, bed.grain_scale); }
 
 std::vector<double> window_frame_depths(const Scene& sc, double final_depth) {
     const int n = sc.outputs.window_frames;
@@ -49,20 +68,6 @@ std::vector<double> window_frame_depths(const Scene& sc, double final_depth) {
 namespace {
 
 constexpr double kGravity = 9.81;  // [m/s^2]
-
-// Number means of the scaled diameter [m] and of the grain volume [m^3].
-double mean_diameter(const MaterialSpec& m, double grain_scale) {
-    double d = 0;
-    for (std::size_t k = 0; k < m.diameters.size(); ++k)
-        d += m.number_ratio[k] * grain_scale * m.diameters[k];
-    return d;
-}
-double mean_grain_volume(const MaterialSpec& m, double grain_scale) {
-    double v = 0;
-    for (std::size_t k = 0; k < m.diameters.size(); ++k)
-        v += m.number_ratio[k] * kPi / 6.0 * std::pow(grain_scale * m.diameters[k], 3);
-    return v;
-}
 
 }  // namespace
 

@@ -46,6 +46,17 @@ struct MaterialSpec {
     std::optional<double> K_phi_override;      // user's K_phi, replaces the model value [-]
 };
 
+// The material's diameters times grain_scale [m].
+std::vector<double> scaled_diameters(const MaterialSpec& m, double grain_scale);
+
+// The mean grain diameter d [m]: the number mean of the scaled diameters,
+// sum_k n_k (s d_k) / sum_k n_k. The one d that beds, sandpiles, windows and the analysis
+// count lengths in.
+double mean_diameter(const MaterialSpec& m, double grain_scale);
+
+// The mean grain volume [m^3]: sum_k n_k pi (s d_k)^3 / 6 / sum_k n_k.
+double mean_grain_volume(const MaterialSpec& m, double grain_scale);
+
 struct PreparationSpec {
     // Temporary mu_gg while the bed settles [-]. Measured (1:2:1 mix, 6651 grains, 60 x 60 x
     // 45 mm, E = 0.2 GPa): psi_bulk = 0.628, 0.610, 0.603 at 0.1, 0.3, 0.5; 0.5 meets the

@@ -10,12 +10,7 @@
 
 namespace conepen::dem {
 
-std::int64_t grain_count_for(double area, double height, double psi,
-                             const std::vector<double>& diameters,
-                             const std::vector<double>& ratio) {
-    double mean_volume = 0;
-    for (std::size_t k = 0; k < diameters.size(); ++k)
-        mean_volume += ratio[k] * M_PI / 6.0 * std::pow(diameters[k], 3);
+std::int64_t grain_count_for(double area, double height, double psi, double mean_volume) {
     return static_cast<std::int64_t>(std::llround(psi * area * height / mean_volume));
 }
 

@@ -17,10 +17,9 @@ namespace conepen::dem {
 void insert_lattice(System& s, const std::vector<double>& diameters,
                     const std::vector<double>& ratio, std::int64_t count, std::uint64_t seed);
 
-// Number of grains that fill a bed of area A and height h at packing fraction psi.
-std::int64_t grain_count_for(double area, double height, double psi,
-                             const std::vector<double>& diameters,
-                             const std::vector<double>& ratio);
+// Number of grains of mean volume v (mean_grain_volume in core/scene.hpp) that fill a bed of
+// area A and height h at packing fraction psi.
+std::int64_t grain_count_for(double area, double height, double psi, double mean_volume);
 
 struct SettleResult {
     double time = 0;              // simulated settling time [s]

@@ -23,16 +23,6 @@ double d_max_of(const SandpileSpec& spec) {
     return *std::max_element(d.begin(), d.end());
 }
 
-double mean_grain_volume(const SandpileSpec& spec) {
-    const auto d = spec.scaled_diameters();
-    double v = 0, w = 0;
-    for (std::size_t k = 0; k < d.size(); ++k) {
-        v += spec.material.number_ratio[k] * M_PI / 6.0 * d[k] * d[k] * d[k];
-        w += spec.material.number_ratio[k];
-    }
-    return v / w;
-}
-
 [[noreturn]] void bad(const std::string& field, double value, const std::string& problem,
                       const std::string& allowed) {
     throw InputError({"", 0, "sandpile." + field}, fmt::format("{:g}", value), problem, allowed);
@@ -101,20 +91,10 @@ struct Inlet {
 }  // namespace
 
 std::vector<double> SandpileSpec::scaled_diameters() const {
-    std::vector<double> d = material.diameters;
-    for (double& x : d) x *= grain_scale;
-    return d;
+    return conepen::scaled_diameters(material, grain_scale);
 }
 
-double SandpileSpec::mean_diameter() const {
-    const auto d = scaled_diameters();
-    double m = 0, w = 0;
-    for (std::size_t k = 0; k < d.size(); ++k) {
-        m += material.number_ratio[k] * d[k];
-        w += material.number_ratio[k];
-    }
-    return m / w;
-}
+double SandpileSpec::mean_diameter() const { return conepen::mean_diameter(material, grain_scale); }
 
 SandpileSpec sandpile_spec_for(const MaterialSpec& material, double grain_scale,
                                std::int64_t grains, double phi_min) {
@@ -206,7 +186,8 @@ System sandpile_system(const SandpileSpec& spec) {
                             {(ix + 0.5) * a, (iy + 0.5) * a, 0.5 * d_max});
     // Room above the pile for the inlet: a cone of the poured volume at 80 deg is far taller
     // than any pile; grains above z_max are a run error.
-    const double volume = static_cast<double>(spec.grains) * mean_grain_volume(spec) / 0.5;
+    const double volume = static_cast<double>(spec.grains) *
+                          conepen::mean_grain_volume(spec.material, spec.grain_scale) / 0.5;
     s.box.z_max = 4 * std::cbrt(3 * volume * std::pow(std::tan(1.4), 2) / M_PI) + 20 * d_max;
     prepare_neighbors(s, spec.skin * spec.mean_diameter());
     return s;

@@ -101,8 +101,9 @@ SettleResult deposit_bed(System& s, const Scene& sc, const BedProgress& progress
     double min_time = 0;
     if (!from) {
         const auto d = sc.scaled_diameters();
-        const std::int64_t n = grain_count_for(s.box.lx * s.box.ly, sc.bed.height,
-                                               sc.bed.packing_fraction, d, sc.material.number_ratio);
+        const std::int64_t n =
+            grain_count_for(s.box.lx * s.box.ly, sc.bed.height, sc.bed.packing_fraction,
+                            mean_grain_volume(sc.material, sc.bed.grain_scale));
         if (n < 1) throw RuntimeFailure("the bed would hold no grain");
         insert_lattice(s, d, sc.material.number_ratio, n, sc.numerics.seed);
         prepare_neighbors(s, sc.numerics.skin * sc.mean_diameter());

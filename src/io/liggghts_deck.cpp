@@ -66,10 +66,8 @@ DeckPlan plan_liggghts_deck(const Scene& scene, const DeckOptions& o) {
     const auto& b = scene.bed;
     const auto d = scene.scaled_diameters();
     DeckPlan p;
-    for (std::size_t i = 0; i < d.size(); ++i) {
-        p.mean_grain_volume += m.number_ratio[i] * kPi * d[i] * d[i] * d[i] / 6.0;
-        p.mean_diameter += m.number_ratio[i] * d[i];
-    }
+    p.mean_grain_volume = mean_grain_volume(m, b.grain_scale);
+    p.mean_diameter = scene.mean_diameter();
     p.grains =
         std::llround(b.packing_fraction * b.width * b.depth * b.height / p.mean_grain_volume);
     p.dt =

@@ -71,8 +71,8 @@ TEST(EnergyWatch, QuietWhileABedSettles) {
     System s = system_for_scene(sc, 1);
     const auto d = sc.scaled_diameters();
     insert_lattice(s, d, sc.material.number_ratio,
-                   grain_count_for(s.box.lx * s.box.ly, sc.bed.height, sc.bed.packing_fraction, d,
-                                   sc.material.number_ratio),
+                   grain_count_for(s.box.lx * s.box.ly, sc.bed.height, sc.bed.packing_fraction,
+                                   mean_grain_volume(sc.material, sc.bed.grain_scale)),
                    sc.numerics.seed);
     prepare_neighbors(s, sc.numerics.skin * 5e-3);
     initialize(s);
