@@ -150,6 +150,9 @@ def findings(study):
         "sz_found": sum(1 for r in sz_known if r["sz_found"]),
         "sz_known": len(sz_known),
         "sz_by_expectation": sz_by_expectation(runs),
+        # The size of the zones found, in grains (studies analysed before conepen stored it
+        # have no sz_grains: None).
+        "sz_found_grains": extent([r for r in sz_known if r["sz_found"]], "sz_grains"),
         "beta_agreement": beta_agreement(runs),
         "status_counts": status_counts(runs),
         "totals": cost_totals(runs),

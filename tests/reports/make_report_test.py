@@ -131,7 +131,7 @@ class HtmlReport(ReportFixture):
         self.assertIn("DTS lies between 0.712 (run A-75) and 1.34 (run A-45) over 4 runs", text)
         self.assertIn("attached stagnant zone was found in 2 of 4 runs (2 of the 2 whose cone is "
                       "blunter than βpred, where the paper expects one, and 0 of the 2 sharper "
-                      "ones)", text)
+                      "ones); the zones found hold 412–1207 grains", text)
         # carry face-layer speeds, the sharp runs none.
         self.assertIn("grains on the face move with a median |v − vcone| / |vcone| of "
                       "0.60–0.68 (0: riding", text)

@@ -64,6 +64,10 @@ def study_document():
     runs[1]["face_speed_median"] = 0.6789
     runs[2]["face_speed_q25"] = 0.4012
     runs[2]["face_speed_median"] = 0.6012
+    # Zone sizes: on the two runs with a zone (A-15, a run without one, says 0).
+    runs[0]["sz_grains"] = 0
+    runs[1]["sz_grains"] = 412
+    runs[2]["sz_grains"] = 1207
     return {
         "name": SCENE_NAME,
         "description": "Synthetic study for the report tests",
