@@ -18,6 +18,7 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTextRenderer.h>
 
 #include <algorithm>
 #include <chrono>
@@ -79,6 +80,23 @@ void style_text(vtkTextProperty* text, double size_px, bool bold = false) {
     text->SetBold(bold);
     text->SetItalic(false);
     text->SetShadow(false);
+}
+
+// Lowers the font size of `prop` until `text` is at most `max_px` wide, down to 60 % of the
+// size it had: a long run name would otherwise run off both sides of the image. Widths are
+// measured with VTK's FreeType renderer at the render window's 72 dpi.
+void fit_text_width(vtkTextProperty* prop, const std::string& text, double max_px) {
+    vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
+    if (renderer == nullptr) return;
+    const int start = prop->GetFontSize();
+    const int smallest = std::max(8, static_cast<int>(0.6 * start));
+    for (int size = start; size > smallest; --size) {
+        prop->SetFontSize(size);
+        int bbox[4];
+        if (!renderer->GetBoundingBox(prop, text, bbox, 72)) return;
+        if (bbox[1] - bbox[0] <= max_px) return;
+    }
+    prop->SetFontSize(smallest);
 }
 
 }  // namespace
@@ -145,6 +163,7 @@ PlanarFigure::PlanarFigure(int width, int height, const PlaneWindow& view, std::
     auto title_actor = vtkSmartPointer<vtkTextActor>::New();
     title_actor->SetInput(title.c_str());
     style_text(title_actor->GetTextProperty(), font_px(height, 0.036), true);
+    fit_text_width(title_actor->GetTextProperty(), title, 0.96 * width);
     title_actor->GetTextProperty()->SetJustificationToCentered();
     title_actor->GetTextProperty()->SetVerticalJustificationToTop();
     title_actor->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
@@ -195,7 +214,11 @@ void PlanarFigure::add_overlays(const SectionOverlays& overlays, double front_mm
     if (overlays.measured_sz.size() >= 2) {
         data_->AddActor(segments_actor(polyline_segments(overlays.measured_sz), front_mm + 0.3,
                                        kMeasuredSz, width_px * 1.3));
-        add_legend_entry("measured SZ boundary", kMeasuredSz, false);
+        add_legend_entry(
+            std::isfinite(overlays.measured_sz_eps)
+                ? fmt::format("measured SZ boundary, eps = {:g}", overlays.measured_sz_eps)
+                : std::string("measured SZ boundary"),
+            kMeasuredSz, false);
     }
     if (std::isfinite(overlays.beta)) {
         const auto sz = predicted_sz(overlays.cone, overlays.surface_z, overlays.beta);

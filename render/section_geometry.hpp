@@ -32,6 +32,7 @@ struct SectionOverlays {
     double surface_z = std::nan("");      // z_s, initial free surface [m]; NaN: not drawn
     double beta = std::nan("");           // β [rad]; NaN: no predicted SZ drawn
     std::vector<PlanePoint> measured_sz;  // measured SZ boundary polyline; may be empty
+    double measured_sz_eps = std::nan("");  // the epsilon it was measured at [-]; NaN: unknown
 };
 
 // Closed polygon tip -> right rim -> left rim (three points) of the cone in the section.

@@ -241,9 +241,11 @@ RunViews load_run_views(const std::string& run_path) {
 
     if (v.analysis) {
         const RunAnalysis& a = *v.analysis;
-        if (a.last_frame == v.frame_name && a.sz.found)
+        if (a.last_frame == v.frame_name && a.sz.found) {
             v.overlays.measured_sz = sz_outline(a.sz.boundary_r, a.sz.boundary_z, a.tip_z,
                                                 kMaxSzEdgeD * a.mean_diameter);
+            v.overlays.measured_sz_eps = a.sz.eps;
+        }
         v.axisymmetric = axisymmetric_field(a.axisymmetric, a.tip_z);
     }
 
