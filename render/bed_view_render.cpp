@@ -25,21 +25,9 @@
 #include "image.hpp"
 #include "planar_figure.hpp"
 #include "png_file.hpp"
+#include "text_style.hpp"
 
 namespace conepen::render {
-
-namespace {
-
-void style_text(vtkTextProperty* text, double size_px, bool bold) {
-    text->SetFontFamilyToArial();
-    text->SetFontSize(static_cast<int>(std::lround(size_px)));
-    text->SetColor(0.0, 0.0, 0.0);
-    text->SetBold(bold);
-    text->SetItalic(false);
-    text->SetShadow(false);
-}
-
-}  // namespace
 
 BedViewImage render_bed_view(const Frame& frame, const ConeOutline& cone,
                              const BedViewFigure& figure, const std::filesystem::path& png) {

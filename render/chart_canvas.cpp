@@ -25,6 +25,7 @@
 #include "image.hpp"
 #include "planar_figure.hpp"
 #include "png_file.hpp"
+#include "text_style.hpp"
 
 namespace conepen::render {
 
@@ -47,15 +48,6 @@ ChartMapping read_mapping(vtkChartXY& chart) {
     m.box[2] = bottom->GetPoint2()[0];
     m.box[3] = left->GetPoint2()[1];
     return m;
-}
-
-void style_text(vtkTextProperty* text, double size_px, bool bold) {
-    text->SetFontFamilyToArial();
-    text->SetFontSize(static_cast<int>(std::lround(size_px)));
-    text->SetColor(0.0, 0.0, 0.0);
-    text->SetBold(bold);
-    text->SetItalic(false);
-    text->SetShadow(false);
 }
 
 }  // namespace

@@ -18,7 +18,6 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
-#include <vtkTextRenderer.h>
 
 #include <algorithm>
 #include <chrono>
@@ -28,6 +27,7 @@
 #include "core/units.hpp"
 #include "image.hpp"
 #include "png_file.hpp"
+#include "text_style.hpp"
 
 namespace conepen::render {
 
@@ -71,32 +71,6 @@ std::vector<std::array<PlanePoint, 2>> polyline_segments(const std::vector<Plane
     std::vector<std::array<PlanePoint, 2>> out;
     for (std::size_t i = 0; i + 1 < line.size(); ++i) out.push_back({line[i], line[i + 1]});
     return out;
-}
-
-void style_text(vtkTextProperty* text, double size_px, bool bold = false) {
-    text->SetFontFamilyToArial();
-    text->SetFontSize(static_cast<int>(std::lround(size_px)));
-    text->SetColor(0.0, 0.0, 0.0);
-    text->SetBold(bold);
-    text->SetItalic(false);
-    text->SetShadow(false);
-}
-
-// Lowers the font size of `prop` until `text` is at most `max_px` wide, down to 60 % of the
-// size it had: a long run name would otherwise run off both sides of the image. Widths are
-// measured with VTK's FreeType renderer at the render window's 72 dpi.
-void fit_text_width(vtkTextProperty* prop, const std::string& text, double max_px) {
-    vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
-    if (renderer == nullptr) return;
-    const int start = prop->GetFontSize();
-    const int smallest = std::max(8, static_cast<int>(0.6 * start));
-    for (int size = start; size > smallest; --size) {
-        prop->SetFontSize(size);
-        int bbox[4];
-        if (!renderer->GetBoundingBox(prop, text, bbox, 72)) return;
-        if (bbox[1] - bbox[0] <= max_px) return;
-    }
-    prop->SetFontSize(smallest);
 }
 
 }  // namespace
