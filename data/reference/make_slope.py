@@ -5,8 +5,9 @@
 
 Pushes the cone of every scene in data/reference/slope/ (30 deg: R/d = 4 at three speeds and
 two seeds, R/d = 4 without friction at five seeds and, faster, three, R/d = 10 once; 45 deg:
-R/d = 4 without friction at four seeds; about 25 minutes on 2 cores, 8 of them the R/d = 10
-bed) with `conepen simulate`, reads each force series with `conepen info --json --series`,
+R/d = 4 without friction at four seeds; 15 deg: R/d = 4 without friction at four seeds in a
+bed 42 mm deep, about 7 minutes each on one thread; about 55 minutes on 2 cores, 8 of them the
+R/d = 10 bed) with `conepen simulate`, reads each force series with `conepen info --json --series`,
 and fits ln F_z = ln c + n ln(z_p + z_0) by least squares over two windows:
 
 - z_p tan(Theta) >= d up to base burial: n with z_0 = 0 (the log-log slope on conepen's

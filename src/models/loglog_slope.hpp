@@ -50,7 +50,9 @@ SlopeFit loglog_slope_between(std::span<const double> z_p, std::span<const doubl
 // data/reference/slope/ (R = 4 d, 0.02 m/s) the origins that make n = 3 in the continuum
 // window are 0.47 +- 0.15 d at 30 deg (five beds) and 0.33 +- 0.10 d at 45 deg (four), against
 // delta = 0.50 d and 0.21 d (a constant 0.4 d fits them as well); the full dilation
-// r / sin Theta (1.0 d, 0.71 d) overshoots. With friction the origin is larger and scatters
+// r / sin Theta (1.0 d, 0.71 d) overshoots. At 15 deg (four beds, 42 mm deep) the origin is
+// 1.02 +- 0.34 d against delta = 1.43 d: it grows for the sharper cone as delta does (0.4 d is
+// 1.8 standard errors off). With friction the origin is larger and scatters
 // more (Type C at 0.02 m/s: 3.7 d and 1.0 d): delta is for frictionless grains. Theta in
 // (0, pi/2], r > 0, else InputError.
 double grain_scale_origin(double half_angle, double mean_radius);

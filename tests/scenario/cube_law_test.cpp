@@ -13,6 +13,9 @@
 // smaller (SD 0.17 against 0.37 for Type C leaving out its outlier). Faster pushes add a drag
 // ~ v^2 z_p^2 that lowers n, so the push is slow. And against z_p itself n stays below 3 by the
 // grain-scale origin: an exact (z_p + delta)^3 fitted against z_p over this window gives 2.72.
+// A sharper cone does not lift n on z_p: the 15 deg cone's window lies twice as deep in grains
+// (7.5-15 d), but its origin grows too (four beds of data/reference/slope/C0_cone15_R4d_s*:
+// n = 2.74 +- 0.16 on z_p, 3.11 +- 0.18 on z_p + delta with delta = 1.43 d).
 //
 // Measured (python3 data/reference/make_slope.py, the cone on the box's centre line): n on
 // z_p + delta 3.02 +- 0.19 (SD) over five beds at 30 deg (2.85-3.30), 2.89 +- 0.18 over four
