@@ -13,7 +13,9 @@ material at the size where B still forms a zone; and two changes of the R = 7 d 
 what makes a zone ride with the cone: a rough cone, mu_og = 1 instead of 0.3
 (B_cone60_R7d_rough), and the 75 deg cone, whose face is 15 deg from the horizontal, flatter
 than mu_og = 0.3 can hold a grain on (B_cone75_R7d, and B_cone75_R10d at the reference's
-size). Each is pushed with `conepen simulate` (about 37 minutes for the eleven on 2 cores) and
+size); and both B cones at R = 14 d, the paper's R/d for its sharper cones (B_cone60_R14d,
+B_cone75_R14d: 136 389 grains, about half an hour each). Each is pushed with `conepen
+simulate` (about 37 minutes for the eleven smaller ones on 2 cores, 100 minutes in all) and
 analysed with `conepen analyze --eps E` for
 E = 0.1, 0.2, 0.3, 0.4 (grains moving with the cone within E of its speed form the zone). Its
 summary.json gives the zone's size and beta_meas with its 95 % interval at each E; the error
