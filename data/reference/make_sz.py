@@ -15,8 +15,9 @@ what makes a zone ride with the cone: a rough cone, mu_og = 1 instead of 0.3
 than mu_og = 0.3 can hold a grain on (B_cone75_R7d, and B_cone75_R10d at the reference's
 size); and both B cones at R = 14 d, the paper's R/d for its sharper cones (B_cone60_R14d,
 B_cone75_R14d: 136 389 grains, about half an hour each). Each is pushed with `conepen
-simulate` (about 37 minutes for the eleven smaller ones on 2 cores, 100 minutes in all) and
-analysed with `conepen analyze --eps E` for
+simulate` (about 37 minutes for the eleven smaller ones on 2 cores, 100 minutes in all, timed
+before the runs shared their beds through `--bed-cache WORK/beds`: scenes that differ only in
+the cone now deposit one bed) and analysed with `conepen analyze --eps E` for
 E = 0.1, 0.2, 0.3, 0.4 (grains moving with the cone within E of its speed form the zone). Its
 summary.json gives the zone's size and beta_meas with its 95 % interval at each E; the error
 of a rung of the reference's material, cone angle and cone friction is |beta_meas -
@@ -68,7 +69,8 @@ def main():
         run.parent.mkdir(parents=True, exist_ok=True)
         if not (a.reuse and run.exists()):
             print("+ conepen simulate", scene.relative_to(ROOT), flush=True)
-            if subprocess.run([conepen, "--quiet", "simulate", str(scene), "-o", str(run)]).returncode:
+            if subprocess.run([conepen, "--quiet", "simulate", str(scene), "-o", str(run),
+                               "--bed-cache", str(pathlib.Path(a.work) / "beds")]).returncode:
                 sys.exit(f"conepen simulate {scene} failed")
         j = info(conepen, run)
         sc, prov = j["scene"], j.get("provenance", {})

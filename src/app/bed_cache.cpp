@@ -97,10 +97,13 @@ dem::BedReport prepare_or_load_bed_reporting(dem::System& s, const Scene& sc,
     const dem::BedReport bed = prepare_or_load_bed(
         s, sc, cache_dir, [&](const dem::BedPreparationState& b) { pr.note(bed_progress_note(b)); },
         &cached);
-    if (cached) pr.note("bed loaded from the cache");
-    pr.done(fmt::format("{} grains, psi_bulk = {:.4f}, z_s = {:.2f} mm", bed.grains, bed.psi_bulk,
-                        1e3 * bed.surface_z));
+    pr.done(bed_done_note(bed, cached));
     return bed;
+}
+
+std::string bed_done_note(const dem::BedReport& bed, bool from_cache) {
+    return fmt::format("{} grains, psi_bulk = {:.4f}, z_s = {:.2f} mm{}", bed.grains, bed.psi_bulk,
+                       1e3 * bed.surface_z, from_cache ? ", loaded from the cache" : "");
 }
 
 }  // namespace conepen::app

@@ -27,6 +27,10 @@ dem::BedReport prepare_or_load_bed(dem::System& s, const Scene& sc, const std::s
 // "preparing bed: t = 0.052 s, KE/grain = 3.1e-08 J": a progress note of the settling.
 std::string bed_progress_note(const dem::BedPreparationState& b);
 
+// "6727 grains, psi_bulk = 0.6024, z_s = 39.90 mm, loaded from the cache": the bed's last
+// progress line. It is always printed (notes are thinned to one per 10 s in a log).
+std::string bed_done_note(const dem::BedReport& bed, bool from_cache);
+
 // The same with a progress line named `task` on stderr (silent when quiet): the settling
 // phase, time and kinetic energy while it runs, then the bed's grains, psi and z_s.
 dem::BedReport prepare_or_load_bed_reporting(dem::System& s, const Scene& sc,

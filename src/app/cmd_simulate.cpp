@@ -70,8 +70,8 @@ int resolve_threads(const GlobalOptions& g, const Scene& sc) {
 }
 
 SimulateResult simulate(const std::string& scene_path, const std::string& out_path,
-                        const GlobalOptions& g, CheckpointUse use) {
-    return simulate_scene(load_scene(scene_path), out_path, g, "", use);
+                        const GlobalOptions& g, CheckpointUse use, const std::string& bed_cache) {
+    return simulate_scene(load_scene(scene_path), out_path, g, bed_cache, use);
 }
 
 SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, const GlobalOptions& g,
@@ -154,9 +154,7 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
             if (!has_checkpoint(dir)) throw;
             throw failure_keeping_checkpoint(e, dir, " (of the settling bed)");
         }
-        if (cached) pr.note("bed loaded from the cache");
-        pr.done(fmt::format("{} grains, psi_bulk = {:.4f}, z_s = {:.2f} mm", ck.bed.grains,
-                            ck.bed.psi_bulk, 1e3 * ck.bed.surface_z));
+        pr.done(bed_done_note(ck.bed, cached));
         ck.phase = "bed";
         save();
     }
@@ -232,7 +230,7 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
 
 void register_simulate(CLI::App& cli, const GlobalOptions& g, CommandAction& action) {
     struct Args {
-        std::string scene, out;
+        std::string scene, out, bed_cache;
         bool resume = false;
     };
     auto a = std::make_shared<Args>();
@@ -241,10 +239,13 @@ void register_simulate(CLI::App& cli, const GlobalOptions& g, CommandAction& act
     sub->add_option("-o,--output", a->out, "run file to write (HDF5)")->required();
     sub->add_flag("--resume", a->resume,
                   "continue from RUN.h5.checkpoint/ (same scene and thread count)");
+    sub->add_option("--bed-cache", a->bed_cache,
+                    "folder of settled beds (as `study` keeps them): load the scene's bed from it, "
+                    "or prepare it and store it there");
     sub->callback([a, &g, &action] {
         action = [a, &g] {
-            simulate(a->scene, a->out, g,
-                     a->resume ? CheckpointUse::resume : CheckpointUse::refuse);
+            simulate(a->scene, a->out, g, a->resume ? CheckpointUse::resume : CheckpointUse::refuse,
+                     a->bed_cache);
             return 0;
         };
     });

@@ -72,7 +72,8 @@ void register_report(CLI::App& cli, const GlobalOptions& g, CommandAction& actio
 std::string data_path(const std::string& relative);
 
 SimulateResult simulate(const std::string& scene_path, const std::string& out_path,
-                        const GlobalOptions& g, CheckpointUse use = CheckpointUse::refuse);
+                        const GlobalOptions& g, CheckpointUse use = CheckpointUse::refuse,
+                        const std::string& bed_cache = "");
 // With a bed cache folder (empty: none), as used by `study`. Throws Interrupted when a signal
 // stopped it (a checkpoint is then saved, unless the bed was still being prepared).
 SimulateResult simulate_scene(const Scene& sc, const std::string& out_path,

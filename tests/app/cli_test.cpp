@@ -104,6 +104,31 @@ TEST(Cli, SimulateWritesACompleteRunWithSeriesAndFrames) {
     fs::remove_all(d);
 }
 
+// --bed-cache: the first run prepares the bed and stores it, the second loads it and pushes
+// the cone through the same grains, sample for sample.
+TEST(Cli, SimulateWithABedCacheReusesTheSettledBed) {
+    const fs::path d = temp_dir("bedcache");
+    const std::string cache = (d / "beds").string();
+    const auto simulate = [&](const std::string& name) {
+        return run("simulate " + kTests + "tiny_scene.toml -o " + (d / name).string() +
+                   " --bed-cache " + cache);
+    };
+    const Result first = simulate("first.h5");
+    ASSERT_EQ(first.status, 0) << first.output;
+    EXPECT_EQ(first.output.find("loaded from the cache"), std::string::npos) << first.output;
+    ASSERT_TRUE(fs::exists(cache));
+    EXPECT_FALSE(fs::is_empty(cache));
+    const Result second = simulate("second.h5");
+    ASSERT_EQ(second.status, 0) << second.output;
+    EXPECT_NE(second.output.find("loaded from the cache"), std::string::npos) << second.output;
+    const Series a = RunReader((d / "first.h5").string()).series();
+    const Series b = RunReader((d / "second.h5").string()).series();
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(a.tip_depth, b.tip_depth);
+    EXPECT_EQ(a.force_z, b.force_z);
+    fs::remove_all(d);
+}
+
 // The bench's paired measurement pushes the same cone through the whole push in segments of
 // 2000 steps, one thread count after the other: it must cover exactly the steps of a whole
 // push (none lost or repeated at a switch) and count only full-length pairs. The tiny bed
