@@ -4,6 +4,8 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "core/error.hpp"
 #include "dem/contact/contact_kernel.hpp"
@@ -254,6 +256,22 @@ OverlapRecord publish_observables(System& s, int nt) noexcept {
     return w;
 }
 
+// Where grain `id` is, for a failure message: its height above the floor and, while the cone
+// is in the bed, its distance from the axis and its depth below the tip (millimetres).
+std::string where_grain(const System& s, std::int32_t id) {
+    const Particles& p = s.particles;
+    const auto it = std::find(p.id.begin(), p.id.end(), id);
+    if (it == p.id.end()) return {};
+    const Vec3 x = p.position[static_cast<std::size_t>(it - p.id.begin())];
+    std::string out = fmt::format(" ({:.3g} mm above the floor", 1e3 * x.z);
+    if (s.cone.active) {
+        const Vec3 d = s.box.delta(x, {s.cone.axis_x, s.cone.axis_y, x.z});
+        out += fmt::format(", {:.3g} mm from the cone axis, {:.3g} mm below the tip",
+                           1e3 * std::hypot(d.x, d.y), 1e3 * (s.cone.tip_z - x.z));
+    }
+    return out + ")";
+}
+
 void force_pass_publish(System& s, int nt) {
     for (int t = 0; t < nt; ++t) {
         const ForceTally& f = s.scratch[static_cast<std::size_t>(t)].tally;
@@ -274,9 +292,10 @@ void force_pass_publish(System& s, int nt) {
                                   : w.id_j == -2 ? "the cone"
                                                  : fmt::format("grain {}", w.id_j);
         throw RuntimeFailure(fmt::format(
-            "unstable at step {} (t = {:.6g} s): overlap of grain {} with {} is {:.3g} % of the "
+            "unstable at step {} (t = {:.6g} s): overlap of grain {}{} with {} is {:.3g} % of the "
             "smaller radius (limit {:.3g} %); reduce dt or soften less",
-            s.step, s.time, w.id_i, other, 100 * w.ratio, 100 * s.max_overlap_ratio));
+            s.step, s.time, w.id_i, where_grain(s, w.id_i), other, 100 * w.ratio,
+            100 * s.max_overlap_ratio));
     }
 }
 

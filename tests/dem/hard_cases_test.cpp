@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <regex>
 #include <string>
 
 #include "core/error.hpp"
@@ -143,6 +144,24 @@ TEST(HardCases, SampledPeakOverlapIsTheGuardsMeasure) {
         const std::string msg = e.what();
         EXPECT_NE(msg.find("overlap of grain"), std::string::npos) << msg;
         EXPECT_NE(msg.find(fmt::format("limit {:.3g} %", 100 * limit)), std::string::npos) << msg;
+        // It says where the grain is: in the bed (20 mm of grains on the floor, so under
+        // 22 mm), within the 40 mm box's half diagonal of the axis, and with the tip between
+        // the surface and its final depth, 4.6 + 2 mm below it (height and depth add up to the
+        // tip's height above the floor).
+        std::smatch m;
+        ASSERT_TRUE(
+            std::regex_search(msg, m,
+                              std::regex(R"(\(([-0-9.e+]+) mm above the floor, ([-0-9.e+]+) mm )"
+                                         R"(from the cone axis, ([-0-9.e+]+) mm below the tip\))")))
+            << msg;
+        const double above_floor = std::stod(m[1]), off_axis = std::stod(m[2]),
+                     below_tip = std::stod(m[3]);
+        EXPECT_GT(above_floor, 0.0);
+        EXPECT_LT(above_floor, 22.0);
+        EXPECT_GE(off_axis, 0.0);
+        EXPECT_LE(off_axis, 20.0 * std::sqrt(2.0));
+        EXPECT_GT(above_floor + below_tip, 20.0 - 8.0 / std::tan(M_PI / 3) - 2.0 - 1.0);
+        EXPECT_LT(above_floor + below_tip, 22.0);
     }
     // Before it stopped, no sample exceeded the guard.
     EXPECT_LE(sampled, limit);
