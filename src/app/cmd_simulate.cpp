@@ -213,18 +213,24 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
     SimulateResult r;
     r.run_path = out_path;
     r.grains = bed.grains;
-    r.steps = s.step;
+    // The steps this run simulated, in all its sessions: the bed's settling (none for the
+    // parts loaded from the bed cache) and the push. The engine's step counter also counts a
+    // cached bed's steps, which would overstate the throughput against the wall time.
+    const std::int64_t push_steps = sc.kind == "penetration" ? ck.penetration.steps_done : 0;
+    r.steps = bed.preparation.steps + bed.relaxation.steps + push_steps;
     r.wall_s = wall;
     r.psi_bulk = bed.psi_bulk;
     r.surface_z = bed.surface_z;
-    r.particle_steps_per_s = static_cast<double>(s.particles.size()) * s.step / wall;
+    r.particle_steps_per_s = static_cast<double>(s.particles.size()) * r.steps / wall;
     if (!g.quiet)
         fmt::print(stderr,
                    "conepen: wrote {} ({} grains, {} steps of which {} penetration{}, "
                    "{}, {:.3g} particle-steps/s)\n",
-                   out_path, r.grains, r.steps, s.step - steps_before,
-                   resumed ? " in this session" : "", format_duration(wall),
-                   r.particle_steps_per_s);
+                   out_path, r.grains, r.steps, push_steps,
+                   resumed && s.step - steps_before < push_steps
+                       ? fmt::format(" ({} in this session)", s.step - steps_before)
+                       : "",
+                   format_duration(wall), r.particle_steps_per_s);
     return r;
 }
 
