@@ -71,7 +71,8 @@ copy in study.json). SI units, angles in degrees:
    loglog_slope, loglog_slope_se, psi_bulk, n_particles, n_steps, wall_s,
    particle_steps_per_s, beta_meas_deg, sz_depth_m, sz_volume_m3, eps: num,
    beta_ci_deg: null | [num, num], sz_found: true | false | null, status: str,
-   peak_overlap: num? (largest contact overlap of the push / smaller radius)}
+   peak_overlap: num? (largest contact overlap of the push / smaller radius),
+   box_width_m: num? (the periodic box's width)}
 """
 
 import os

@@ -158,7 +158,8 @@ RUN_NUMBERS = ("theta_deg", "R_m", "phi_deg", "phi_measured_deg", "K_phi", "beta
 RUN = record(run=text, material=text, cone=text, beta_ci_deg=or_null(list_of(number, 2)),
              sz_found=flag, status=text, peak_overlap=optional(number),
              face_speed_q25=optional(number), face_speed_median=optional(number),
-             sz_grains=optional(number), **{k: number for k in RUN_NUMBERS})
+             sz_grains=optional(number), box_width_m=optional(number),
+             **{k: number for k in RUN_NUMBERS})
 
 SPEED_ERROR_ROW = record(setting=text, wall_s=number, particle_steps=number, err_D_MALT=number,
                          err_slope=number, err_beta_deg=number,

@@ -64,6 +64,9 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
     j["phi_measured_deg"] = phi_measured ? number(rad_to_deg(*phi_measured)) : nlohmann::json();
     j["psi_bulk"] = psi;
     j["n_particles"] = r.scalar("bed", "grains");
+    j["box_width_m"] = r.has_scalar("scene", "bed/width")
+                           ? nlohmann::json(r.scalar("scene", "bed/width"))
+                           : nlohmann::json();
     j["frozen_grains"] = r.has_scalar("bed", "frozen_grains") ? r.scalar("bed", "frozen_grains") : 0.0;
     j["released_grains"] =
         r.has_scalar("bed", "released_grains") ? r.scalar("bed", "released_grains") : 0.0;

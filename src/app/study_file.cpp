@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "app/commands.hpp"
@@ -51,6 +52,8 @@ StudySpec load_study(const std::string& path) {
     const double grain_scale = f.quantity_or("grain_scale", dim::none, Range::closed(0.1, 100), 1.0);
     const double cone_scale = f.quantity_or("cone_scale", dim::none, Range::left_open(0.0, 10.0), 1.0);
     const double width = f.quantity("width", dim::length, Range::positive());
+    const double min_box_over_2r =
+        f.quantity_or("min_box_over_2R", dim::none, Range::closed(0.0, 100.0), 0.0);
     const double height = f.quantity("height", dim::length, Range::positive());
     const auto youngs = f.optional_quantity("youngs_modulus", dim::pressure, Range::positive());
     const double speed = f.quantity_or("speed", dim::speed, Range::positive(), 0.05);
@@ -105,6 +108,9 @@ StudySpec load_study(const std::string& path) {
             const std::string cfile = resolve(t, "cones", c, "cones");
             const ConfigTable cone = ConfigTable::load_file(cfile);
             const double radius = cone_scale * cone.quantity("radius", dim::length, Range::positive());
+            // A box narrower than the bed's failure zone makes the bed jam against its own
+            // periodic images (README, "The quick study"): the cone widens it.
+            const double box = std::max(width, min_box_over_2r * 2 * radius);
             StudyRun run;
             run.material = fs::path(mfile).stem().string();
             run.cone = fs::path(cfile).stem().string();
@@ -116,7 +122,7 @@ StudySpec load_study(const std::string& path) {
                              toml_string(run.name), toml_string(mfile));
             if (youngs) s += fmt::format("youngs_modulus = {:.17g}\n", *youngs);
             s += fmt::format("\n[bed]\nwidth = {:.17g}\nheight = {:.17g}\ngrain_scale = {:.17g}\n",
-                             width, height, grain_scale);
+                             box, height, grain_scale);
             s += fmt::format("\n[bed.preparation]\nfriction = {:.17g}\n", prep);
             s += fmt::format("\n[intruder]\nfrom = {}\nradius = {:.17g}\nspeed = {:.17g}\n"
                              "margin = {:.17g}\nshaft_height = {:.17g}\n",

@@ -4,6 +4,8 @@
 //   materials = ["A", "B", "C", "D"]          files in data/materials/ (or paths)
 //   cones     = ["cone15", ..., "cone75"]     files in data/cones/ (or paths)
 //   [fidelity]  name, grain_scale, cone_scale (R multiplied by this), width, height,
+//               min_box_over_2R (a cone whose 2R times this exceeds width gets a box that
+//               wide, and a bed of its own; default 0: every cone in the same box),
 //               youngs_modulus (replaces E; omit to keep Table 1's), speed, dt_rayleigh,
 //               margin, force_every, frames_per_run, window_frames (frames over the last
 //               1.5 mean diameters of each push, the analysis window), skin, seed,

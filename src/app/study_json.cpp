@@ -148,6 +148,38 @@ json shared_scalar(const std::vector<IndexedRun>& runs, const std::string& key,
     return json();
 }
 
+// The runs' boxes: "W x D mm periodic, bed H mm high", and where the cones have boxes of
+// their own (a study's min_box_over_2R), each box followed by the cones in it.
+std::string domain_entry(const std::vector<IndexedRun>& runs) {
+    std::vector<std::pair<std::string, std::vector<std::string>>> boxes;  // in run order
+    for (const IndexedRun& run : runs) {
+        const RunReader r(run.run_path);
+        if (!r.has_scalar("scene", "bed/width") || !r.has_scalar("scene", "bed/depth") ||
+            !r.has_scalar("scene", "bed/height"))
+            continue;
+        const auto mm = [&](const char* key) { return 1e3 * r.scalar("scene", key); };
+        const std::string box = fmt::format("{:.4g} x {:.4g} mm periodic, bed {:.4g} mm high",
+                                            mm("bed/width"), mm("bed/depth"), mm("bed/height"));
+        const json& c = run.summary.contains("cone") ? run.summary["cone"] : json();
+        const std::string cone = c.is_string() ? c.get<std::string>() : std::string();
+        auto it =
+            std::find_if(boxes.begin(), boxes.end(), [&](const auto& b) { return b.first == box; });
+        if (it == boxes.end()) it = boxes.insert(boxes.end(), {box, {}});
+        if (!cone.empty() &&
+            std::find(it->second.begin(), it->second.end(), cone) == it->second.end())
+            it->second.push_back(cone);
+    }
+    if (boxes.empty()) return "—";
+    if (boxes.size() == 1) return boxes.front().first;
+    std::string out;
+    for (const auto& [box, cones] : boxes) {
+        std::string names;
+        for (const std::string& c : cones) names += (names.empty() ? "" : ", ") + c;
+        out += fmt::format("{}{} ({})", out.empty() ? "" : "; ", box, names);
+    }
+    return out;
+}
+
 json fidelity_entry(const StudyIndexSource& s) {
     json f;
     std::string notes = s.fidelity_notes;
@@ -158,16 +190,7 @@ json fidelity_entry(const StudyIndexSource& s) {
     f["youngs_modulus_Pa"] =
         shared_scalar(all, "material/youngs_modulus", "Young's modulus [Pa]", notes);
     f["dt_s"] = shared_scalar(all, "numerics/dt", "The time step [s]", notes);
-    std::string domain = "—";
-    if (!s.runs.empty()) {
-        const RunReader r(s.runs.front().run_path);
-        const auto mm = [&](const char* key) { return 1e3 * r.scalar("scene", key); };
-        if (r.has_scalar("scene", "bed/width") && r.has_scalar("scene", "bed/depth") &&
-            r.has_scalar("scene", "bed/height"))
-            domain = fmt::format("{:.4g} x {:.4g} mm periodic, bed {:.4g} mm high", mm("bed/width"),
-                                 mm("bed/depth"), mm("bed/height"));
-    }
-    f["domain"] = domain;
+    f["domain"] = domain_entry(s.runs);
     f["notes"] = notes;
     return f;
 }

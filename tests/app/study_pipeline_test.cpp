@@ -77,6 +77,7 @@ name = "tiny"
 grain_scale = 2.5
 cone_scale = 0.19
 width = "40 mm"
+min_box_over_2R = 3
 height = "20 mm"
 youngs_modulus = "0.1 GPa"
 speed = "0.1 m/s"
@@ -168,12 +169,19 @@ void expect_study_json_follows_the_contract(const fs::path& dir) {
     EXPECT_EQ(j["fidelity"]["notes"], "the CLI test's study");
     EXPECT_DOUBLE_EQ(j["fidelity"]["grain_scale"].get<double>(), 2.5);
     EXPECT_TRUE(j["fidelity"]["dt_s"].is_number());
+    // min_box_over_2R = 3: the 60 deg cone (2R = 16.3 mm) gets a 48.9 mm box and a bed of its
+    // own; the 30 deg cone's 3 x 2R = 32.6 mm is under the width, so it keeps the 40 mm box.
+    EXPECT_EQ(j["fidelity"]["domain"],
+              "40 x 40 mm periodic, bed 20 mm high (cone30); "
+              "48.91 x 48.91 mm periodic, bed 20 mm high (cone60)");
 
     ASSERT_EQ(j["runs"].size(), 2u);
     for (const json& r : j["runs"]) {
         for (const char* key : kRunKeys) EXPECT_TRUE(r.contains(key)) << r["run"] << ": " << key;
         EXPECT_EQ(r["status"], "complete");
         EXPECT_TRUE(r["D_MALT"].is_number()) << r["run"];
+        const double box = r["cone"] == "cone60" ? 3 * 2 * 0.19 * 42.9e-3 : 40e-3;
+        EXPECT_NEAR(r["box_width_m"].get<double>(), box, 1e-12) << r["run"];
         // The push's largest overlap, in (0, the 5 % guard]: else the run would have stopped.
         ASSERT_TRUE(r["peak_overlap"].is_number()) << r["run"];
         EXPECT_GT(r["peak_overlap"].get<double>(), 0.0);
