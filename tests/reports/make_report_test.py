@@ -97,7 +97,9 @@ class HtmlReport(ReportFixture):
         self.assertEqual((sz["βmeas [deg]"], sz["CI of βmeas [deg]"], sz["SZ"]),
                          ("38.2", "35.0 – 41.5", "attached SZ"))
         cost = self.sections["run-costs"].row("Run", "A-45")
-        self.assertEqual((cost["Particles [–]"], cost["Wall time"]), ("234 567", "25.0 min"))
+        self.assertEqual((cost["Box [mm]"], cost["Particles [–]"], cost["Wall time"]),
+                         ("300", "234 567", "25.0 min"))
+        self.assertEqual(self.sections["run-costs"].row("Run", "B-75")["Box [mm]"], "—")
         force = self.sections["resistive-force"].row("Run", "A-45")
         self.assertEqual(force["KDEM [–]"], "13.51")
 

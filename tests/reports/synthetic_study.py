@@ -36,6 +36,7 @@ def _run(name, material, theta, radius, d_malt, d_ts, beta_meas, ci, sz_found, n
         "particle_steps_per_s": n_particles * n_steps / wall_s, "beta_meas_deg": beta_meas,
         "beta_ci_deg": ci, "sz_found": sz_found, "sz_depth_m": 0.0 if not sz_found else 0.03117,
         "sz_volume_m3": 0.0 if not sz_found else 4.213e-5, "eps": 0.1, "status": "ok",
+        "box_width_m": 0.3,
     }
 
 
@@ -58,6 +59,7 @@ def study_document():
         _run("B-75", "B", 75, 0.0429, 5.5, None, None, None, None, 222222, 1900.0, 32.5, 20.0,
              25.0),
     ]
+    del runs[-1]["box_width_m"]  # a run summary from before the box was recorded
     # The face layer's relative speeds, for one run only: the others are studies analysed
     # before conepen measured them (the keys are optional).
     runs[1]["face_speed_q25"] = 0.4321
