@@ -321,6 +321,25 @@ class PdfReport(ReportFixture):
             self.assertGreater(len(set(grey)), 1, page.name)
             self.assertGreater(off, 0.001, page.name)
 
+    def test_nothing_runs_into_the_right_margin(self):
+        # The right margin is 16 mm (report.css, @page); the running header's right half ends
+        # at its inner edge too. A table wider than the text (an eleven-column table whose
+        # headers do not wrap) spills into it, and WeasyPrint clips it at the paper's edge,
+        # so the outer 12 mm (19 px at 40 dpi), between the top and bottom margins, must be
+        # background on every page.
+        out = pathlib.Path(self.tmp.name) / "margin"
+        out.mkdir()
+        subprocess.run(["pdftoppm", "-r", "40", "-png", str(self.study_dir / "report.pdf"),
+                        str(out / "page")], check=True)
+        for page in sorted(out.glob("page-*.png")):
+            width, height, channels, rows = read_png(page)
+            top, bottom = round(18 / 25.4 * 40), height - round(20 / 25.4 * 40)
+            strip = width - round(12 / 25.4 * 40)
+            ink = sum(1 for row in rows[top:bottom]
+                      for i in range(strip * channels, width * channels, channels)
+                      if row[i] < 200)
+            self.assertEqual(ink, 0, f"{page.name}: {ink} px of ink in the right margin")
+
 
 class BadInput(unittest.TestCase):
     """Each case breaks the synthetic study one way: exit status 2 (3 for missing packages), a
