@@ -18,8 +18,8 @@
 #include "models/penetration_volume.hpp"
 #include "models/tip_shape_factor.hpp"
 #ifdef CONEPEN_HAVE_ANALYSIS
-#include "analysis/analysis_json.hpp"
 #include "analysis/analyze_run.hpp"
+#include "app/analysis_record.hpp"
 #endif
 
 namespace conepen::app {
@@ -129,8 +129,18 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
     j["loglog_slope"] = number(slope.slope);
     j["loglog_slope_se"] = number(slope.standard_error);
 
-    // The stagnant zone: from /analysis when the run has been analysed, else measured here.
-    if (const auto a = read_run_analysis(run_path)) {
+    // The stagnant zone: from /analysis when the run has been analysed, else measured here
+    // and read the same way.
+    std::optional<RunAnalysis> a = read_run_analysis(run_path);
+#ifdef CONEPEN_HAVE_ANALYSIS
+    if (!a) {
+        analysis::AnalysisOptions opt;
+        if (std::isfinite(phi_paper)) opt.phi_paper = phi_paper;
+        opt.phi_measured = phi_measured;
+        a = record_of(analysis::analyze_run(r, opt), FrameStamp{});
+    }
+#endif
+    if (a) {
         const StagnantZoneRecord& sz = a->sz;
         const bool fitted = sz.found && std::isfinite(sz.beta_meas);  // as analysis_json.cpp
         j["eps"] = sz.eps;
@@ -144,26 +154,13 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
                                                         rad_to_deg(sz.beta_ci_hi)})
                                : nlohmann::json();
         if (a->face_layer) {
-            j["face_grains"] = a->face_layer->grains;
+            j["face_grains"] =
+                std::llround(a->face_layer->grains);  // a count, as analyze writes it
             j["face_speed_min"] = number(a->face_layer->speed_min);
             j["face_speed_q25"] = number(a->face_layer->speed_q25);
             j["face_speed_median"] = number(a->face_layer->speed_median);
         }
-        return j;
     }
-#ifdef CONEPEN_HAVE_ANALYSIS
-    analysis::AnalysisOptions opt;
-    if (std::isfinite(phi_paper)) opt.phi_paper = phi_paper;
-    opt.phi_measured = phi_measured;
-    const auto a = analysis::to_json(analysis::analyze_run(r, opt), /*with_grids=*/false);
-    for (const char* key : {"beta_meas_deg", "beta_ci_deg", "sz_found", "sz_status", "sz_depth_m",
-                            "sz_volume_m3", "eps"})
-        if (a.contains(key)) j[key] = a[key];
-    j["face_grains"] = a["face_layer"]["grains"];
-    j["face_speed_min"] = a["face_layer"]["speed_min"];
-    j["face_speed_q25"] = a["face_layer"]["speed_q25"];
-    j["face_speed_median"] = a["face_layer"]["speed_median"];
-#endif
     return j;
 }
 

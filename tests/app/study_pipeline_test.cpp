@@ -340,6 +340,21 @@ TEST(StudyPipeline, AFolderOfRunsReportsThroughAnIndexBuiltFromItsRuns) {
     EXPECT_EQ(j["materials"][0]["name"], "B");
     EXPECT_TRUE(fs::exists(folder / "report.pdf"));
 
+    // The run had no /analysis, so its stagnant zone was measured for the index; once `analyze`
+    // has stored one, the index reads it back: the same keys with the same values.
+    const json fresh = j["runs"][0];
+    EXPECT_TRUE(fresh["sz_found"].is_boolean());
+    EXPECT_EQ(fresh["eps"], 0.1);
+    EXPECT_TRUE(fresh["face_grains"].is_number_integer()) << fresh["face_grains"];
+    ASSERT_EQ(testing::run("-q analyze " + (folder / "one" / "run.h5").string()).status, 0);
+    fs::remove(folder / "study.json");
+    ASSERT_EQ(testing::run("-q report " + folder.string()).status, 0);
+    const json stored = json_of(folder / "study.json")["runs"][0];
+    for (const char* key :
+         {"eps", "sz_found", "sz_status", "sz_depth_m", "sz_volume_m3", "beta_meas_deg",
+          "beta_ci_deg", "face_grains", "face_speed_min", "face_speed_q25", "face_speed_median"})
+        EXPECT_EQ(stored[key], fresh[key]) << key;
+
     // Bad input exits 2: no folder; a study.json the contract refuses (nothing written).
     EXPECT_EQ(testing::run("-q report " + (tmp.path / "none").string()).status, 2);
     const fs::path bad = tmp.path / "bad";
