@@ -8,13 +8,6 @@
 
 namespace conepen::app {
 
-std::string format_duration(double s) {
-    if (!std::isfinite(s) || s < 0) return "--";
-    if (s < 60) return fmt::format("{:.0f} s", s);
-    if (s < 3600) return fmt::format("{:.0f} min {:02.0f} s", std::floor(s / 60), std::fmod(s, 60));
-    return fmt::format("{:.0f} h {:02.0f} min", std::floor(s / 3600), std::fmod(s / 60, 60));
-}
-
 Progress::Progress(std::string task, bool quiet)
     : task_(std::move(task)),
       quiet_(quiet),

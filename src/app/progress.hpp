@@ -5,6 +5,8 @@
 #include <chrono>
 #include <string>
 
+#include "core/duration_text.hpp"
+
 namespace conepen::app {
 
 class Progress {
@@ -24,6 +26,6 @@ private:
     std::chrono::steady_clock::time_point start_, last_;
 };
 
-std::string format_duration(double seconds);
+using conepen::format_duration;  // core/duration_text.hpp
 
 }  // namespace conepen::app

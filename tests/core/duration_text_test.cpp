@@ -1,0 +1,33 @@
+// format_duration rounds to the unit it shows before splitting: no "60 s" in any field.
+#include "core/duration_text.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace conepen {
+namespace {
+
+TEST(DurationText, EachUnitRoundsBeforeItIsSplit) {
+    EXPECT_EQ(format_duration(0), "0 s");
+    EXPECT_EQ(format_duration(42.4), "42 s");
+    EXPECT_EQ(format_duration(59.4), "59 s");
+    EXPECT_EQ(format_duration(59.6), "1 min 00 s");
+    EXPECT_EQ(format_duration(1739.6), "29 min 00 s");  // once "28 min 60 s"
+    EXPECT_EQ(format_duration(1742), "29 min 02 s");
+    EXPECT_EQ(format_duration(3599.4), "59 min 59 s");
+    EXPECT_EQ(format_duration(3599.6), "1 h 00 min");
+    EXPECT_EQ(format_duration(3 * 3600 + 5 * 60 + 29), "3 h 05 min");
+    EXPECT_EQ(format_duration(3 * 3600 + 59 * 60 + 31), "4 h 00 min");
+    EXPECT_EQ(format_duration(1e20), "2.78e+16 h");
+}
+
+TEST(DurationText, NegativeAndNonFiniteSayNothing) {
+    EXPECT_EQ(format_duration(-1), "--");
+    EXPECT_EQ(format_duration(std::nan("")), "--");
+    EXPECT_EQ(format_duration(std::numeric_limits<double>::infinity()), "--");
+}
+
+}  // namespace
+}  // namespace conepen
