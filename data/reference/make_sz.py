@@ -14,7 +14,9 @@ what makes a zone ride with the cone: a rough cone, mu_og = 1 instead of 0.3
 (B_cone60_R7d_rough), and the 75 deg cone, whose face is 15 deg from the horizontal, flatter
 than mu_og = 0.3 can hold a grain on (B_cone75_R7d, and B_cone75_R10d at the reference's
 size); and both B cones at R = 14 d, the paper's R/d for its sharper cones (B_cone60_R14d,
-B_cone75_R14d: 136 389 grains, about half an hour each). Each is pushed with `conepen
+B_cone75_R14d: 136 389 grains, about half an hour each), the 75 deg one also on a bed 5 mm
+deeper whose floor lies below the predicted zone's apex (B_cone75_R14d_deep: 158 387 grains,
+29 minutes). Each is pushed with `conepen
 simulate` (about 37 minutes for the eleven smaller ones on 2 cores, 100 minutes in all, timed
 before the runs shared their beds through `--bed-cache WORK/beds`: scenes that differ only in
 the cone now deposit one bed) and analysed with `conepen analyze --eps E` for
