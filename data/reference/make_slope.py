@@ -2,29 +2,37 @@
 """The z_p^3 law against the cone's size in grains: data/reference/slope/results.json.
 
     python3 data/reference/make_slope.py [--build build] [--work out/slope] [--reuse]
+                                         [--scenes GLOB]
 
 Pushes the cone of every scene in data/reference/slope/ (30 deg: R/d = 4 at three speeds and
 two seeds, R/d = 4 without friction at five seeds and, faster, three, R/d = 10 once; 45 deg:
 R/d = 4 without friction at four seeds; 15 deg: R/d = 4 without friction at four seeds in a
 bed 42 mm deep, about 7 minutes each on one thread; about 55 minutes on 2 cores, 8 of them the
-R/d = 10 bed) with `conepen simulate`, reads each force series with `conepen info --json --series`,
-and fits ln F_z = ln c + n ln(z_p + z_0) by least squares over two windows:
+R/d = 10 bed; R/d = 8 without friction: 30 deg at four seeds, 8 minutes each on one thread,
+and at half the speed once, 16 minutes, 45 deg at four seeds, 4 minutes each: about an hour
+more on one thread) with `conepen simulate`, reads each force series with `conepen info --json
+--series`, and fits ln F_z = ln c + n ln(z_p + z_0) by least squares over two windows:
 
 - z_p tan(Theta) >= d up to base burial: n with z_0 = 0 (the log-log slope on conepen's
   surface z_s) and, with z_0 free (a grid of 0.05 d steps up to 4 d), the origin that makes
   the curve straightest and its n;
 - the continuum window of models/loglog_slope.hpp (z_p tan(Theta) >= 2 d up to burial): n on
   z_p, n on z_p + delta with the grain-scale origin delta = r (1/sin(Theta) - 1) of
-  grain_scale_origin (r the mean grain radius), and the origin z_3 that makes n = 3.
+  grain_scale_origin (r the mean grain radius), and the origin z_3 that makes n = 3; and n on
+  z_p over each quarter of it (four windows of equal width in ln z_p), which shows where in
+  depth n departs from 3 (rows fitted before this key existed lack it).
 
 MALT predicts n = 3 (Eq. 5 of Iikawa & Katsuragi). Also K_DEM = F_z / (rho_g psi g V_p), the
 least-squares ratio over the deepest 80 % of the samples (the D estimator of the README with
 K = 1): MALT's K_phi, which is 1 for phi = 0. Groups of runs that differ only in their seed
 are summarised (mean, standard deviation, standard error of the mean). --reuse keeps run files
-already in the work folder.
+already in the work folder. --scenes (a glob on the scene names, e.g. 'C0_cone30_R8d_*') runs
+and fits only those scenes and keeps the other rows of results.json as they are; the seed
+groups are summarised again over all rows.
 """
 
 import argparse
+import fnmatch
 import json
 import math
 import pathlib
@@ -93,6 +101,12 @@ def origin_for_cube(z, F, lo, hi, d):
     return 0.5 * (a + b) / d
 
 
+def quarter_slopes(z, F, lo, hi):
+    """n on z_p over the four quarters of [lo, hi] in ln z_p, shallowest first."""
+    edges = [lo * (hi / lo) ** (i / 4) for i in range(5)]
+    return [fit(z, F, a, b, 0.0)[0] for a, b in zip(edges, edges[1:])]
+
+
 def fmt_d(x):
     return "not in range" if x is None else f"{x:.2f} d"
 
@@ -131,12 +145,21 @@ def main():
     ap.add_argument("--build", default=str(ROOT / "build"))
     ap.add_argument("--work", default=str(ROOT / "out" / "slope"))
     ap.add_argument("--reuse", action="store_true")
+    ap.add_argument("--scenes", default="*", help="glob on the scene names to run and fit")
     a = ap.parse_args()
     conepen = str(pathlib.Path(a.build) / "conepen")
     work = pathlib.Path(a.work)
     work.mkdir(parents=True, exist_ok=True)
+    out_file = HERE / "slope" / "results.json"
+    kept = {}
+    if a.scenes != "*" and out_file.exists():
+        kept = {r["scene"]: r for r in json.loads(out_file.read_text())["runs"]}
     results = []
     for scene in sorted(HERE.glob("slope/*.toml")):
+        if not fnmatch.fnmatch(scene.stem, a.scenes):
+            if scene.stem in kept:
+                results.append(kept[scene.stem])
+            continue
         run = work / (scene.stem + ".h5")
         if not (a.reuse and run.exists()):
             print("+ conepen simulate", scene.relative_to(ROOT), flush=True)
@@ -158,6 +181,7 @@ def main():
                "grain_origin_d": delta / d,
                "slope_continuum_grain_origin": fit(z, F, c_lo, hi, delta)[0],
                "origin_for_n3_d": origin_for_cube(z, F, c_lo, hi, d),
+               "slope_continuum_quarters": quarter_slopes(z, F, c_lo, hi),
                "K_DEM": k_dem(z, F, theta, R, rho_psi)}
         results.append(row)
         print(f"{scene.stem}: R/d = {R / d:.1f}, {v:g} m/s, window {1e3 * lo:.1f}-{1e3 * hi:.1f} mm: "
@@ -166,10 +190,11 @@ def main():
               f"{' (z_0 at the end of the grid: not determined)' if row['offset_at_grid_end'] else ''}"
               f"; continuum window: n = {row['slope_continuum']:.2f}, "
               f"{row['slope_continuum_grain_origin']:.2f} on z_p + {delta / d:.2f} d, "
-              f"n = 3 at z_0 = {fmt_d(row['origin_for_n3_d'])}",
+              f"n = 3 at z_0 = {fmt_d(row['origin_for_n3_d'])}; by quarter: "
+              + ", ".join(f"{q:.2f}" for q in row["slope_continuum_quarters"]),
               flush=True)
     groups = seed_groups(results)
-    (HERE / "slope" / "results.json").write_text(
+    out_file.write_text(
         json.dumps({"command": "python3 data/reference/make_slope.py", "runs": results,
                     "seed_groups": groups}, indent=1) + "\n")
     for g in groups:

@@ -53,8 +53,10 @@ SlopeFit loglog_slope_between(std::span<const double> z_p, std::span<const doubl
 // r / sin Theta (1.0 d, 0.71 d) overshoots. At 15 deg (four beds, 42 mm deep) the origin is
 // 1.02 +- 0.34 d against delta = 1.43 d: it grows for the sharper cone as delta does (0.4 d is
 // 1.8 standard errors off). With friction the origin is larger and scatters
-// more (Type C at 0.02 m/s: 3.7 d and 1.0 d): delta is for frictionless grains. Theta in
-// (0, pi/2], r > 0, else InputError.
+// more (Type C at 0.02 m/s: 3.7 d and 1.0 d): delta is for frictionless grains. And it is
+// for R = 4 d: at R = 8 d (four beds each, 0.04 m/s) the origin is 0.76 +- 0.02 d at 30 deg
+// and 0.72 +- 0.04 d at 45 deg, so it grows with the cone, and on z_p + delta the 45 deg cone
+// gives n = 2.69 +- 0.05. Theta in (0, pi/2], r > 0, else InputError.
 double grain_scale_origin(double half_angle, double mean_radius);
 
 // Where the continuum picture behind n = 3 can hold for a cone of half-angle Theta and base

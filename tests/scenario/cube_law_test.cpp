@@ -15,7 +15,11 @@
 // grain-scale origin: an exact (z_p + delta)^3 fitted against z_p over this window gives 2.72.
 // A sharper cone does not lift n on z_p: the 15 deg cone's window lies twice as deep in grains
 // (7.5-15 d), but its origin grows too (four beds of data/reference/slope/C0_cone15_R4d_s*:
-// n = 2.74 +- 0.16 on z_p, 3.11 +- 0.18 on z_p + delta with delta = 1.43 d).
+// n = 2.74 +- 0.16 on z_p, 3.11 +- 0.18 on z_p + delta with delta = 1.43 d). Nor does a
+// cone twice as large in grains (R = 8 d, four beds each of data/reference/slope/
+// C0_cone*_R8d_s*, 0.04 m/s): n on z_p is 2.71 +- 0.01 at 30 deg and 2.56 +- 0.04 at 45 deg,
+// and there delta is too small an origin (n = 2.69 +- 0.05 on z_p + delta at 45 deg). So this
+// test holds delta to the size it was measured at, R = 4 d; README ("Models") has the rest.
 //
 // Measured (python3 data/reference/make_slope.py, the cone on the box's centre line): n on
 // z_p + delta 3.02 +- 0.19 (SD) over five beds at 30 deg (2.85-3.30), 2.89 +- 0.18 over four
