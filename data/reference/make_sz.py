@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """beta_meas against the settings that buy speed: data/reference/sz/results.json.
 
-    python3 data/reference/make_sz.py [--build build] [--work out/sz] [--reuse]
+    python3 data/reference/make_sz.py [--build build] [--work out/sz] [--reuse] [--scenes GLOB]
 
 The quick study's cones are one or two grains wide at burial and form no stagnant zone, so the
 ladder of make_speed_error.py has no beta_meas. This script measures it where there is one:
@@ -26,10 +26,13 @@ of a rung of the reference's material, cone angle and cone friction is |beta_mea
 beta_meas,ref| at the same E, next to the reference's interval (other runs are not compared). Each run also records its face layer (the grains on the cone's face, where a zone
 starts: the smallest, lower-quartile and median |v - v_cone| / |v_cone|), which does not
 depend on E.
---reuse keeps run files already in the work folder.
+--reuse keeps run files already in the work folder. --scenes (a glob on the scene names, e.g.
+'?_cone75_R10d') runs and analyses only those scenes and keeps the other rows of results.json
+as they are (the reference's row among them, unless the glob names it).
 """
 
 import argparse
+import fnmatch
 import json
 import pathlib
 import subprocess
@@ -63,10 +66,19 @@ def main():
     ap.add_argument("--build", default=str(ROOT / "build"))
     ap.add_argument("--work", default=str(ROOT / "out" / "sz"))
     ap.add_argument("--reuse", action="store_true")
+    ap.add_argument("--scenes", default="*", help="glob on the scene names to run and analyse")
     a = ap.parse_args()
     conepen = str(pathlib.Path(a.build) / "conepen")
+    out_file = HERE / "sz" / "results.json"
+    kept = {}
+    if a.scenes != "*" and out_file.exists():
+        kept = json.loads(out_file.read_text())["runs"]
     rows = {}
     for scene in sorted(HERE.glob("sz/*.toml")):
+        if not fnmatch.fnmatch(scene.stem, a.scenes):
+            if scene.stem in kept:
+                rows[scene.stem] = kept[scene.stem]
+            continue
         run = pathlib.Path(a.work) / scene.stem / "run.h5"
         run.parent.mkdir(parents=True, exist_ok=True)
         if not (a.reuse and run.exists()):
@@ -109,7 +121,7 @@ def main():
               f"{row['face_grains']} grains at {row['face_speed_q25']:.2f} (quartile), "
               f"{row['face_speed_median']:.2f} (median); " + "; ".join(cells),
               flush=True)
-    (HERE / "sz" / "results.json").write_text(json.dumps(
+    out_file.write_text(json.dumps(
         {"command": "python3 data/reference/make_sz.py", "reference": REFERENCE,
          "beta_pred_deg": ref[0]["beta_pred_deg"], "runs": rows}, indent=1) + "\n")
 
