@@ -16,19 +16,21 @@ than mu_og = 0.3 can hold a grain on (B_cone75_R7d, and B_cone75_R10d at the ref
 size); and both B cones at R = 14 d, the paper's R/d for its sharper cones (B_cone60_R14d,
 B_cone75_R14d: 136 389 grains, about half an hour each), the 75 deg one also on a bed 5 mm
 deeper whose floor lies below the predicted zone's apex (B_cone75_R14d_deep: 158 387 grains,
-29 minutes). Each is pushed with `conepen
-simulate` (about 37 minutes for the eleven smaller ones on 2 cores, 100 minutes in all, timed
-before the runs shared their beds through `--bed-cache WORK/beds`: scenes that differ only in
-the cone now deposit one bed) and analysed with `conepen analyze --eps E` for
+29 minutes); and the 75 deg cone at R = 10 d for the other materials (A/C/D_cone75_R10d, about
+17 minutes together), so that every material has a beta_meas to set against its beta_pred.
+Each is pushed with `conepen simulate` (about 37 minutes for the eleven smaller ones on 2 cores,
+about 130 with the three at R = 14 d, timed before the runs shared their beds through
+`--bed-cache WORK/beds`: scenes that differ only in the cone now deposit one bed; the three R =
+10 d rungs of A, C and D, timed with it, add 17) and analysed with `conepen analyze --eps E` for
 E = 0.1, 0.2, 0.3, 0.4 (grains moving with the cone within E of its speed form the zone). Its
-summary.json gives the zone's size and beta_meas with its 95 % interval at each E; the error
-of a rung of the reference's material, cone angle and cone friction is |beta_meas -
-beta_meas,ref| at the same E, next to the reference's interval (other runs are not compared). Each run also records its face layer (the grains on the cone's face, where a zone
-starts: the smallest, lower-quartile and median |v - v_cone| / |v_cone|), which does not
-depend on E.
---reuse keeps run files already in the work folder. --scenes (a glob on the scene names, e.g.
-'?_cone75_R10d') runs and analyses only those scenes and keeps the other rows of results.json
-as they are (the reference's row among them, unless the glob names it).
+summary.json gives the zone's size and beta_meas with its 95 % interval at each E; the error of
+a rung of the reference's material, cone angle and cone friction is |beta_meas - beta_meas,ref|
+at the same E, next to the reference's interval (other runs are not compared). Each run also
+records its face layer (the grains on the cone's face, where a zone starts: the smallest,
+lower-quartile and median |v - v_cone| / |v_cone|), which does not depend on E. --reuse keeps
+run files already in the work folder. --scenes (a glob on the scene names, e.g.
+'[ACD]_cone75_R10d') runs and analyses only those scenes and keeps the other rows of
+results.json as they are (the reference's row among them, unless the glob names it).
 """
 
 import argparse
