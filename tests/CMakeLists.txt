@@ -55,6 +55,9 @@ conepen_test_suite(app conepen_core conepen_io)
 if(TARGET app_tests)
   add_dependencies(app_tests conepen)
   target_compile_definitions(app_tests PRIVATE CONEPEN_EXE="$<TARGET_FILE:conepen>")
+  # study_file_test.cpp reads study files the way `conepen study` does.
+  target_sources(app_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app/study_file.cpp)
+  target_include_directories(app_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 endif()
 
 foreach(extra reports fuzz)

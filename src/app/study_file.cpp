@@ -37,6 +37,17 @@ std::string toml_string(const std::string& s) {
     return out + "\"";
 }
 
+// The E that `material` is simulated with: its [fidelity.by_material.<name>] entry if it has
+// one, else the fidelity's (nullopt: Table 1's, from the material file).
+std::optional<double> youngs_for(const std::optional<ConfigTable>& by_material,
+                                 const std::string& material, std::optional<double> fidelity) {
+    if (!by_material || !by_material->has(material)) return fidelity;
+    const ConfigTable own = by_material->table(material);
+    const auto e = own.optional_quantity("youngs_modulus", dim::pressure, Range::positive());
+    own.reject_unknown();
+    return e ? e : fidelity;
+}
+
 }  // namespace
 
 StudySpec load_study(const std::string& path) {
@@ -80,12 +91,15 @@ StudySpec load_study(const std::string& path) {
     const double pile_rate =
         f.quantity_or("sandpile_pour_rate", dim::none, Range::left_open(0.0, 1000.0), 8.0);
     f.string_or("notes", "");
+    const std::optional<ConfigTable> by_material = f.optional_table("by_material");
     f.reject_unknown();
     t.reject_unknown();
     st.fidelity_toml = f.dump();
 
     for (const auto& m : materials) {
         const std::string mfile = resolve(t, "materials", m, "materials");
+        const std::optional<double> material_youngs =
+            youngs_for(by_material, fs::path(mfile).stem().string(), youngs);
         if (pile_grains > 0) {
             StudyRun pile;
             pile.material = fs::path(mfile).stem().string();
@@ -95,7 +109,7 @@ StudySpec load_study(const std::string& path) {
                              st.fidelity_name);
             s += fmt::format("name = {}\nkind = \"sandpile\"\n\n[material]\nfrom = {}\n",
                              toml_string(pile.name), toml_string(mfile));
-            if (youngs) s += fmt::format("youngs_modulus = {:.17g}\n", *youngs);
+            if (material_youngs) s += fmt::format("youngs_modulus = {:.17g}\n", *material_youngs);
             s += fmt::format("\n[bed]\ngrain_scale = {:.17g}\n", pile_scale);
             s += fmt::format("\n[sandpile]\ngrains = {}\npour_rate = {:.17g}\n", pile_grains,
                              pile_rate);
@@ -120,7 +134,7 @@ StudySpec load_study(const std::string& path) {
                              st.fidelity_name);
             s += fmt::format("name = {}\nkind = \"penetration\"\n\n[material]\nfrom = {}\n",
                              toml_string(run.name), toml_string(mfile));
-            if (youngs) s += fmt::format("youngs_modulus = {:.17g}\n", *youngs);
+            if (material_youngs) s += fmt::format("youngs_modulus = {:.17g}\n", *material_youngs);
             s += fmt::format("\n[bed]\nwidth = {:.17g}\nheight = {:.17g}\ngrain_scale = {:.17g}\n",
                              box, height, grain_scale);
             s += fmt::format("\n[bed.preparation]\nfriction = {:.17g}\n", prep);
@@ -138,6 +152,8 @@ StudySpec load_study(const std::string& path) {
             st.runs.push_back(std::move(run));
         }
     }
+    // An entry for a material the study does not run is a typo, not a no-op.
+    if (by_material) by_material->reject_unknown();
     return st;
 }
 
