@@ -143,8 +143,9 @@ json shared_scalar(const std::vector<IndexedRun>& runs, const std::string& key,
     }
     if (!(lo <= hi)) return json();
     if (hi - lo <= 1e-9 * std::abs(hi)) return lo;
-    notes += fmt::format("{}{} differs between the runs: {:.4g} to {:.4g}.",
-                         notes.empty() ? "" : " ", what, lo, hi);
+    // A sentence of its own after the study's notes, which may not end in a full stop.
+    const char* sep = notes.empty() ? "" : notes.back() == '.' ? " " : ". ";
+    notes += fmt::format("{}{} differs between the runs: {:.4g} to {:.4g}.", sep, what, lo, hi);
     return json();
 }
 
