@@ -197,7 +197,8 @@ SZ_RUN = record(grains=number, R_over_d=number, speed_m_s=number, wall_s=or_null
                 by_eps=list_of(SZ_AT_EPS), face_speed_q25=optional(number),
                 face_speed_median=optional(number))
 
-SZ_LADDER = record(reference=text, command=text, runs=mapping_of(SZ_RUN))
+SZ_LADDER = record(reference=text, command=text, runs=mapping_of(SZ_RUN),
+                   failed=optional(mapping_of(text), {}))
 
 FIGURES = record(force_depth=mapping_of(text_or_null), deviation=text_or_null,
                  sandpiles=text_or_null, sections=mapping_of(text_or_null),

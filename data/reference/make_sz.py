@@ -17,7 +17,10 @@ size); and both B cones at R = 14 d, the paper's R/d for its sharper cones (B_co
 B_cone75_R14d: 136 389 grains, about half an hour each), the 75 deg one also on a bed 5 mm
 deeper whose floor lies below the predicted zone's apex (B_cone75_R14d_deep: 158 387 grains,
 29 minutes); and the 75 deg cone at R = 10 d for the other materials (A/C/D_cone75_R10d, about
-17 minutes together), so that every material has a beta_meas to set against its beta_pred.
+17 minutes together), so that every material has a beta_meas to set against its beta_pred,
+and at R = 7 d (A/C/D_cone75_R7d), where it is 2-3 times cheaper; and the quick study's own
+75 deg scenes pushed 3 d past burial on a shaft (?_cone75_quick_deep, about a minute
+together), which ask whether depth alone gives a zone at the quick study's size.
 Each is pushed with `conepen simulate` (about 37 minutes for the eleven smaller ones on 2 cores,
 about 130 with the three at R = 14 d, timed before the runs shared their beds through
 `--bed-cache WORK/beds`: scenes that differ only in the cone now deposit one bed; the three R =
@@ -30,13 +33,16 @@ records its face layer (the grains on the cone's face, where a zone starts: the 
 lower-quartile and median |v - v_cone| / |v_cone|), which does not depend on E. --reuse keeps
 run files already in the work folder. --scenes (a glob on the scene names, e.g.
 '[ACD]_cone75_R10d') runs and analyses only those scenes and keeps the other rows of
-results.json as they are (the reference's row among them, unless the glob names it).
+results.json as they are (the reference's row among them, unless the glob names it). A rung
+whose push stops (the overlap guard, an instability) is a result too: its reason goes into
+results.json's "failed" and the other rungs go on.
 """
 
 import argparse
 import fnmatch
 import json
 import pathlib
+import shutil
 import subprocess
 import sys
 
@@ -63,6 +69,24 @@ def analyse(conepen, run, eps):
             "beta_fit_status": s["beta_fit_status"], "beta_pred_deg": s["beta_pred_deg"]}
 
 
+def simulate(conepen, scene, run, beds):
+    """Pushes `scene` into `run`; None, or the reason conepen gives for stopping."""
+    print("+ conepen simulate", scene.relative_to(ROOT), flush=True)
+    # A checkpoint of an earlier attempt would make simulate refuse: this run starts over.
+    checkpoint = run.with_name(run.name + ".checkpoint")
+    if checkpoint.exists():
+        shutil.rmtree(checkpoint)
+        print(f"  (removed the earlier attempt's {checkpoint})", flush=True)
+    p = subprocess.run([conepen, "--quiet", "simulate", str(scene), "-o", str(run),
+                        "--bed-cache", str(beds)], stderr=subprocess.PIPE, text=True)
+    sys.stderr.write(p.stderr)
+    if p.returncode == 0:
+        return None
+    lines = [l for l in p.stderr.splitlines() if l.strip()]
+    said = [l for l in lines if l.startswith("conepen: failed:")]
+    return (said or lines or [f"exit status {p.returncode}"])[0].removeprefix("conepen: failed: ")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--build", default=str(ROOT / "build"))
@@ -72,22 +96,25 @@ def main():
     a = ap.parse_args()
     conepen = str(pathlib.Path(a.build) / "conepen")
     out_file = HERE / "sz" / "results.json"
-    kept = {}
+    kept, kept_failed = {}, {}
     if a.scenes != "*" and out_file.exists():
-        kept = json.loads(out_file.read_text())["runs"]
-    rows = {}
+        old = json.loads(out_file.read_text())
+        kept, kept_failed = old["runs"], old.get("failed", {})
+    rows, failed = {}, {}
     for scene in sorted(HERE.glob("sz/*.toml")):
         if not fnmatch.fnmatch(scene.stem, a.scenes):
             if scene.stem in kept:
                 rows[scene.stem] = kept[scene.stem]
+            elif scene.stem in kept_failed:
+                failed[scene.stem] = kept_failed[scene.stem]
             continue
         run = pathlib.Path(a.work) / scene.stem / "run.h5"
         run.parent.mkdir(parents=True, exist_ok=True)
         if not (a.reuse and run.exists()):
-            print("+ conepen simulate", scene.relative_to(ROOT), flush=True)
-            if subprocess.run([conepen, "--quiet", "simulate", str(scene), "-o", str(run),
-                               "--bed-cache", str(pathlib.Path(a.work) / "beds")]).returncode:
-                sys.exit(f"conepen simulate {scene} failed")
+            reason = simulate(conepen, scene, run, pathlib.Path(a.work) / "beds")
+            if reason:
+                failed[scene.stem] = reason
+                continue
         j = info(conepen, run)
         sc, prov = j["scene"], j.get("provenance", {})
         by_eps = [analyse(conepen, run, e) for e in EPS]
@@ -123,9 +150,12 @@ def main():
               f"{row['face_grains']} grains at {row['face_speed_q25']:.2f} (quartile), "
               f"{row['face_speed_median']:.2f} (median); " + "; ".join(cells),
               flush=True)
+    for name, reason in failed.items():
+        print(f"{name}: stopped: {reason}", flush=True)
     out_file.write_text(json.dumps(
         {"command": "python3 data/reference/make_sz.py", "reference": REFERENCE,
-         "beta_pred_deg": ref[0]["beta_pred_deg"], "runs": rows}, indent=1) + "\n")
+         "beta_pred_deg": ref[0]["beta_pred_deg"], "runs": rows, "failed": failed},
+        indent=1) + "\n")
 
 
 if __name__ == "__main__":
