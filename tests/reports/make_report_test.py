@@ -199,6 +199,9 @@ class HtmlReport(ReportFixture):
         self.assertIn("face layer 0.35 (quartile), 0.47 (median)", text)
         self.assertEqual(text.count("(quartile)"), 1)
         self.assertIn("python3 data/reference/make_sz.py", text)
+        # The cones' sizes from the runs, and the rung that stopped, with its reason.
+        self.assertIn("On cones 10 grains in radius, pushed past burial", text)
+        self.assertIn("D_jam: unstable at step 100641", text)
 
     def test_benchmark_states_both_speed_ups(self):
         costs = self.sections["run-costs"]

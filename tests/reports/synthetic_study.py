@@ -144,7 +144,9 @@ def study_document():
                            "by_eps": [
                                {"eps": 0.4, "sz_grains": 236, "beta_meas_deg": 47.16,
                                 "beta_ci_deg": [30.85, 50.41], "beta_fit_points": 14,
-                                "beta_pred_deg": 32.5, "error_deg": 7.15}]}}},
+                                "beta_pred_deg": 32.5, "error_deg": 7.15}]}},
+            "failed": {"D_jam": "unstable at step 100641: overlap of grain 16589 is 15 % of the "
+                                "smaller radius (limit 15 %)"}},
     }
 
 
