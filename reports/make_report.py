@@ -74,6 +74,8 @@ copy in study.json). SI units, angles in degrees:
    particle_steps_per_s, beta_meas_deg, sz_depth_m, sz_volume_m3, eps: num,
    beta_ci_deg: null | [num, num], sz_found: true | false | null, status: str,
    peak_overlap: num? (largest contact overlap of the push / smaller radius),
+   f_theta: num? (the model's f(Theta)), sz_virtual_mass_factor: num? (f_SZ, the measured zone
+   as virtual mass), beta_eff_deg: num? (the half-angle of that volume's cone),
    box_width_m: num? (the periodic box's width)}
 """
 

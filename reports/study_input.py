@@ -159,6 +159,8 @@ RUN = record(run=text, material=text, cone=text, beta_ci_deg=or_null(list_of(num
              sz_found=flag, status=text, peak_overlap=optional(number),
              face_speed_q25=optional(number), face_speed_median=optional(number),
              sz_grains=optional(number), box_width_m=optional(number),
+             f_theta=optional(number), sz_virtual_mass_factor=optional(number),
+             beta_eff_deg=optional(number),
              **{k: number for k in RUN_NUMBERS})
 
 SPEED_ERROR_ROW = record(setting=text, wall_s=number, particle_steps=number, err_D_MALT=number,

@@ -64,6 +64,7 @@ json to_json(const StagnantZone& sz) {
     j["sz_depth_m"] = sz.found ? sz.depth : 0.0;
     j["sz_max_radius_m"] = sz.found ? sz.max_radius : 0.0;
     j["sz_volume_m3"] = sz.volume;
+    j["sz_grain_volume_m3"] = sz.grain_volume;
     j["sz_region_status"] = sz.found ? to_string(sz.region) : "no SZ grains";
     const bool fitted = sz.found && sz.beta.status == BetaFitStatus::ok;
     j["beta_fit_status"] = sz.found ? to_string(sz.beta.status) : "no SZ grains";

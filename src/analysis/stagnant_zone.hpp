@@ -35,6 +35,7 @@ struct StagnantZone {
     double depth = 0.0;          // deepest SZ grain centre below the tip (< 0: above it) [m]
     double max_radius = 0.0;     // largest r of an SZ grain centre [m]
     double volume = 0.0;         // of the region, by Pappus [m^3]; 0 without a region
+    double grain_volume = 0.0;   // of the SZ grains themselves, sum of 4/3 pi r^3 [m^3]
     RegionStatus region = RegionStatus::too_few_points;
     std::vector<double> boundary_r, boundary_z;  // outer boundary, r >= 0 [m]
     BetaFit beta;

@@ -16,6 +16,7 @@ static StagnantZoneRecord record_of(const analysis::StagnantZone& sz) {
     r.depth = sz.found ? sz.depth : 0.0;
     r.max_radius = sz.found ? sz.max_radius : 0.0;
     r.volume = sz.volume;
+    r.grain_volume = sz.grain_volume;
     if (sz.found && sz.beta.status == analysis::BetaFitStatus::ok) {
         r.beta_meas = sz.beta.beta;
         r.beta_ci_lo = sz.beta.ci_lo;

@@ -15,6 +15,7 @@
 
 #include "app/analysis_record.hpp"
 #include "app/commands.hpp"
+#include "app/run_summary.hpp"
 #include "app/sandpile_run.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
@@ -54,8 +55,8 @@ using nlohmann::json;
 
 // The summary.json keys of an analysis (SI, angles in degrees); beta_pred_deg uses the
 // paper's phi, beta_pred_measured_phi_deg the measured one.
-json summary_of(const analysis::AnalysisResult& r, double wall_s) {
-    const json j = analysis::to_json(r, /*with_grids=*/false);
+json summary_of(const analysis::AnalysisResult& r, double radius, double psi, double wall_s) {
+    json j = analysis::to_json(r, /*with_grids=*/false);
     json s;
     for (const char* key : {"eps", "sz_found", "sz_status", "sz_grains", "sz_depth_m",
                             "sz_max_radius_m", "sz_volume_m3", "beta_meas_deg", "beta_ci_deg",
@@ -69,6 +70,11 @@ json summary_of(const analysis::AnalysisResult& r, double wall_s) {
         s["beta_pred_measured_phi_deg"] = j["beta_pred_deg"]["measured_phi"];
         s["sz_expected_measured_phi"] = j["sz_expected"]["measured_phi"];
     }
+    s["sz_grain_volume_m3"] = j["sz_grain_volume_m3"];
+    s.update(virtual_mass_keys(r.sz.grain_volume, psi, r.theta, radius, r.tip_depth));
+    for (json& e : j["by_eps"])
+        e.update(virtual_mass_keys(e["sz_grain_volume_m3"].get<double>(), psi, r.theta, radius,
+                                   r.tip_depth));
     s["sz_by_eps"] = j["by_eps"];
     const json& face = j["face_layer"];
     s["face_grains"] = face["grains"];
@@ -145,7 +151,7 @@ int analyze(const AnalyzeArgs& args, const GlobalOptions& g) {
     json summary;
     FrameStamp last;
     analysis::AnalysisResult r;
-    double wall_s = 0.0;
+    double wall_s = 0.0, radius = 0.0, psi = 0.0;
     {
         const RunReader run(args.run);  // InputError (exit 2) unless complete
         if (!std::isnan(args.window_depth_mm)) {
@@ -165,10 +171,12 @@ int analyze(const AnalyzeArgs& args, const GlobalOptions& g) {
         last = *it;
         const auto t0 = std::chrono::steady_clock::now();
         r = analysis::analyze_run(run, o, last.name);
+        radius = run.scalar("scene", "intruder/radius");
+        psi = run.scalar("bed", "psi_bulk");
         wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
     write_run_analysis(args.run, record_of(r, last));
-    json fresh = summary_of(r, wall_s);
+    json fresh = summary_of(r, radius, psi, wall_s);
     if (!r.measured_phi.phi) {  // keys of an earlier analysis with a measured phi go stale
         summary.erase("beta_pred_measured_phi_deg");
         summary.erase("sz_expected_measured_phi");
@@ -193,6 +201,12 @@ int analyze(const AnalyzeArgs& args, const GlobalOptions& g) {
     else
         fmt::print("beta_meas  none ({})\n",
                    r.sz.found ? analysis::to_string(r.sz.beta.status) : "no attached SZ");
+    const json vm = fresh["sz_virtual_mass_factor"];
+    if (vm.is_number())
+        fmt::print(
+            "f_SZ       {:.3f}: cone and zone together, over the buried cone's volume "
+            "(beta_eff = {:.1f} deg, the cone on R_p of that volume)\n",
+            vm.get<double>(), fresh["beta_eff_deg"].get<double>());
     if (r.face.grains > 0)
         fmt::print(
             "face       {} grains on the face, |v - v_cone| / |v_cone|: min {:.2f} (an SZ "

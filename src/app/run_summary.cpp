@@ -17,6 +17,7 @@
 #include "models/loglog_slope.hpp"
 #include "models/penetration_volume.hpp"
 #include "models/tip_shape_factor.hpp"
+#include "models/virtual_mass.hpp"
 #ifdef CONEPEN_HAVE_ANALYSIS
 #include "analysis/analyze_run.hpp"
 #include "app/analysis_record.hpp"
@@ -27,6 +28,19 @@ namespace conepen::app {
 namespace {
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 }  // namespace
+
+nlohmann::json virtual_mass_keys(double grain_volume, double psi, double theta, double radius,
+                                 double tip_depth) {
+    nlohmann::json j = {{"sz_virtual_mass_factor", nullptr}, {"beta_eff_deg", nullptr}};
+    if (!(tip_depth > 0.0) || !std::isfinite(tip_depth) || !(grain_volume >= 0.0) ||
+        !std::isfinite(grain_volume) || !(psi > 0.0 && psi <= 1.0))
+        return j;
+    const models::VirtualMass v =
+        models::sz_virtual_mass(grain_volume / psi, theta, radius, tip_depth);
+    j["sz_virtual_mass_factor"] = v.factor;
+    j["beta_eff_deg"] = rad_to_deg(v.beta_eff);
+    return j;
+}
 
 void write_json_file(const std::string& path, const nlohmann::json& j) {
     const std::string partial = path + ".partial";
@@ -148,6 +162,8 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
         j["sz_status"] = sz.status;
         j["sz_depth_m"] = sz.found ? number(sz.depth) : nlohmann::json(0.0);
         j["sz_volume_m3"] = number(sz.volume);
+        j.update(virtual_mass_keys(sz.grain_volume, r.scalar("bed", "psi_bulk"), theta, radius,
+                                   a->tip_depth));
         j["beta_meas_deg"] = fitted ? number(rad_to_deg(sz.beta_meas)) : nlohmann::json();
         j["beta_ci_deg"] = fitted && std::isfinite(sz.beta_ci_lo) && std::isfinite(sz.beta_ci_hi)
                                ? nlohmann::json::array({rad_to_deg(sz.beta_ci_lo),

@@ -16,6 +16,13 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
                            const std::string& material, const std::string& cone,
                            std::optional<double> phi_measured = std::nullopt);
 
+// The stagnant zone's virtual mass (models/virtual_mass.hpp) as summary.json keys: the zone's
+// grains (grain_volume [m^3]) as bed of packing psi, sz_virtual_mass_factor (f_SZ) and
+// beta_eff_deg; both null where the tip depth, psi or the grain volume is not a number (a run
+// without z_p, a file analysed before grain volumes were kept).
+nlohmann::json virtual_mass_keys(double grain_volume, double psi, double theta, double radius,
+                                 double tip_depth);
+
 // Writes JSON to PATH.partial, then renames it into place.
 void write_json_file(const std::string& path, const nlohmann::json& j);
 

@@ -39,6 +39,7 @@ void write_sz(hid_t loc, const std::string& path, const StagnantZoneRecord& s,
     h5::write_scalar(id, "depth", s.depth, "m");
     h5::write_scalar(id, "max_radius", s.max_radius, "m");
     h5::write_scalar(id, "volume", s.volume, "m^3");
+    h5::write_scalar(id, "grain_volume", s.grain_volume, "m^3");
     h5::write_scalar(id, "beta_meas", s.beta_meas, "rad");
     h5::write_doubles(id, "beta_ci", {s.beta_ci_lo, s.beta_ci_hi}, 1, "rad");
     h5::write_scalar(id, "beta_points", s.beta_points, "1");
@@ -139,6 +140,7 @@ StagnantZoneRecord read_sz(hid_t loc, const std::string& path) {
     s.depth = scalar(id, "depth");
     s.max_radius = scalar(id, "max_radius");
     s.volume = scalar(id, "volume");
+    s.grain_volume = optional_scalar(id, "grain_volume").value_or(std::nan(""));
     s.beta_meas = scalar(id, "beta_meas");
     const std::vector<double> ci = h5::read_doubles(id, "beta_ci");
     if (ci.size() == 2) {

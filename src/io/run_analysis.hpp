@@ -11,7 +11,9 @@
 //                             tip_depth [m]
 //     sz/                     the stagnant zone at eps (the layout of one SZ record):
 //                               eps [1], found [1] (0 or 1), grains [1], depth [m] (deepest SZ
-//                               grain below the tip), max_radius [m], volume [m^3],
+//                               grain below the tip), max_radius [m], volume [m^3] (of the
+//                               region), grain_volume [m^3] (of the SZ grains; absent in
+//                               files analysed before it),
 //                               beta_meas [rad] (NaN without a fit), beta_ci [rad] (lo, hi),
 //                               beta_points [1], boundary [m] (N x 2: r, z', the outer boundary
 //                               of the SZ region at r >= 0); attrs status ("attached SZ" or
@@ -76,7 +78,8 @@ struct StagnantZoneRecord {
     double grains = 0.0;              // [1]
     double depth = 0.0;               // deepest SZ grain centre below the tip [m]
     double max_radius = 0.0;          // [m]
-    double volume = 0.0;              // [m^3]
+    double volume = 0.0;              // of the region [m^3]
+    double grain_volume = std::nan("");  // of the SZ grains [m^3], NaN in older files
     double beta_meas = std::nan("");  // [rad], NaN without a fit
     double beta_ci_lo = std::nan(""), beta_ci_hi = std::nan("");  // [rad]
     double beta_points = 0.0;                                     // flank points fitted [1]

@@ -8,6 +8,7 @@
 #include "analysis/frame_analysis.hpp"
 #include "analysis/synthetic_bed.hpp"
 #include "core/units.hpp"
+#include "models/virtual_mass.hpp"
 
 namespace conepen::analysis {
 namespace {
@@ -66,6 +67,43 @@ TEST(StagnantZone, DepthAndVolumeMatchTheSzCone) {
     std::printf("SZ volume %.5g m^3, exact %.5g m^3; depth %.4g m, apex %.4g m below the tip\n",
                 r.sz.volume, v_exact, r.sz.depth, -bed.sz_apex_z);
     EXPECT_NEAR(r.sz.volume, v_exact, 0.03 * v_exact);
+}
+
+TEST(StagnantZone, GrainsOfTheSzConeAreItsVirtualMass) {
+    // The SZ grains are the lattice sites inside the SZ cone but outside the intruder, whose
+    // face keeps every centre d/2 away (synthetic_bed.hpp). At the lattice's packing (fcc,
+    // pi / (3 sqrt 2)) they fill the zone's volume V less that layer, A_face d/2 with A_face =
+    // pi r_s z_p / cos Theta the face below the waterline: the virtual mass counts the grains
+    // that ride, not the gap they leave at the face (models/virtual_mass.hpp). The tip sits above
+    // base burial, so the wetted radius is the waterline's, r_s = z_p tan Theta.
+    const BedSpec spec;
+    const Bed bed = make_bed(spec);
+    const AnalysisResult r = analyze_frames({&bed.frame, 1}, bed.cone, bed.box, spec.d, sz_only());
+    ASSERT_TRUE(r.sz.found);
+    const double psi_fcc = kPi / (3.0 * std::sqrt(2.0));
+    const double v_exact = kPi * bed.waterline_r * bed.waterline_r * -bed.sz_apex_z / 3.0;
+    const double grain_mass = std::pow(spec.d, 3) * kPi / 6.0 * static_cast<double>(r.sz.grains);
+    EXPECT_NEAR(r.sz.grain_volume, grain_mass, 1e-12 * grain_mass);  // one diameter here
+    const models::VirtualMass vm = models::sz_virtual_mass(r.sz.grain_volume / psi_fcc, spec.theta,
+                                                           spec.radius, spec.tip_depth);
+    const double face_layer =
+        kPi * bed.waterline_r * spec.tip_depth / std::cos(spec.theta) * 0.5 * spec.d;
+    std::printf(
+        "SZ grains at fcc packing %.5g m^3; zone %.5g m^3, less the face layer %.5g "
+        "m^3: f_SZ = %.4f, beta_eff = %.3f deg\n",
+        r.sz.grain_volume / psi_fcc, v_exact, v_exact - face_layer, vm.factor,
+        rad_to_deg(vm.beta_eff));
+    EXPECT_NEAR(vm.wetted_radius, bed.waterline_r, 1e-12);
+    // Sites on the zone's flank are in or out with the jitter: the count scatters by about
+    // sqrt(sites within the jitter of the flank), ~0.3 % of V here (measured: 0.5 % off).
+    // 1.5 % holds it; the face layer is 8.7 % of V.
+    EXPECT_NEAR(r.sz.grain_volume / psi_fcc, v_exact - face_layer, 0.015 * v_exact);
+    // So f_SZ and beta_eff sit below f(Theta) = tan 60 / tan 30 = 3 and above 30 deg by that
+    // layer: f_SZ = 1 + (V - A_face d/2) / V_c = 2.83 here, 1.4 deg above 30 in beta_eff.
+    const double f_expected = 1.0 + (v_exact - face_layer) / vm.cone_volume;
+    EXPECT_NEAR(vm.factor, f_expected, 0.015 * v_exact / vm.cone_volume);
+    EXPECT_GT(rad_to_deg(vm.beta_eff), 30.0);
+    EXPECT_LT(rad_to_deg(vm.beta_eff), 32.0);
 }
 
 TEST(StagnantZone, BedAtRestReportsNoAttachedSz) {

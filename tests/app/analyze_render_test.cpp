@@ -2,6 +2,7 @@
 // ~3 s): analyze writes /analysis (units on every dataset) and merges summary.json, refuses an
 // incomplete run with exit status 2 and leaves it untouched; render works with DISPLAY unset and
 // writes PNGs of the expected size that show red and blue grains, not a uniform (black) image.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <sys/wait.h>
@@ -150,9 +151,9 @@ TEST_F(AnalyzeRender, AnalyzeWritesAnalysisWithUnitsAndMergesSummary) {
     EXPECT_EQ(reader.frame_names().size(), frames);
     EXPECT_FALSE(fs::exists(run_file.string() + ".partial"));
     const UnitsCheck units = check_units(run_file);
-    // 7 top-level scalars (both phi and both beta_pred), 6 of the window, 10 per SZ record
+    // 7 top-level scalars (both phi and both beta_pred), 6 of the window, 11 per SZ record
     // (sz and three eps variants), 4 of the face layer, 8 per grid (slab, axisymmetric).
-    EXPECT_EQ(units.datasets, 7 + 6 + 10 * 4 + 4 + 8 * 2);
+    EXPECT_EQ(units.datasets, 7 + 6 + 11 * 4 + 4 + 8 * 2);
     EXPECT_TRUE(units.missing.empty()) << units.missing.front();
     const auto a = read_run_analysis(run_file.string());
     ASSERT_TRUE(a.has_value());
@@ -179,6 +180,16 @@ TEST_F(AnalyzeRender, AnalyzeWritesAnalysisWithUnitsAndMergesSummary) {
     if (!s["sz_found"].get<bool>()) {
         EXPECT_EQ(s["sz_volume_m3"], 0.0);
     }
+    // The zone as virtual mass: f_SZ >= 1 (1 without a zone), beta_eff in (0, Theta]; one
+    // value per eps; the printed line gives the main one.
+    ASSERT_TRUE(s["sz_virtual_mass_factor"].is_number()) << s.dump();
+    const double f_sz = s["sz_virtual_mass_factor"].get<double>();
+    EXPECT_GE(f_sz, 1.0);
+    EXPECT_EQ(f_sz == 1.0, !s["sz_found"].get<bool>());
+    EXPECT_GT(s["beta_eff_deg"].get<double>(), 0.0);
+    EXPECT_LE(s["beta_eff_deg"].get<double>(), 60.0 + 1e-9);
+    for (const json& e : s["sz_by_eps"]) EXPECT_TRUE(e["sz_virtual_mass_factor"].is_number());
+    EXPECT_NE(r.output.find(fmt::format("f_SZ       {:.3f}", f_sz)), std::string::npos) << r.output;
     // The face layer: a pushed cone has grains on its face, and the slowest of them bounds the
     // SZ: one is attached at eps only where some face grain is slower than eps.
     ASSERT_TRUE(a->face_layer.has_value());
@@ -193,7 +204,7 @@ TEST_F(AnalyzeRender, AnalyzeWritesAnalysisWithUnitsAndMergesSummary) {
     s = read_json(summary);
     EXPECT_FALSE(s.contains("beta_pred_measured_phi_deg"));
     EXPECT_EQ(s["run"], "tiny");
-    EXPECT_EQ(check_units(run_file).datasets, 5 + 6 + 10 * 4 + 4 + 8 * 2);
+    EXPECT_EQ(check_units(run_file).datasets, 5 + 6 + 11 * 4 + 4 + 8 * 2);
 }
 
 TEST_F(AnalyzeRender, AnalyzeRefusesAnIncompleteRunWithExitTwo) {

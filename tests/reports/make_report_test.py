@@ -113,6 +113,14 @@ class HtmlReport(ReportFixture):
                          ("0.43", "0.68"))
         self.assertEqual(section.row("Run", "A-15")["face layer, median [–]"], "—")
 
+    def test_virtual_mass_of_the_zone_stands_beside_the_models(self):
+        section = self.sections["stagnant-zone"]
+        a45 = section.row("Run", "A-45")
+        self.assertEqual((a45["fSZ [–]"], a45["f(Θ) [–]"], a45["βeff [deg]"]),
+                         ("1.23", "1.36", "39.0"))
+        # Runs without the keys (older summaries) show a dash.
+        self.assertEqual(section.row("Run", "A-15")["fSZ [–]"], "—")
+
     def test_no_attached_sz_is_stated_plainly(self):
         section = self.sections["stagnant-zone"]
         self.assertEqual(section.row("Run", "A-15")["SZ"], "no attached SZ")

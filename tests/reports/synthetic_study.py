@@ -64,6 +64,10 @@ def study_document():
     # before conepen measured them (the keys are optional).
     runs[1]["face_speed_q25"] = 0.4321
     runs[1]["face_speed_median"] = 0.6789
+    # The zone as virtual mass (A-45: f(Theta) = tan 45 / tan 36.35 deg = 1.3586).
+    runs[1]["f_theta"] = 1.3586
+    runs[1]["sz_virtual_mass_factor"] = 1.2345
+    runs[1]["beta_eff_deg"] = 39.01
     runs[2]["face_speed_q25"] = 0.4012
     runs[2]["face_speed_median"] = 0.6012
     # Zone sizes: on the two runs with a zone (A-15, a run without one, says 0).
