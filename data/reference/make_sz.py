@@ -26,7 +26,8 @@ about 130 with the three at R = 14 d, timed before the runs shared their beds th
 `--bed-cache WORK/beds`: scenes that differ only in the cone now deposit one bed; the three R =
 10 d rungs of A, C and D, timed with it, add 17) and analysed with `conepen analyze --eps E` for
 E = 0.1, 0.2, 0.3, 0.4 (grains moving with the cone within E of its speed form the zone). Its
-summary.json gives the zone's size and beta_meas with its 95 % interval at each E; the error of
+summary.json gives the zone's size, beta_meas with its 95 % interval, and the zone as the
+paper's virtual mass (f_SZ and beta_eff, models/virtual_mass.hpp) at each E; the error of
 a rung of the reference's material, cone angle and cone friction is |beta_meas - beta_meas,ref|
 at the same E, next to the reference's interval (other runs are not compared). Each run also
 records its face layer (the grains on the cone's face, where a zone starts: the smallest,
@@ -66,7 +67,9 @@ def analyse(conepen, run, eps):
     return {"eps": eps, "sz_found": s["sz_found"], "sz_grains": s["sz_grains"],
             "sz_depth_m": s["sz_depth_m"], "beta_meas_deg": s["beta_meas_deg"],
             "beta_ci_deg": s["beta_ci_deg"], "beta_fit_points": s["beta_fit_points"],
-            "beta_fit_status": s["beta_fit_status"], "beta_pred_deg": s["beta_pred_deg"]}
+            "beta_fit_status": s["beta_fit_status"], "beta_pred_deg": s["beta_pred_deg"],
+            "sz_virtual_mass_factor": s.get("sz_virtual_mass_factor"),
+            "beta_eff_deg": s.get("beta_eff_deg")}
 
 
 def simulate(conepen, scene, run, beds):
