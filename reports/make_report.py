@@ -60,7 +60,7 @@ named here are ignored; every named key is required unless marked with "?".
                  runs: {<run name>: {grains: num, R_over_d: num, speed_m_s: num, wall_s: num,
                         by_eps: [ {eps: num, sz_grains: num, beta_meas_deg: num, beta_ci_deg:
                                    [num, num], beta_fit_points: num, beta_pred_deg: num,
-                                   error_deg: num} ]}},
+                                   error_deg: num, sz_virtual_mass_factor: num?} ]}},
                  failed?: {<run name>: str (why its push stopped)}}
                  (data/reference/sz/results.json)
   failed_runs (optional, default []): [ {run: str, material: str, cone: str, reason: str} ]

@@ -193,7 +193,8 @@ SPEED_ERROR = record(reference=text, rows=list_of(SPEED_ERROR_ROW), figure=text_
 
 SZ_AT_EPS = record(eps=number, sz_grains=number, beta_meas_deg=or_null(number),
                    beta_ci_deg=or_null(list_of(number, 2)), beta_fit_points=number,
-                   beta_pred_deg=number, error_deg=or_null(number))
+                   beta_pred_deg=number, error_deg=or_null(number),
+                   sz_virtual_mass_factor=optional(or_null(number)))
 
 SZ_RUN = record(grains=number, R_over_d=number, speed_m_s=number, wall_s=or_null(number),
                 by_eps=list_of(SZ_AT_EPS), face_speed_q25=optional(number),

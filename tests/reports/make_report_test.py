@@ -210,6 +210,7 @@ class HtmlReport(ReportFixture):
         # The cones' sizes from the runs, and the rung that stopped, with its reason.
         self.assertIn("On cones 10 grains in radius, pushed past burial", text)
         self.assertIn("D_jam: unstable at step 100641", text)
+        self.assertIn("2.47", text)  # the reference's f_SZ at eps = 0.4
 
     def test_benchmark_states_both_speed_ups(self):
         costs = self.sections["run-costs"]

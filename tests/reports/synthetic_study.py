@@ -143,7 +143,8 @@ def study_document():
                                "beta_pred_deg": 32.5, "error_deg": None},
                               {"eps": 0.4, "sz_grains": 219, "beta_meas_deg": 54.31,
                                "beta_ci_deg": [31.26, 62.73], "beta_fit_points": 10,
-                               "beta_pred_deg": 32.5, "error_deg": 0.0}]},
+                               "beta_pred_deg": 32.5, "error_deg": 0.0,
+                               "sz_virtual_mass_factor": 2.468}]},
                 "B_fast": {"grains": 49384, "R_over_d": 10.0, "speed_m_s": 0.2, "wall_s": 268.0,
                            "by_eps": [
                                {"eps": 0.4, "sz_grains": 236, "beta_meas_deg": 47.16,
