@@ -121,14 +121,17 @@ def cost_totals(runs):
 def sz_by_expectation(runs):
     """The SZ outcome of the runs blunter than beta_pred (an SZ expected) and of the sharper ones
     (the negative control): for each, the runs with an SZ result, those with an attached SZ, and
-    the extent of the face layer's median relative speed (None without one)."""
+    the extent of the face layer's median relative speed, of the zone's measured virtual-mass
+    factor f_SZ and of the model's f(Theta) (None without values)."""
     out = {}
     for name, expected in (("blunt", True), ("sharp", False)):
         rs = [r for r in runs if r["sz_found"] is not None and r["beta_pred_deg"] is not None
               and r["theta_deg"] is not None
               and (r["theta_deg"] > r["beta_pred_deg"]) == expected]
         out[name] = {"known": len(rs), "found": sum(1 for r in rs if r["sz_found"]),
-                     "face_median": extent(rs, "face_speed_median")}
+                     "face_median": extent(rs, "face_speed_median"),
+                     "f_sz": extent(rs, "sz_virtual_mass_factor"),
+                     "f_theta": extent(rs, "f_theta")}
     return out
 
 

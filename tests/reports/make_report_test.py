@@ -133,6 +133,11 @@ class HtmlReport(ReportFixture):
         self.assertIn("Kφ of material A is a calibration", section.text)
         self.assertNotIn("B is a calibration", section.text)
 
+    def test_summary_sets_the_zones_virtual_mass_against_the_model(self):
+        # Only A-45 of the blunt runs carries the keys: f_SZ 1.2345, f(Theta) 1.3586.
+        self.assertIn("make the penetrating body fSZ = 1.2 times the buried cone, where the "
+                      "model’s f(Θ) is 1.4.", self.sections["summary"].text)
+
     def test_summary_states_the_measured_trend(self):
         # A: D_MALT 1.0234 -> 1.8512 -> 6.4075 with Theta 15 -> 45 -> 75 (3 significant digits).
         text = self.sections["summary"].text
