@@ -77,6 +77,7 @@ StagnantZoneRecord sz_record(double eps, double beta) {
     s.depth = 0.004;
     s.max_radius = 0.006;
     s.volume = 2.5e-7;
+    s.grain_volume = 6.0e-8;
     s.beta_meas = beta;
     s.beta_ci_lo = beta - 0.02;
     s.beta_ci_hi = beta + 0.03;
@@ -181,6 +182,7 @@ TEST(RunAnalysis, RoundTripsEveryRecordWithUnitsOnEveryDataset) {
     EXPECT_DOUBLE_EQ(b->sz.beta_ci_hi, 0.58);
     EXPECT_EQ(b->sz.status, "attached SZ");
     EXPECT_EQ(b->sz.boundary_z, a.sz.boundary_z);
+    EXPECT_DOUBLE_EQ(b->sz.grain_volume, 6.0e-8);
     ASSERT_EQ(b->by_eps.size(), 3u);  // sorted by eps on reading
     EXPECT_DOUBLE_EQ(b->by_eps[0].eps, 0.05);
     EXPECT_DOUBLE_EQ(b->by_eps[2].eps, 0.2);
@@ -198,10 +200,10 @@ TEST(RunAnalysis, RoundTripsEveryRecordWithUnitsOnEveryDataset) {
     EXPECT_DOUBLE_EQ(b->face_layer->speed_q25, 0.41);
     EXPECT_DOUBLE_EQ(b->face_layer->speed_median, 0.63);
 
-    // 5 top-level scalars (no measured phi) + 6 of the window + 10 per SZ record (sz and three
+    // 5 top-level scalars (no measured phi) + 6 of the window + 11 per SZ record (sz and three
     // by_eps) + 4 of the face layer + 8 per grid (two).
     const UnitsCheck units = check_units(run);
-    EXPECT_EQ(units.datasets, 5 + 6 + 10 * 4 + 4 + 8 * 2);
+    EXPECT_EQ(units.datasets, 5 + 6 + 11 * 4 + 4 + 8 * 2);
     EXPECT_TRUE(units.missing.empty()) << units.missing.front();
 
     const auto stamps = frame_stamps(run.string());
@@ -209,6 +211,23 @@ TEST(RunAnalysis, RoundTripsEveryRecordWithUnitsOnEveryDataset) {
     EXPECT_TRUE(std::isnan(stamps[0].tip_z));
     EXPECT_DOUBLE_EQ(stamps[1].tip_z, 0.030);
     EXPECT_EQ(stamps[1].step, 10);
+    fs::remove_all(dir);
+}
+
+TEST(RunAnalysis, ZoneWithoutGrainVolumeReadsAsUnknown) {
+    // A file analysed before the zone's grain volume was kept: NaN (unknown), not 0.
+    const fs::path dir = temp_dir("no_grain_volume");
+    const fs::path run = dir / "run.h5";
+    write_run(run);
+    write_run_analysis(run.string(), analysis_record(0.55, {0.1, 0.05, 0.2}, 4, 4));
+    const hid_t f = H5Fopen(run.string().c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    ASSERT_GE(H5Ldelete(f, "/analysis/sz/grain_volume", H5P_DEFAULT), 0);
+    H5Fclose(f);
+    const auto a = read_run_analysis(run.string());
+    ASSERT_TRUE(a.has_value());
+    EXPECT_TRUE(std::isnan(a->sz.grain_volume));
+    EXPECT_DOUBLE_EQ(a->by_eps[1].grain_volume, 6.0e-8);  // the records that keep it still do
     fs::remove_all(dir);
 }
 
