@@ -162,6 +162,7 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
         j["sz_status"] = sz.status;
         j["sz_depth_m"] = sz.found ? number(sz.depth) : nlohmann::json(0.0);
         j["sz_volume_m3"] = number(sz.volume);
+        j["sz_grain_volume_m3"] = number(sz.grain_volume);
         j.update(virtual_mass_keys(sz.grain_volume, r.scalar("bed", "psi_bulk"), theta, radius,
                                    a->tip_depth));
         j["beta_meas_deg"] = fitted ? number(rad_to_deg(sz.beta_meas)) : nlohmann::json();

@@ -353,7 +353,7 @@ TEST(StudyPipeline, AFolderOfRunsReportsThroughAnIndexBuiltFromItsRuns) {
     for (const char* key :
          {"eps", "sz_found", "sz_status", "sz_depth_m", "sz_volume_m3", "beta_meas_deg",
           "beta_ci_deg", "face_grains", "face_speed_min", "face_speed_q25", "face_speed_median",
-          "sz_virtual_mass_factor", "beta_eff_deg"})
+          "sz_grain_volume_m3", "sz_virtual_mass_factor", "beta_eff_deg"})
         EXPECT_EQ(stored[key], fresh[key]) << key;
 
     // Bad input exits 2: no folder; a study.json the contract refuses (nothing written).
