@@ -18,7 +18,7 @@ B_cone75_R14d: 136 389 grains, about half an hour each), the 75 deg one also on 
 deeper whose floor lies below the predicted zone's apex (B_cone75_R14d_deep: 158 387 grains,
 29 minutes); and the 75 deg cone at R = 10 d for the other materials (A/C/D_cone75_R10d, about
 17 minutes together), so that every material has a beta_meas to set against its beta_pred,
-and at R = 7 d (A/C/D_cone75_R7d), where it is 2-3 times cheaper; and the quick study's own
+and at R = 7 d (A/C/D_cone75_R7d: 17 997 grains against 49 384); and the quick study's own
 75 deg scenes pushed 3 d past burial on a shaft (?_cone75_quick_deep, about a minute
 together), which ask whether depth alone gives a zone at the quick study's size.
 Each is pushed with `conepen simulate` (about 37 minutes for the eleven smaller ones on 2 cores,
