@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 
@@ -84,15 +85,17 @@ double packing_fraction(const System& s, double a, double b) {
     return v / (s.box.lx * s.box.ly * (b - a));
 }
 
-double surface_height(const System& s, double x0, double y0, double rc, double psi) {
+double surface_height(const System& s, double x0, double y0, double rc, double psi, double z_from) {
     const Particles& p = s.particles;
     double v = 0;
     const Vec3 axis{x0, y0, 0};
+    const double top = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec3 d = s.box.delta(p.position[i], axis);
-        if (d.x * d.x + d.y * d.y < rc * rc) v += 4.0 / 3.0 * M_PI * std::pow(p.radius[i], 3);
+        if (d.x * d.x + d.y * d.y < rc * rc)
+            v += sphere_slab_volume(p.position[i].z, p.radius[i], z_from, top);
     }
-    return v / (psi * M_PI * rc * rc);
+    return z_from + v / (psi * M_PI * rc * rc);
 }
 
 }  // namespace conepen::dem

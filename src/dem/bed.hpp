@@ -53,8 +53,16 @@ double sphere_slab_volume(double z, double r, double a, double b);
 // slab volume (periodic box area).
 double packing_fraction(const System& s, double a, double b);
 
-// Free-surface height near the axis: the height of an equivalent flat bed holding the grain
-// volume found inside the vertical cylinder of radius `rc` about (x0, y0) at packing `psi`.
-double surface_height(const System& s, double x0, double y0, double rc, double psi);
+// Free-surface height near the axis: the top of a flat bed at packing `psi` that holds the
+// grain volume found above the plane z = z_from inside the vertical cylinder of radius `rc`
+// about (x0, y0) (grains counted by their centre, their volume above the plane exactly):
+//
+//   z_s = z_from + V(z > z_from) / (psi pi rc^2).
+//
+// z_from is the bottom of the slab that psi was measured in (measure_bed: 2 mean diameters),
+// so the layer at the floor, where grains order against the wall and pack more loosely (its
+// deficit is 0.11 d of height on frictionless and frictional beds alike), does not lower z_s:
+// counted from the floor (z_from = 0) every z_p read 0.11 d too shallow.
+double surface_height(const System& s, double x0, double y0, double rc, double psi, double z_from);
 
 }  // namespace conepen::dem

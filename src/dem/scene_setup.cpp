@@ -66,7 +66,7 @@ BedReport measure_bed(const System& s, const Scene& sc) {
     psi = packing_fraction(s, 2 * d, std::max(3 * d, z_flat - 2 * d));
     b.psi_bulk = psi;
     const double rc = std::min(0.5 * std::min(s.box.lx, s.box.ly), std::max(sc.intruder.radius, 10 * d));
-    b.surface_z = surface_height(s, b.axis_x, b.axis_y, rc, psi);
+    b.surface_z = surface_height(s, b.axis_x, b.axis_y, rc, psi, 2 * d);
     return b;
 }
 

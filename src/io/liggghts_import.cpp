@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
@@ -222,16 +223,19 @@ LiggghtsScreenLog read_liggghts_screen_log(const std::string& path) {
     return log;
 }
 
+// Volume of the part of a sphere (centre height z, radius r) between heights a < b [m^3].
+double sphere_slab_volume(double z, double r, double a, double b) {
+    const double lo = std::max(a, z - r) - z, hi = std::min(b, z + r) - z;
+    if (hi <= lo) return 0.0;
+    const auto prim = [r](double u) { return kPi * (r * r * u - u * u * u / 3.0); };
+    return prim(hi) - prim(lo);
+}
+
 double slab_packing_fraction(const Frame& f, double area, double a, double b) {
     CONEPEN_CHECK(b > a && area > 0.0, "empty slab");
     double v = 0.0;  // [m^3]
-    for (std::size_t i = 0; i < f.size(); ++i) {
-        const double z = f.position[3 * i + 2], r = f.radius[i];
-        const double lo = std::max(a, z - r) - z, hi = std::min(b, z + r) - z;
-        if (hi <= lo) continue;
-        const auto prim = [r](double u) { return kPi * (r * r * u - u * u * u / 3.0); };
-        v += prim(hi) - prim(lo);
-    }
+    for (std::size_t i = 0; i < f.size(); ++i)
+        v += sphere_slab_volume(f.position[3 * i + 2], f.radius[i], a, b);
     return v / (area * (b - a));
 }
 
@@ -251,17 +255,19 @@ ScalarTable imported_bed_scalars(const Frame& bed, const Scene& scene, double su
     psi = slab_packing_fraction(bed, area, 2 * d, std::max(3 * d, z_flat - 2 * d));
     const double ax = 0.5 * w, ay = 0.5 * dd;
     const double rc = std::min(0.5 * std::min(w, dd), std::max(scene.intruder.radius, 10 * d));
+    // z_s counts the grain volume above the bottom of psi's slab, as measure_bed does.
+    const double z_from = 2 * d, top = std::numeric_limits<double>::infinity();
     double v = 0.0;
     for (std::size_t i = 0; i < bed.size(); ++i) {
         double dx = bed.position[3 * i] - ax, dy = bed.position[3 * i + 1] - ay;
         dx -= w * std::round(dx / w);  // minimum image across the periodic sides
         dy -= dd * std::round(dy / dd);
-        const double r = bed.radius[i];
-        if (dx * dx + dy * dy < rc * rc) v += 4.0 / 3.0 * kPi * r * r * r;
+        if (dx * dx + dy * dy < rc * rc)
+            v += sphere_slab_volume(bed.position[3 * i + 2], bed.radius[i], z_from, top);
     }
     ScalarTable t{{"grains", {static_cast<double>(bed.size()), "1"}},
                   {"mean_diameter", {d, "m"}},
-                  {"surface_z", {v / (psi * kPi * rc * rc), "m"}},
+                  {"surface_z", {z_from + v / (psi * kPi * rc * rc), "m"}},
                   {"surface_z_deck", {surface_z_deck, "m"}},
                   {"psi_bulk", {psi, "1"}},
                   {"axis_x", {ax, "m"}},

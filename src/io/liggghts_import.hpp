@@ -11,8 +11,9 @@
 //             the exact sphere-slab volume V_i(a, b) = pi [r^2 u - u^3 / 3] from
 //             u = max(a, z_i - r) - z_i to min(b, z_i + r) - z_i, z the flat-bed height
 //             V_grains / (psi W D), first with the scene's psi, then with the measured one;
-//             surface_z = the height of the flat bed at psi_bulk that holds the grain volume
-//             found in the cylinder of radius min(W / 2, D / 2, max(R, 10 d)) about the axis [m];
+//             surface_z = a + V_a / (psi_bulk pi rc^2), the top of the flat bed at psi_bulk
+//             that holds the grain volume V_a above a = 2 d in the cylinder of radius
+//             rc = min(W / 2, D / 2, max(R, 10 d)) about the axis (grains by their centre) [m];
 //             surface_z_deck = the deck's z_s = 2 <z>_mass, on which it placed the cone [m];
 //             and, from screen.txt, preparation_time, relaxation_time [s] and
 //             kinetic_energy_per_grain [J] when the deck's markers are there

@@ -11,11 +11,11 @@
 // sigma_rel^2 = mean_b (D_b / m_b)^2 / 2 is the pooled relative variance of one run (B bins,
 // B degrees of freedom). LIGGGHTS' bin mean minus the seeds' mean then has a relative standard
 // deviation sigma_rel sqrt(1 + 1/2) if the engines agreed in distribution; the test allows
-// three of those per bin (measured: sigma_rel = 15-18 %, band 56-67 %). The engines also differ
+// three of those per bin (measured: sigma_rel = 15-25 %, band 56-90 %). The engines also differ
 // beyond chance: LIGGGHTS-PUBLIC has no twisting resistance, none at all at walls, and a 10 %
 // stiffer rolling spring, and its bed is poured by insert/pack (psi_bulk 0.623 against
-// conepen's 0.626-0.627 here). Its forces came out 25-40 % below conepen's in every bin, a
-// mean offset of -24 % to -33 %, about 3 sigma / sqrt(B): a systematic difference of the
+// conepen's 0.626-0.627 here). Its forces came out 1-52 % below conepen's in every bin, a
+// mean offset of -23 % to -33 %, 1.5-3 sigma / sqrt(B): a systematic difference of the
 // models, printed as a figure rather than asserted, since no closed form predicts its size.
 #include <gtest/gtest.h>
 #include <sys/wait.h>

@@ -148,7 +148,8 @@ TEST_F(LiggghtsImport, LatticeBedSeriesAndFramesHaveTheirClosedForms) {
     EXPECT_DOUBLE_EQ(r.scalar("bed", "axis_x"), 0.01);
     EXPECT_DOUBLE_EQ(r.scalar("bed", "axis_y"), 0.01);
     // conepen's surface at the axis: columns inside rc = max(R, 10 d) = 15 mm, capped at half
-    // the box (10 mm), counted by hand: n_col columns x 6 grains of 4/3 pi r^3 / (psi pi rc^2).
+    // the box (10 mm), counted by hand above the plane 2 d = 3 mm, which cuts the second layer
+    // (centres at 3 mm) in half: 3 mm + n_col columns x 4.5 grains of 4/3 pi r^3 / (psi pi rc^2).
     int n_col = 0;
     for (int i = 0; i < kColumns; ++i)
         for (int j = 0; j < kColumns; ++j) {
@@ -156,9 +157,9 @@ TEST_F(LiggghtsImport, LatticeBedSeriesAndFramesHaveTheirClosedForms) {
             n_col += dx * dx + dy * dy < 1e-4;
         }
     EXPECT_EQ(n_col, 80);  // odd-mm offsets with dx^2 + dy^2 < 100 mm^2
-    const double z_s =
-        n_col * kLayers * 4.0 / 3.0 * kPi * std::pow(kRadius, 3) / (psi_lattice * kPi * 1e-4);
-    EXPECT_NEAR(z_s, 12e-3 * 80 / (kPi * 25), 1e-12);  // 80 of the 100 columns on pi 25 a^2
+    const double z_s = 3e-3 + n_col * (kLayers - 1.5) * 4.0 / 3.0 * kPi * std::pow(kRadius, 3) /
+                                  (psi_lattice * kPi * 1e-4);
+    EXPECT_NEAR(z_s, 3e-3 + 9e-3 * 80 / (kPi * 25), 1e-12);  // 80 of 100 columns on pi 25 a^2
     EXPECT_NEAR(r.scalar("bed", "surface_z"), z_s, 1e-5 * z_s);
     EXPECT_NEAR(rep.surface_z, r.scalar("bed", "surface_z"), 0.0);
 
