@@ -7,10 +7,14 @@
 // the grains counted fill it at the lattice's own packing and the expected heights are exact.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include <cstdio>
 
 #include "dem/bed.hpp"
 #include "dem_test_util.hpp"
+#include "small_bed.hpp"
 
 namespace conepen::dem {
 namespace {
@@ -56,6 +60,29 @@ TEST(SurfaceHeight, LooseLayerAtTheFloorDoesNotLowerTheSurface) {
     // Any plane inside the lattice gives the top: one between two layers, one through centres.
     EXPECT_NEAR(surface_height(s, kAxis, kAxis, kRc, kPsi, 4e-3), top, 1e-12);
     EXPECT_NEAR(surface_height(s, kAxis, kAxis, kRc, kPsi, 5e-3), top, 1e-12);
+}
+
+// A deposited bed packs more loosely against its flat floor than in its bulk, which is why z_s
+// is counted from 2 d up: counted from the floor, the grain volume of the bottom 2 d would
+// spread at psi_bulk to a height short of 2 d by the floor layer's deficit,
+// 2 d (1 - psi(0, 2 d) / psi_bulk). The small bed of small_bed.hpp with Type B grains 1.5x
+// (d = 3 mm, 1314 grains, 40 x 40 mm) gives 0.126 d; the bound 0.05-0.2 d leaves room for the
+// draw of the grains (the slab holds about 370 of them).
+TEST(SurfaceHeight, DepositedBedIsLooserAgainstTheFloorThanInItsBulk) {
+    testing::SmallBed spec;
+    spec.grain_scale = 1.5;
+    const testing::Prepared p = testing::prepared(spec);
+    const double d = p.bed.mean_diameter;
+    const double deficit = 2 * d * (1 - packing_fraction(p.system, 0, 2 * d) / p.bed.psi_bulk);
+    std::printf("%lld grains, psi_bulk %.4f, psi(0, 2 d) %.4f: floor-layer deficit %.3f d\n",
+                static_cast<long long>(p.bed.grains), p.bed.psi_bulk,
+                packing_fraction(p.system, 0, 2 * d), deficit / d);
+    EXPECT_GT(deficit, 0.05 * d);
+    EXPECT_LT(deficit, 0.2 * d);
+    // The bed's z_s is the surface above that layer.
+    const double rc = std::min(0.5 * p.system.box.lx, std::max(p.scene.intruder.radius, 10 * d));
+    EXPECT_EQ(p.bed.surface_z,
+              surface_height(p.system, p.bed.axis_x, p.bed.axis_y, rc, p.bed.psi_bulk, 2 * d));
 }
 
 }  // namespace
