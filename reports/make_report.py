@@ -30,7 +30,7 @@ named here are ignored; every named key is required unless marked with "?".
                 poisson_ratio: num, density_kg_m3: num, diameters_m: [num],
                 number_ratio: [num], phi_paper_deg: num, phi_measured_deg: num,
                 phi_measured_se_deg: num, K_phi: num, K_phi_label: str,
-                beta_pred_deg: num} ]
+                beta_pred_deg: num, dt_s: num? (the time step of its runs)} ]
   cones: [ {name: str (unique), theta_deg: num, R_m: num} ]
   fidelity: {name: str, grain_scale: num, domain: str, youngs_modulus_Pa: num, dt_s: num,
              notes: str}

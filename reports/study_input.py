@@ -143,7 +143,7 @@ MATERIAL = record(name=text, friction_grain_grain=number, friction_object_grain=
                   poisson_ratio=number, density_kg_m3=number, diameters_m=list_of(number),
                   number_ratio=list_of(number), phi_paper_deg=number, phi_measured_deg=number,
                   phi_measured_se_deg=number, K_phi=number, K_phi_label=text,
-                  beta_pred_deg=number)
+                  beta_pred_deg=number, dt_s=optional(number))
 
 CONE = record(name=text, theta_deg=number, R_m=number)
 

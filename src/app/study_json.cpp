@@ -102,6 +102,9 @@ json material_entry(const std::string& name, const std::string& run_path, const 
     m["youngs_modulus_Pa"] = value("youngs_modulus");
     m["poisson_ratio"] = value("poisson_ratio");
     m["density_kg_m3"] = value("density");
+    // The material's own time step, for studies whose E differs by material (one dt each).
+    m["dt_s"] =
+        r.has_scalar("scene", "numerics/dt") ? number(r.scalar("scene", "numerics/dt")) : json();
     json d = json::array(), ratio = json::array();
     for (int k = 0; r.has_scalar("scene", fmt::format("material/diameter_{}", k)); ++k) {
         d.push_back(r.scalar("scene", fmt::format("material/diameter_{}", k)));

@@ -169,6 +169,7 @@ void expect_study_json_follows_the_contract(const fs::path& dir) {
     EXPECT_EQ(j["fidelity"]["notes"], "the CLI test's study");
     EXPECT_DOUBLE_EQ(j["fidelity"]["grain_scale"].get<double>(), 2.5);
     EXPECT_TRUE(j["fidelity"]["dt_s"].is_number());
+    EXPECT_EQ(m["dt_s"], j["fidelity"]["dt_s"]);  // the material's own, here the study's
     // min_box_over_2R = 3: the 60 deg cone (2R = 16.3 mm) gets a 48.9 mm box and a bed of its
     // own; the 30 deg cone's 3 x 2R = 32.6 mm is under the width, so it keeps the 40 mm box.
     EXPECT_EQ(j["fidelity"]["domain"],

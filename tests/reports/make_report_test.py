@@ -247,6 +247,27 @@ class HtmlReportWithoutSpeedError(ReportFixture):
         self.assertEqual(section.tables, [])
 
 
+def _stiffness_by_material(document):
+    """Material B keeps a stiffer E, and so its own time step: the study shares neither."""
+    document["fidelity"]["youngs_modulus_Pa"] = None
+    document["fidelity"]["dt_s"] = None
+    for m, (e, dt) in zip(document["materials"], [(1.0e7, 2.0e-5), (1.0e9, 2.5e-6)]):
+        m["youngs_modulus_Pa"], m["dt_s"] = e, dt
+
+
+class HtmlReportOfAStudyWhoseStiffnessDiffersByMaterial(ReportFixture):
+    edit = _stiffness_by_material
+
+    def test_fidelity_gives_each_materials_e_and_time_step(self):
+        section = self.sections["scene-and-materials"]
+        self.assertTrue(section.row("Setting", "Young’s modulus E [Pa]")["Value"]
+                        .startswith("per material: A "))
+        dt = section.row("Setting", "Time step Δt [s]")["Value"]
+        self.assertTrue(dt.startswith("per material: A "), dt)
+        self.assertIn(", B ", dt)
+        self.assertNotIn("—", dt)
+
+
 RUN_NAME = 'B&<i>15"'
 
 
