@@ -46,17 +46,13 @@ SlopeFit loglog_slope_between(std::span<const double> z_p, std::span<const doubl
 // The centres of the grains touching the cone lie on the cone dilated by r. Its conical part
 // extends to a virtual apex r / sin Theta below the tip, while the dilated body itself ends in
 // a cap only r below it; delta is the distance between the two, 0 for a flat punch
-// (Theta = 90 deg). It describes measurements; it is not derived: on the frictionless beds of
-// data/reference/slope/ (R = 4 d, 0.02 m/s) the origins that make n = 3 in the continuum
-// window are 0.47 +- 0.15 d at 30 deg (five beds) and 0.33 +- 0.10 d at 45 deg (four), against
-// delta = 0.50 d and 0.21 d (a constant 0.4 d fits them as well); the full dilation
-// r / sin Theta (1.0 d, 0.71 d) overshoots. At 15 deg (four beds, 42 mm deep) the origin is
-// 1.02 +- 0.34 d against delta = 1.43 d: it grows for the sharper cone as delta does (0.4 d is
-// 1.8 standard errors off). With friction the origin is larger and scatters
-// more (Type C at 0.02 m/s: 3.7 d and 1.0 d): delta is for frictionless grains. And it is
-// for R = 4 d: at R = 8 d (four beds each, 0.04 m/s) the origin is 0.76 +- 0.02 d at 30 deg
-// and 0.72 +- 0.04 d at 45 deg, so it grows with the cone, and on z_p + delta the 45 deg cone
-// gives n = 2.69 +- 0.05. Theta in (0, pi/2], r > 0, else InputError.
+// (Theta = 90 deg). It is not derived, and it describes the 30 deg cone only: on the
+// frictionless beds of data/reference/slope/ (0.02-0.04 m/s) the origins that make n = 3 in the
+// continuum window are 0.74 +- 0.16 d at 30 deg, R = 4 d (five beds) and 0.56 +- 0.06 d at
+// R = 8 d (four), against delta = 0.50 d; at 45 deg 0.69 +- 0.16 d and 0.63 +- 0.08 d against
+// 0.21 d, at 15 deg 0.60 +- 0.17 d against 1.43 d. The full dilation r / sin Theta (1.93, 1.0
+// and 0.71 d at 15, 30 and 45 deg) fits the 45 deg cone only. With friction the origin is larger and scatters more (Type C
+// at 0.02 m/s: 2.1 d and 1.6 d). Theta in (0, pi/2], r > 0, else InputError.
 double grain_scale_origin(double half_angle, double mean_radius);
 
 // Where the continuum picture behind n = 3 can hold for a cone of half-angle Theta and base

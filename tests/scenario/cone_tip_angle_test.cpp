@@ -10,17 +10,18 @@
 // 75 deg cone carried 34 N, 47 times the bed's weight, and pressed two grains 5 % into each
 // other, which stops a run.
 //
-// Measured (seed 1): D_MALT 2.23 (30 deg) and 26.5 (75 deg), D_TS 1.98 and 3.65, peak overlaps
-// 6.2 % and 4.9 % (so the overlap guard is 10 % here: the soft grains are loaded statically
-// under the cone, the energy watch stays quiet). The force pass's summation order changed
-// these from 1.80 / 17.6 (D_MALT) and 1.60 / 2.43 (D_TS) in an earlier version: the push is
-// chaotic, and the asserted inequalities hold for both. Seed 2 of the 30 deg cone alone gave
+// Measured (seed 1): D_MALT 1.99 (30 deg) and 16.4 (75 deg), D_TS 1.77 and 2.25, peak overlaps
+// 6.0 % and 4.8 % (so the overlap guard is 10 % here: the soft grains are loaded statically
+// under the cone, the energy watch stays quiet). Earlier versions gave 1.80 / 17.6 (D_MALT)
+// and 1.60 / 2.43 (D_TS), and, after the force pass's summation order changed, 2.23 / 26.5
+// and 1.98 / 3.65; z_s counted above the floor's loose layer made the last draw: the push is
+// chaotic, and the asserted inequalities hold for all three. Seed 2 of the 30 deg cone alone gave
 // D_MALT 2.02. The blunt cone's D_MALT counts V_p of the cone alone after burial (no shaft in
 // this scene), which is what makes it this large past z_p = h.
 //
 // Not asserted here: the z_p^3 law. The 30 deg cone's log-log slope over its continuum window
-// (models/loglog_slope.hpp: z_p tan Theta >= 2 d up to burial) is 3.04 with seed 1 (4.40 in
-// the run above), 1.10 with seed 2, and 2.11 / 1.99 / 1.14 over the paper's last-80 % window:
+// (models/loglog_slope.hpp: z_p tan Theta >= 2 d up to burial) is 3.04 with seed 1 (4.40 and
+// 0.07 in later versions), 1.10 with seed 2, and 2.11 / 1.99 / 1.14 over the paper's last-80 % window:
 // with Type C's friction single force chains decide F_z at R/d = 4. cube_law_test.cpp asserts
 // the law where a small bed can show it, on frictionless grains.
 #include <gtest/gtest.h>
@@ -103,8 +104,8 @@ TEST(ConeTipAngle, SlowDMaltRisesFromTheSharpToTheBluntCone) {
     const ConeResult b = push(blunt, s, deposition);
 
     // Fig. 4: D_MALT grows with Theta beyond the stagnant zone's beta = 27.2 deg (Type C).
-    // Measured ratio 11.9 (9.8 before); asserting 2 leaves room for the spread of D_MALT(30 deg)
-    // (1.80 to 2.23 over seeds and versions).
+    // Measured ratio 8.2 (11.9 and 9.8 before); asserting 2 leaves room for the spread of
+    // D_MALT(30 deg) (1.80 to 2.23 over seeds and versions).
     EXPECT_GT(b.D_MALT, 2.0 * a.D_MALT);
     // The modified model takes most of that rise away: D_TS of the blunt cone is nearer the
     // sharp cone's D_MALT than its own D_MALT is (on a log scale).

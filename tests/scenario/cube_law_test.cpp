@@ -8,31 +8,33 @@
 // to base burial, 3.5-6.9 d), the origin delta = r (1 / sin Theta - 1) = 0.5 d
 // (grain_scale_origin).
 //
-// Why this scene. With friction, single force chains decide F_z at R = 4 d (Type C: n = 1.7 to
-// 4.4 over six runs, data/reference/slope/results.json); without friction the seed scatter is
-// smaller (SD 0.17 against 0.37 for Type C leaving out its outlier). Faster pushes add a drag
-// ~ v^2 z_p^2 that lowers n, so the push is slow. And against z_p itself n stays below 3 by the
-// grain-scale origin: an exact (z_p + delta)^3 fitted against z_p over this window gives 2.72.
-// A sharper cone does not lift n on z_p: the 15 deg cone's window lies twice as deep in grains
-// (7.5-15 d), but its origin grows too (four beds of data/reference/slope/C0_cone15_R4d_s*:
-// n = 2.74 +- 0.16 on z_p, 3.11 +- 0.18 on z_p + delta with delta = 1.43 d). Nor does a
-// cone twice as large in grains (R = 8 d, four beds each of data/reference/slope/
-// C0_cone*_R8d_s*, 0.04 m/s): n on z_p is 2.71 +- 0.01 at 30 deg and 2.56 +- 0.04 at 45 deg,
-// and there delta is too small an origin (n = 2.69 +- 0.05 on z_p + delta at 45 deg). So this
-// test holds delta to the size it was measured at, R = 4 d; README ("Models") has the rest.
+// Why this scene. With friction, single force chains decide F_z at R = 4 d (Type C: n = 0.1 to
+// 3.0 over six runs at three speeds, data/reference/slope/results.json); without friction the
+// seed scatter is smaller (SD 0.17 over five beds). Faster pushes add a drag ~ v^2 z_p^2 that
+// lowers n, so the push is slow. And against z_p itself n stays below 3 by the grain-scale
+// origin: an exact (z_p + delta)^3 fitted against z_p over this window gives 2.72. A sharper
+// cone lifts n on z_p, since its window lies deeper in grains: the 15 deg cone's (7.5-15 d;
+// four beds of data/reference/slope/C0_cone15_R4d_s*) gives 2.84 +- 0.08 (2.72-2.89), 0.14
+// inside the band, but a push takes 4.5 minutes against this one's 50 s, and its origin is
+// not delta (n = 3.22 on z_p + delta, delta = 1.43 d). A cone twice as large in grains (R = 8 d,
+// four beds each of data/reference/slope/C0_cone*_R8d_s*, 0.04 m/s, 8 minutes a push) gives
+// n = 2.78 +- 0.04 on z_p at 30 deg and 2.60 +- 0.08 at 45 deg, where delta is too small an
+// origin (2.73 +- 0.09 on z_p + delta). So this test holds delta to the cone it describes, the
+// 30 deg one; README ("Models") has the rest.
 //
 // Measured (python3 data/reference/make_slope.py, the cone on the box's centre line): n on
-// z_p + delta 3.02 +- 0.19 (SD) over five beds at 30 deg (2.85-3.30), 2.89 +- 0.18 over four
-// at 45 deg; on z_p alone 2.74 +- 0.17 and 2.69 +- 0.17. This test, four pushes into seed 1's
-// bed at the quarter points of the box (measured after delta was chosen on the first five
-// reference beds): n = 2.75, 3.09, 2.64, 3.12 on z_p + delta, mean 2.90 (2.63 on z_p).
+// z_p + delta 2.88 +- 0.19 (SD) over five beds at 30 deg (2.64-3.16), 2.61 +- 0.25 over four
+// at 45 deg; on z_p alone 2.62 +- 0.17 and 2.43 +- 0.24. This test, four pushes into seed 1's
+// bed at the quarter points of the box (delta was chosen on the first five reference beds,
+// before z_s left out the floor's loose layer): n = 2.75, 3.24, 2.69, 2.99 on z_p + delta,
+// mean 2.92 (2.65 on z_p).
 //
-// Tolerance: 0.3 is the issue's. The nine pushes above give n = 2.97 +- 0.20 (SD) on
-// z_p + delta; a mean of four such pushes then falls outside 3 +- 0.3 with a probability of
-// about 0.4 % (normal approximation), the risk each new engine version (a new chaotic draw)
-// takes. This bed's mean, 2.90, is 1.7 of its own standard errors (0.12) above the lower
-// bound. A change of the depth dependence of the force as large as the drag of a push five
-// times faster (0.1 m/s: n 0.3 lower over three beds, make_slope.py) reaches the bound.
+// Tolerance: 0.3 is the issue's. The nine pushes above give n = 2.90 +- 0.20 (SD) on
+// z_p + delta; a mean of four such pushes then falls below 2.7 with a probability of about
+// 2 % (normal approximation), the risk each new engine version (a new chaotic draw) takes.
+// This bed's mean, 2.92, is 1.7 of its own standard errors (0.13) above the lower bound. A
+// change of the depth dependence of the force as large as the drag of a push five times
+// faster (0.1 m/s: n 0.3 lower over three beds, make_slope.py) reaches the bound.
 #include <gtest/gtest.h>
 
 #include <cmath>
