@@ -60,9 +60,10 @@ double packing_fraction(const System& s, double a, double b);
 //   z_s = z_from + V(z > z_from) / (psi pi rc^2).
 //
 // z_from is the bottom of the slab that psi was measured in (measure_bed: 2 mean diameters),
-// so the layer at the floor, where grains order against the wall and pack more loosely (its
-// deficit is 0.11 d of height on frictionless and frictional beds alike), does not lower z_s:
-// counted from the floor (z_from = 0) every z_p read 0.11 d too shallow.
+// so the layer at the floor, where grains order against the wall and pack more loosely, does
+// not lower z_s. Counted from the floor (z_from = 0), z_s falls short by that layer's deficit,
+// 0.126 d on the deposited bed of SurfaceHeight.DepositedBedIsLooserAgainstTheFloorThanInItsBulk,
+// and every z_p reads that much too shallow.
 double surface_height(const System& s, double x0, double y0, double rc, double psi, double z_from);
 
 }  // namespace conepen::dem
