@@ -51,8 +51,9 @@ SlopeFit loglog_slope_between(std::span<const double> z_p, std::span<const doubl
 // continuum window are 0.74 +- 0.16 d at 30 deg, R = 4 d (five beds) and 0.56 +- 0.06 d at
 // R = 8 d (four), against delta = 0.50 d; at 45 deg 0.69 +- 0.16 d and 0.63 +- 0.08 d against
 // 0.21 d, at 15 deg 0.60 +- 0.17 d against 1.43 d. The full dilation r / sin Theta (1.93, 1.0
-// and 0.71 d at 15, 30 and 45 deg) fits the 45 deg cone only. With friction the origin is larger and scatters more (Type C
-// at 0.02 m/s: 2.1 d and 1.6 d). Theta in (0, pi/2], r > 0, else InputError.
+// and 0.71 d at 15, 30 and 45 deg) fits the 45 deg cone only. With friction the origin is
+// larger and scatters more (Type C at 0.02 m/s: 2.1 d and 1.6 d). Theta in (0, pi/2], r > 0,
+// else InputError.
 double grain_scale_origin(double half_angle, double mean_radius);
 
 // Where the continuum picture behind n = 3 can hold for a cone of half-angle Theta and base
