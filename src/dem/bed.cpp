@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/error.hpp"
+#include "core/sphere_slab.hpp"
 #include "dem/integrator.hpp"
 
 namespace conepen::dem {
@@ -67,14 +68,6 @@ SettleResult settle(System& s, double ke_per_grain, double max_time, double min_
     }
     res.time = s.time - st.start_time;
     return res;
-}
-
-double sphere_slab_volume(double z, double r, double a, double b) {
-    // Integral of pi (r^2 - (s - z)^2) ds over [max(a, z - r), min(b, z + r)].
-    const double lo = std::max(a, z - r) - z, hi = std::min(b, z + r) - z;
-    if (hi <= lo) return 0.0;
-    auto prim = [r](double u) { return M_PI * (r * r * u - u * u * u / 3.0); };
-    return prim(hi) - prim(lo);
 }
 
 double packing_fraction(const System& s, double a, double b) {

@@ -46,9 +46,6 @@ SettleResult settle(System& s, double ke_per_grain, double max_time, double min_
                     const std::function<void(const SettleState&)>& at_check = {},
                     const SettleState* resume = nullptr);
 
-// Volume of the part of a sphere (centre height z, radius r) between heights a < b [m^3].
-double sphere_slab_volume(double z, double r, double a, double b);
-
 // Packing fraction between heights a and b: exact sphere volumes inside the slab over the
 // slab volume (periodic box area).
 double packing_fraction(const System& s, double a, double b);

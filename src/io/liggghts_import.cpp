@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/sphere_slab.hpp"
 #include "core/units.hpp"
 #include "io/liggghts_dump.hpp"
 #include "io/liggghts_force.hpp"
@@ -221,14 +222,6 @@ LiggghtsScreenLog read_liggghts_screen_log(const std::string& path) {
         }
     }
     return log;
-}
-
-// Volume of the part of a sphere (centre height z, radius r) between heights a < b [m^3].
-double sphere_slab_volume(double z, double r, double a, double b) {
-    const double lo = std::max(a, z - r) - z, hi = std::min(b, z + r) - z;
-    if (hi <= lo) return 0.0;
-    const auto prim = [r](double u) { return kPi * (r * r * u - u * u * u / 3.0); };
-    return prim(hi) - prim(lo);
 }
 
 double slab_packing_fraction(const Frame& f, double area, double a, double b) {
