@@ -2,12 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numeric>
 #include <random>
 
 #include "core/error.hpp"
-#include "core/sphere_slab.hpp"
 #include "dem/integrator.hpp"
 
 namespace conepen::dem {
@@ -70,25 +68,34 @@ SettleResult settle(System& s, double ke_per_grain, double max_time, double min_
     return res;
 }
 
+namespace {
+// The engine's grains as core/bed_levels.hpp reads them.
+struct GrainsOf {
+    const Particles& p;
+    std::size_t size() const { return p.size(); }
+    double radius(std::size_t i) const { return p.radius[i]; }
+    double x(std::size_t i) const { return p.position[i].x; }
+    double y(std::size_t i) const { return p.position[i].y; }
+    double z(std::size_t i) const { return p.position[i].z; }
+};
+
+BedColumn column_of(const System& s, double x0, double y0) {
+    return {s.box.lx, s.box.ly, x0, y0, s.box.periodic_x, s.box.periodic_y};
+}
+}  // namespace
+
+BedLevels bed_levels(const System& s, double axis_x, double axis_y, double d, double target_psi,
+                     double cone_radius) {
+    return measure_bed_levels(GrainsOf{s.particles}, column_of(s, axis_x, axis_y), d, target_psi,
+                              cone_radius);
+}
+
 double packing_fraction(const System& s, double a, double b) {
-    const Particles& p = s.particles;
-    double v = 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-        v += sphere_slab_volume(p.position[i].z, p.radius[i], a, b);
-    return v / (s.box.lx * s.box.ly * (b - a));
+    return slab_packing_fraction(GrainsOf{s.particles}, s.box.lx * s.box.ly, a, b);
 }
 
 double surface_height(const System& s, double x0, double y0, double rc, double psi, double z_from) {
-    const Particles& p = s.particles;
-    double v = 0;
-    const Vec3 axis{x0, y0, 0};
-    const double top = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        const Vec3 d = s.box.delta(p.position[i], axis);
-        if (d.x * d.x + d.y * d.y < rc * rc)
-            v += sphere_slab_volume(p.position[i].z, p.radius[i], z_from, top);
-    }
-    return z_from + v / (psi * M_PI * rc * rc);
+    return column_surface_height(GrainsOf{s.particles}, column_of(s, x0, y0), rc, psi, z_from);
 }
 
 }  // namespace conepen::dem

@@ -7,6 +7,7 @@
 #include <functional>
 #include <vector>
 
+#include "core/bed_levels.hpp"
 #include "dem/system.hpp"
 
 namespace conepen::dem {
@@ -46,8 +47,13 @@ SettleResult settle(System& s, double ke_per_grain, double max_time, double min_
                     const std::function<void(const SettleState&)>& at_check = {},
                     const SettleState* resume = nullptr);
 
+// The bed's psi_bulk and z_s at (axis_x, axis_y), as core/bed_levels.hpp defines them, for a
+// mean grain diameter d, the scene's target packing and a cone of base radius R.
+BedLevels bed_levels(const System& s, double axis_x, double axis_y, double d, double target_psi,
+                     double cone_radius);
+
 // Packing fraction between heights a and b: exact sphere volumes inside the slab over the
-// slab volume (periodic box area).
+// slab volume (box area).
 double packing_fraction(const System& s, double a, double b);
 
 // Free-surface height near the axis: the top of a flat bed at packing `psi` that holds the
@@ -56,7 +62,7 @@ double packing_fraction(const System& s, double a, double b);
 //
 //   z_s = z_from + V(z > z_from) / (psi pi rc^2).
 //
-// z_from is the bottom of the slab that psi was measured in (measure_bed: 2 mean diameters),
+// z_from is the bottom of the slab that psi was measured in (bed_levels: 2 mean diameters),
 // so the layer at the floor, where grains order against the wall and pack more loosely, does
 // not lower z_s. Counted from the floor (z_from = 0), z_s falls short by that layer's deficit,
 // 0.126 d on the deposited bed of SurfaceHeight.DepositedBedIsLooserAgainstTheFloorThanInItsBulk,

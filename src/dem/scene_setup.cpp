@@ -55,18 +55,11 @@ BedReport measure_bed(const System& s, const Scene& sc) {
     b.mean_diameter = sc.mean_diameter();
     b.axis_x = s.cone.axis_x;
     b.axis_y = s.cone.axis_y;
-    // Bulk packing: first from the global surface, then the surface at the axis with it.
-    const double area = s.box.lx * s.box.ly;
-    double volume = 0;
-    for (double r : s.particles.radius) volume += 4.0 / 3.0 * M_PI * r * r * r;
-    const double d = b.mean_diameter;
-    const double z_global = volume / (sc.bed.packing_fraction * area);
-    double psi = packing_fraction(s, 2 * d, std::max(3 * d, z_global - 2 * d));
-    const double z_flat = volume / (psi * area);
-    psi = packing_fraction(s, 2 * d, std::max(3 * d, z_flat - 2 * d));
-    b.psi_bulk = psi;
-    const double rc = std::min(0.5 * std::min(s.box.lx, s.box.ly), std::max(sc.intruder.radius, 10 * d));
-    b.surface_z = surface_height(s, b.axis_x, b.axis_y, rc, psi, 2 * d);
+    // Bulk packing, then the surface at the axis with it (core/bed_levels.hpp).
+    const BedLevels levels = bed_levels(s, b.axis_x, b.axis_y, b.mean_diameter,
+                                        sc.bed.packing_fraction, sc.intruder.radius);
+    b.psi_bulk = levels.psi_bulk;
+    b.surface_z = levels.surface_z;
     return b;
 }
 

@@ -69,7 +69,9 @@ SettleResult deposit_bed(System& s, const Scene& sc, const BedProgress& progress
 BedReport relax_bed(System& s, const Scene& sc, const SettleResult& deposition,
                     const BedProgress& progress = {}, const BedPreparationState* resume = nullptr);
 
-// The bed measurements, for an already settled system.
+// The bed measurements, for an already settled system: psi_bulk and z_s at the box centre as
+// core/bed_levels.hpp defines them (the LIGGGHTS import measures its beds with the same code),
+// for the scene's mean diameter, packing target and cone radius.
 BedReport measure_bed(const System& s, const Scene& sc);
 
 struct PenetrationSample {

@@ -6,11 +6,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <nlohmann/json.hpp>
 
+#include "core/bed_levels.hpp"
 #include "core/error.hpp"
-#include "core/sphere_slab.hpp"
 #include "core/units.hpp"
 #include "io/liggghts_dump.hpp"
 #include "io/liggghts_force.hpp"
@@ -224,45 +223,32 @@ LiggghtsScreenLog read_liggghts_screen_log(const std::string& path) {
     return log;
 }
 
-double slab_packing_fraction(const Frame& f, double area, double a, double b) {
-    CONEPEN_CHECK(b > a && area > 0.0, "empty slab");
-    double v = 0.0;  // [m^3]
-    for (std::size_t i = 0; i < f.size(); ++i)
-        v += sphere_slab_volume(f.position[3 * i + 2], f.radius[i], a, b);
-    return v / (area * (b - a));
-}
+namespace {
+// A dump's grains as core/bed_levels.hpp reads them.
+struct GrainsOf {
+    const Frame& f;
+    std::size_t size() const { return f.size(); }
+    double radius(std::size_t i) const { return f.radius[i]; }
+    double x(std::size_t i) const { return f.position[3 * i]; }
+    double y(std::size_t i) const { return f.position[3 * i + 1]; }
+    double z(std::size_t i) const { return f.position[3 * i + 2]; }
+};
+}  // namespace
 
 ScalarTable imported_bed_scalars(const Frame& bed, const Scene& scene, double surface_z_deck,
                                  const LiggghtsScreenLog& log, double dt) {
-    const double w = scene.bed.width, dd = scene.bed.depth, area = w * dd;
-    double d = 0.0, volume = 0.0;  // number-mean diameter [m], grain volume [m^3]
-    for (const double r : bed.radius) {
-        d += 2.0 * r / static_cast<double>(bed.size());
-        volume += 4.0 / 3.0 * kPi * r * r * r;
-    }
-    // conepen's measure_bed (dem/scene_setup.cpp): psi in [2d, z - 2d] below the flat-bed
-    // height z, first from the target packing, then from the measured one; z_s at the axis.
-    const double z_global = volume / (scene.bed.packing_fraction * area);
-    double psi = slab_packing_fraction(bed, area, 2 * d, std::max(3 * d, z_global - 2 * d));
-    const double z_flat = volume / (psi * area);
-    psi = slab_packing_fraction(bed, area, 2 * d, std::max(3 * d, z_flat - 2 * d));
+    const double w = scene.bed.width, dd = scene.bed.depth;
+    double d = 0.0;  // number-mean diameter of the dump's grains [m]
+    for (const double r : bed.radius) d += 2.0 * r / static_cast<double>(bed.size());
     const double ax = 0.5 * w, ay = 0.5 * dd;
-    const double rc = std::min(0.5 * std::min(w, dd), std::max(scene.intruder.radius, 10 * d));
-    // z_s counts the grain volume above the bottom of psi's slab, as measure_bed does.
-    const double z_from = 2 * d, top = std::numeric_limits<double>::infinity();
-    double v = 0.0;
-    for (std::size_t i = 0; i < bed.size(); ++i) {
-        double dx = bed.position[3 * i] - ax, dy = bed.position[3 * i + 1] - ay;
-        dx -= w * std::round(dx / w);  // minimum image across the periodic sides
-        dy -= dd * std::round(dy / dd);
-        if (dx * dx + dy * dy < rc * rc)
-            v += sphere_slab_volume(bed.position[3 * i + 2], bed.radius[i], z_from, top);
-    }
+    const BedColumn column{w, dd, ax, ay, scene.bed.periodic_x, scene.bed.periodic_y};
+    const BedLevels levels = measure_bed_levels(GrainsOf{bed}, column, d,
+                                                scene.bed.packing_fraction, scene.intruder.radius);
     ScalarTable t{{"grains", {static_cast<double>(bed.size()), "1"}},
                   {"mean_diameter", {d, "m"}},
-                  {"surface_z", {z_from + v / (psi * kPi * rc * rc), "m"}},
+                  {"surface_z", {levels.surface_z, "m"}},
                   {"surface_z_deck", {surface_z_deck, "m"}},
-                  {"psi_bulk", {psi, "1"}},
+                  {"psi_bulk", {levels.psi_bulk, "1"}},
                   {"axis_x", {ax, "m"}},
                   {"axis_y", {ay, "m"}}};
     if (log.settle_end_step) t["preparation_time"] = {*log.settle_end_step * dt, "s"};

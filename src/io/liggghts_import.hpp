@@ -3,17 +3,14 @@
 // read conepen's own runs.
 //
 //   /scene    the deck's scene.toml (resolved) and its scalars, as the caller builds them
-//   /bed      from the deck's bed dump (step 0, settled, before the cone moves), measured as
-//             conepen measures its own beds (dem/scene_setup.cpp, measure_bed), so that z_p
-//             means the same in runs of both engines:
-//             grains; mean_diameter d = <2 r> by number [m]; axis_x = W / 2, axis_y = D / 2 [m];
-//             psi_bulk = sum_i V_i(a, b) / (W D (b - a)), a = 2 d, b = max(3 d, z - 2 d), with
-//             the exact sphere-slab volume V_i(a, b) = pi [r^2 u - u^3 / 3] from
-//             u = max(a, z_i - r) - z_i to min(b, z_i + r) - z_i, z the flat-bed height
-//             V_grains / (psi W D), first with the scene's psi, then with the measured one;
-//             surface_z = a + V_a / (psi_bulk pi rc^2), the top of the flat bed at psi_bulk
-//             that holds the grain volume V_a above a = 2 d in the cylinder of radius
-//             rc = min(W / 2, D / 2, max(R, 10 d)) about the axis (grains by their centre) [m];
+//   /bed      from the deck's bed dump (step 0, settled, before the cone moves), measured by
+//             the same code as conepen's own beds (core/bed_levels.hpp), so that z_p means the
+//             same in runs of both engines:
+//             grains; mean_diameter d = <2 r> by number, of the dump's grains [m];
+//             axis_x = W / 2, axis_y = D / 2 [m]; psi_bulk, the exact sphere-slab packing in
+//             [2 d, max(3 d, z_flat - 2 d)], and surface_z = 2 d + V(z > 2 d) / (psi_bulk pi
+//             rc^2) in the cylinder of radius rc = min(W / 2, D / 2, max(R, 10 d)) about the
+//             axis [m], both as core/bed_levels.hpp defines them;
 //             surface_z_deck = the deck's z_s = 2 <z>_mass, on which it placed the cone [m];
 //             and, from screen.txt, preparation_time, relaxation_time [s] and
 //             kinetic_energy_per_grain [J] when the deck's markers are there
@@ -70,10 +67,6 @@ struct LiggghtsScreenLog {
 // Reads `path` when it exists (an absent file gives an empty log); malformed marker lines throw
 // InputError naming file and line.
 LiggghtsScreenLog read_liggghts_screen_log(const std::string& path);
-
-// Bulk packing fraction of the grains between heights a < b: exact sphere-slab volumes over
-// the slab volume area (b - a) [-].
-double slab_packing_fraction(const Frame& f, double area, double a, double b);
 
 // /bed of an imported run (see the top of this file).
 ScalarTable imported_bed_scalars(const Frame& bed, const Scene& scene, double surface_z_deck,
