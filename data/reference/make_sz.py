@@ -14,11 +14,12 @@ what makes a zone ride with the cone: a rough cone, mu_og = 1 instead of 0.3
 (B_cone60_R7d_rough), and the 75 deg cone, whose face is 15 deg from the horizontal, flatter
 than mu_og = 0.3 can hold a grain on (B_cone75_R7d, and B_cone75_R10d at the reference's
 size); and both B cones at R = 14 d, the paper's R/d for its sharper cones (B_cone60_R14d,
-B_cone75_R14d: 136 389 grains, about half an hour each), the 75 deg one also on a bed 5 mm
-deeper whose floor lies below the predicted zone's apex (B_cone75_R14d_deep: 158 387 grains,
-29 minutes); and the 75 deg cone at R = 10 d for the other materials (A/C/D_cone75_R10d, about
-17 minutes together), so that every material has a beta_meas to set against its beta_pred,
-and at R = 7 d (A/C/D_cone75_R7d: 17 997 grains against 49 384); and the quick study's own
+B_cone75_R14d: 136 389 grains, 17 minutes for the first with the bed both use, 8 for the
+second), the 75 deg one also on a bed 5 mm deeper whose floor lies below the predicted zone's
+apex (B_cone75_R14d_deep: 158 387 grains, 21 minutes with its bed); and the 75 deg cone at
+R = 10 d for the other materials (A/C/D_cone75_R10d, about 17 minutes together), so that
+every material has a beta_meas to set against its beta_pred, and at R = 7 d
+(A/C/D_cone75_R7d: 17 997 grains against 49 384); and the quick study's own
 75 deg scenes pushed 3 d past burial on a shaft (?_cone75_quick_deep, about a minute
 together), which ask whether depth alone gives a zone at the quick study's size.
 Each is pushed with `conepen simulate` (about 37 minutes for the eleven smaller ones on 2 cores,
