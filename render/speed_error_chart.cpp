@@ -12,6 +12,7 @@
 #include <vtkPolyDataMapper2D.h>
 #include <vtkProperty2D.h>
 #include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
 #include <vtkTable.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
@@ -22,6 +23,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "label_placement.hpp"
 #include "planar_figure.hpp"
 
 namespace conepen::render {
@@ -140,7 +142,15 @@ ChartImage render_speed_error_chart(const SpeedErrorPlot& plot, const std::files
     const double font = font_px(plot.height, 0.022);  // [px]
     const LayoutHook labels_at_points = [&](vtkChartXY&, vtkRenderer& renderer,
                                             const ChartMapping& m) {
-        auto label = [&](const std::string& what, double x, double y) {
+        // Labels beside their markers, the means' first, moved where two would overlap
+        // (label_placement.hpp).
+        std::vector<vtkSmartPointer<vtkTextActor>> texts;
+        std::vector<LabelRequest> requests;
+        std::vector<PixelBox> markers;
+        auto request = [&](const std::string& what, double x, double y, double marker) {
+            const double col = m.column(x), row = m.row(y), half = 0.5 * marker;
+            markers.push_back({col - half, row - half, col + half, row + half});
+            const int own = static_cast<int>(markers.size()) - 1;
             if (what.empty()) return;
             auto text = vtkSmartPointer<vtkTextActor>::New();
             text->SetInput(what.c_str());
@@ -150,24 +160,59 @@ ChartImage render_speed_error_chart(const SpeedErrorPlot& plot, const std::files
             p->SetColor(0.0, 0.0, 0.0);
             p->ShadowOff();
             p->BoldOff();
-            // Labels right of the point, or left of it in the right quarter of the plot.
-            const double col = m.column(x);
-            const bool left = col > m.box[0] + 0.75 * (m.box[2] - m.box[0]);
-            p->SetJustification(left ? VTK_TEXT_RIGHT : VTK_TEXT_LEFT);
-            p->SetVerticalJustificationToCentered();
-            const double offset = 0.9 * font;  // [px], clear of the marker
-            text->SetDisplayPosition(static_cast<int>(col + (left ? -offset : offset)),
-                                     static_cast<int>(m.row(y)));
-            renderer.AddActor2D(text);
+            double bb[4] = {0, 0, 0, 0};
+            text->GetBoundingBox(&renderer, bb);
+            const double w = bb[1] > bb[0] ? bb[1] - bb[0] : 0.56 * font * what.size();
+            const double h = bb[3] > bb[2] ? bb[3] - bb[2] : font;
+            texts.push_back(text);
+            requests.push_back({col, row, w, h, own});
         };
-        for (std::size_t i = 0; i < t.size(); ++i) label(labels[i], t[i], e[i]);
-        for (std::size_t i = 0; i < mt.size(); ++i) {
-            label(mlabels[i], mt[i], me[i]);
-            if (!(mse[i] > 0.0)) continue;
+        for (std::size_t i = 0; i < mt.size(); ++i) request(mlabels[i], mt[i], me[i], 1.2 * size);
+        for (std::size_t i = 0; i < t.size(); ++i) request(labels[i], t[i], e[i], size);
+        // A mean's bar of +- one standard error [px]; on a log axis the axis may cut its end.
+        struct Bar {
+            double lo, hi;
+            bool cut;
+        };
+        const auto bar_of = [&](std::size_t i) {
             const double lo = me[i] - mse[i];
             const bool cut = plot.log_error && !(lo > m.y_min);
-            add_bar(renderer, m.column(mt[i]), cut ? m.box[1] : m.row(lo), m.row(me[i] + mse[i]),
-                    0.5 * size, cut, material_colour(1), std::max(2.0, plot.height / 500.0));
+            return Bar{cut ? m.box[1] : m.row(lo), m.row(me[i] + mse[i]), cut};
+        };
+        for (std::size_t i = 0; i < mt.size(); ++i) {
+            if (!(mse[i] > 0.0)) continue;
+            const auto [lo, hi, cut] = bar_of(i);
+            const double col = m.column(mt[i]), half = 0.25 * size + 2.0;  // the line, a margin
+            markers.push_back({col - half, lo, col + half, hi});
+        }
+        const PixelBox plot_box{m.box[0], m.box[1], m.box[2], m.box[3]};
+        const double gap = 0.9 * font;  // [px], clear of the marker
+        const std::vector<PlacedLabel> placed = place_labels(requests, markers, plot_box, gap);
+        for (std::size_t k = 0; k < texts.size(); ++k) {
+            vtkTextProperty* p = texts[k]->GetTextProperty();
+            const PixelBox& b = placed[k].box;
+            // The text's anchor: its near edge, centred on the marker across.
+            const LabelSide side = placed[k].side;
+            const bool beside = side == LabelSide::right || side == LabelSide::left;
+            const double x = side == LabelSide::right  ? b.x0
+                             : side == LabelSide::left ? b.x1
+                                                       : requests[k].x;
+            const double y = beside ? requests[k].y : side == LabelSide::above ? b.y0 : b.y1;
+            p->SetJustification(side == LabelSide::right  ? VTK_TEXT_LEFT
+                                : side == LabelSide::left ? VTK_TEXT_RIGHT
+                                                          : VTK_TEXT_CENTERED);
+            p->SetVerticalJustification(beside                     ? VTK_TEXT_CENTERED
+                                        : side == LabelSide::above ? VTK_TEXT_BOTTOM
+                                                                   : VTK_TEXT_TOP);
+            texts[k]->SetDisplayPosition(static_cast<int>(std::lround(x)),
+                                         static_cast<int>(std::lround(y)));
+            renderer.AddActor2D(texts[k]);
+        }
+        for (std::size_t i = 0; i < mt.size(); ++i) {
+            if (!(mse[i] > 0.0)) continue;
+            const auto [lo, hi, cut] = bar_of(i);
+            add_bar(renderer, m.column(mt[i]), lo, hi, 0.5 * size, cut, material_colour(1),
+                    std::max(2.0, plot.height / 500.0));
         }
         return true;
     };
