@@ -124,7 +124,7 @@ def single_row(row):
             f"{'' if row['setting'] == row['against'] else sig(row['err_slope'])} |")
 
 
-def repeat_row(first, repeats):
+def repeat_row(repeats):
     walls = ", ".join(seconds(r["wall_s"]).removesuffix(" s") for r in repeats) + " s"
     steps = span([r["particle_steps"] for r in repeats], power10)
     return (f"| `{repeats[0]['setting']}` … `_seed{len(repeats) + 1}` | the same, beds of seeds "
@@ -152,7 +152,7 @@ def rung_table(data):
         if name in ("ref", "quick"):
             out += [single_row(r) for r in repeats]
         else:
-            out.append(repeat_row(row, repeats))
+            out.append(repeat_row(repeats))
         done.update(r["setting"] for r in repeats)
     return out
 

@@ -36,9 +36,8 @@ struct BedColumn {
 };
 
 struct BedLevels {
-    double psi_bulk = 0;       // [-]
-    double surface_z = 0;      // z_s above the floor [m]
-    double column_radius = 0;  // r_c [m]
+    double psi_bulk = 0;   // [-]
+    double surface_z = 0;  // z_s above the floor [m]
 };
 
 // Packing fraction between the heights a < b: the grain volume inside the slab over the slab's
@@ -82,11 +81,8 @@ BedLevels measure_bed_levels(const Grains& g, const BedColumn& c, double d, doub
     double psi = slab_packing_fraction(g, area, 2 * d, std::max(3 * d, z_global - 2 * d));
     const double z_flat = volume / (psi * area);
     psi = slab_packing_fraction(g, area, 2 * d, std::max(3 * d, z_flat - 2 * d));
-    BedLevels b;
-    b.psi_bulk = psi;
-    b.column_radius = std::min(0.5 * std::min(c.lx, c.ly), std::max(cone_radius, 10 * d));
-    b.surface_z = column_surface_height(g, c, b.column_radius, psi, 2 * d);
-    return b;
+    const double rc = std::min(0.5 * std::min(c.lx, c.ly), std::max(cone_radius, 10 * d));
+    return {psi, column_surface_height(g, c, rc, psi, 2 * d)};
 }
 
 }  // namespace conepen
