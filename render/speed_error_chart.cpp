@@ -146,11 +146,11 @@ ChartImage render_speed_error_chart(const SpeedErrorPlot& plot, const std::files
         // (label_placement.hpp).
         std::vector<vtkSmartPointer<vtkTextActor>> texts;
         std::vector<LabelRequest> requests;
-        std::vector<PixelBox> markers;
+        std::vector<PixelBox> obstacles;  // every marker, then the means' bars
         auto request = [&](const std::string& what, double x, double y, double marker) {
             const double col = m.column(x), row = m.row(y), half = 0.5 * marker;
-            markers.push_back({col - half, row - half, col + half, row + half});
-            const int own = static_cast<int>(markers.size()) - 1;
+            obstacles.push_back({col - half, row - half, col + half, row + half});
+            const int own = static_cast<int>(obstacles.size()) - 1;
             if (what.empty()) return;
             auto text = vtkSmartPointer<vtkTextActor>::New();
             text->SetInput(what.c_str());
@@ -169,25 +169,22 @@ ChartImage render_speed_error_chart(const SpeedErrorPlot& plot, const std::files
         };
         for (std::size_t i = 0; i < mt.size(); ++i) request(mlabels[i], mt[i], me[i], 1.2 * size);
         for (std::size_t i = 0; i < t.size(); ++i) request(labels[i], t[i], e[i], size);
-        // A mean's bar of +- one standard error [px]; on a log axis the axis may cut its end.
-        struct Bar {
-            double lo, hi;
-            bool cut;
-        };
-        const auto bar_of = [&](std::size_t i) {
-            const double lo = me[i] - mse[i];
-            const bool cut = plot.log_error && !(lo > m.y_min);
-            return Bar{cut ? m.box[1] : m.row(lo), m.row(me[i] + mse[i]), cut};
-        };
+        // Each mean's bar of +- one standard error, drawn now and kept clear of the labels; on a
+        // log axis the axis may cut its lower end.
         for (std::size_t i = 0; i < mt.size(); ++i) {
             if (!(mse[i] > 0.0)) continue;
-            const auto [lo, hi, cut] = bar_of(i);
-            const double col = m.column(mt[i]), half = 0.25 * size + 2.0;  // the line, a margin
-            markers.push_back({col - half, lo, col + half, hi});
+            const double lo = me[i] - mse[i];
+            const bool cut = plot.log_error && !(lo > m.y_min);
+            const double col = m.column(mt[i]), lo_px = cut ? m.box[1] : m.row(lo),
+                         hi_px = m.row(me[i] + mse[i]);
+            add_bar(renderer, col, lo_px, hi_px, 0.5 * size, cut, material_colour(1),
+                    std::max(2.0, plot.height / 500.0));
+            const double half = 0.25 * size + 2.0;  // [px], the line with a margin
+            obstacles.push_back({col - half, lo_px, col + half, hi_px});
         }
         const PixelBox plot_box{m.box[0], m.box[1], m.box[2], m.box[3]};
         const double gap = 0.9 * font;  // [px], clear of the marker
-        const std::vector<PlacedLabel> placed = place_labels(requests, markers, plot_box, gap);
+        const std::vector<PlacedLabel> placed = place_labels(requests, obstacles, plot_box, gap);
         for (std::size_t k = 0; k < texts.size(); ++k) {
             vtkTextProperty* p = texts[k]->GetTextProperty();
             const PixelBox& b = placed[k].box;
@@ -207,12 +204,6 @@ ChartImage render_speed_error_chart(const SpeedErrorPlot& plot, const std::files
             texts[k]->SetDisplayPosition(static_cast<int>(std::lround(x)),
                                          static_cast<int>(std::lround(y)));
             renderer.AddActor2D(texts[k]);
-        }
-        for (std::size_t i = 0; i < mt.size(); ++i) {
-            if (!(mse[i] > 0.0)) continue;
-            const auto [lo, hi, cut] = bar_of(i);
-            add_bar(renderer, m.column(mt[i]), lo, hi, 0.5 * size, cut, material_colour(1),
-                    std::max(2.0, plot.height / 500.0));
         }
         return true;
     };
