@@ -1,8 +1,9 @@
 // The z_p^3 law of MALT (Iikawa & Katsuragi, Eq. 5 and Fig. 3) on a small bed, where it can be
-// told apart from the grains: F_z ~ (z_p + delta)^n with n = 3 +- 0.3.
+// told apart from the grains: F_z ~ (z_p + delta)^n with n = 3 +- 0.3 under a 30 deg cone, and
+// F_z ~ z_p^n itself under a 15 deg cone (the second test, at the end).
 //
-// Scene: the frictionless bed of data/reference/slope/C0_cone30_R4d_s1.toml (Type C grains at
-// their own size, d = 1.7 / 2.0 / 2.3 mm, E 0.3 GPa, mu_gg = mu_og = chi = 0; 36 x 36 mm,
+// First test. Scene: the frictionless bed of data/reference/slope/C0_cone30_R4d_s1.toml (Type C
+// grains at their own size, d = 1.7 / 2.0 / 2.3 mm, E 0.3 GPa, mu_gg = mu_og = chi = 0; 36 x 36 mm,
 // 22 mm high, 3951 grains), seed 1, pushed at 0.02 m/s by the 30 deg cone of R = 8 mm (= 4 d).
 // The fit window is the continuum window (models/loglog_slope.hpp: from z_p tan Theta = 2 d
 // to base burial, 3.5-6.9 d), the origin delta = r (1 / sin Theta - 1) = 0.5 d
@@ -118,6 +119,41 @@ TEST(CubeLaw, SlowFrictionlessBedCarriesTheConeWithTheCubeOfItsDepth) {
         }
     std::printf("n = %.3f on z_p + delta, %.3f on z_p (mean of 4 pushes)\n", mean, mean_on_z_p);
     EXPECT_NEAR(mean, 3.0, 0.3);
+}
+
+// The same law on z_p itself, with no origin: the 15 deg cone of
+// data/reference/slope/C0_cone15_R4d_s1.toml (the same frictionless Type C grains, a bed 42 mm
+// high, 7542 grains, R = 8 mm = 4 d, 0.02 m/s, seed 1). Its continuum window, 7.5-15 d, lies
+// twice as deep in grains as the 30 deg cone's, so the grain-scale origin weighs least there:
+// an exact (z_p + 0.6 d)^3 fitted against z_p over 7.5-15 d gives 2.84 (0.6 d is the origin
+// that brings these beds to n = 3, 0.60 +- 0.34 d).
+//
+// Measured (python3 data/reference/make_slope.py): n on z_p = 2.87, 2.72, 2.89, 2.89 over the
+// four beds C0_cone15_R4d_s1-s4, 2.84 +- 0.08 (SD). This test is the first of them, pushed the
+// way `conepen run` pushes it. Tolerance 0.3, the issue's: with the four beds' spread, a new
+// draw (each engine version's) falls below 2.7 with a probability of about 5 % (normal
+// approximation); this bed is 2.0 standard deviations above the bound.
+TEST(CubeLaw, SlowSharpConeCarriesTheCubeOfItsDepthBelowTheSurface) {
+    const Scene sc =
+        load_scene(std::string(CONEPEN_SOURCE_DIR) + "/data/reference/slope/C0_cone15_R4d_s1.toml");
+    dem::System s = dem::system_for_scene(sc, 1);
+    const dem::BedReport bed = dem::prepare_bed(s, sc);
+    std::vector<double> z, F;
+    dem::PenetrationHooks hooks;
+    hooks.sample = [&](const dem::PenetrationSample& p) {
+        z.push_back(p.tip_depth);
+        F.push_back(p.force.z);
+    };
+    dem::run_penetration(s, sc, bed, hooks);
+
+    const auto w =
+        models::continuum_window(sc.intruder.half_angle, sc.intruder.radius, bed.mean_diameter);
+    const models::SlopeFit fit = models::loglog_slope_between(z, F, w.z_from, w.z_to);
+    ASSERT_TRUE(fit.ok()) << fit.reason;
+    std::printf("psi = %.4f, window %.2f-%.2f d: n = %.3f +- %.3f on z_p (%zu samples)\n",
+                bed.psi_bulk, w.z_from / bed.mean_diameter, w.z_to / bed.mean_diameter, fit.slope,
+                fit.standard_error, fit.n);
+    EXPECT_NEAR(fit.slope, 3.0, 0.3);
 }
 
 }  // namespace
