@@ -64,6 +64,22 @@ Scene frictionless_scene() {
     return load_scene_string(text, std::string(CONEPEN_SOURCE_DIR) + "/data/scenes/test.toml");
 }
 
+// F_z against z_p over one push of the cone from `s`'s present state.
+struct ForceDepth {
+    std::vector<double> z_p, F_z;
+};
+
+ForceDepth push_and_record(dem::System& s, const Scene& sc, const dem::BedReport& bed) {
+    ForceDepth out;
+    dem::PenetrationHooks hooks;
+    hooks.sample = [&](const dem::PenetrationSample& p) {
+        out.z_p.push_back(p.tip_depth);
+        out.F_z.push_back(p.force.z);
+    };
+    dem::run_penetration(s, sc, bed, hooks);
+    return out;
+}
+
 struct CubeFit {
     models::SlopeFit on_z_p, on_origin;
 };
@@ -78,20 +94,14 @@ CubeFit push(const Scene& sc, const dem::System& relaxed, const dem::BedReport& 
     dem::BedReport bed = dem::measure_bed(s, sc);
     bed.preparation = relaxation.preparation;
     bed.relaxation = relaxation.relaxation;
-    std::vector<double> z, F;
-    dem::PenetrationHooks hooks;
-    hooks.sample = [&](const dem::PenetrationSample& p) {
-        z.push_back(p.tip_depth);
-        F.push_back(p.force.z);
-    };
-    dem::run_penetration(s, sc, bed, hooks);
+    const ForceDepth f = push_and_record(s, sc, bed);
 
     const double theta = sc.intruder.half_angle;
     const auto w = models::continuum_window(theta, sc.intruder.radius, bed.mean_diameter);
     const double delta = models::grain_scale_origin(theta, 0.5 * bed.mean_diameter);
     CubeFit c;
-    c.on_z_p = models::loglog_slope_between(z, F, w.z_from, w.z_to);
-    c.on_origin = models::loglog_slope_between(z, F, w.z_from, w.z_to, delta);
+    c.on_z_p = models::loglog_slope_between(f.z_p, f.F_z, w.z_from, w.z_to);
+    c.on_origin = models::loglog_slope_between(f.z_p, f.F_z, w.z_from, w.z_to, delta);
     std::printf(
         "axis (%.0f, %.0f) mm, psi = %.4f, window %.2f-%.2f d, delta = %.2f d: "
         "n = %.3f +- %.3f on z_p + delta, %.3f on z_p (%zu samples)\n",
@@ -138,17 +148,11 @@ TEST(CubeLaw, SlowSharpConeCarriesTheCubeOfItsDepthBelowTheSurface) {
         load_scene(std::string(CONEPEN_SOURCE_DIR) + "/data/reference/slope/C0_cone15_R4d_s1.toml");
     dem::System s = dem::system_for_scene(sc, 1);
     const dem::BedReport bed = dem::prepare_bed(s, sc);
-    std::vector<double> z, F;
-    dem::PenetrationHooks hooks;
-    hooks.sample = [&](const dem::PenetrationSample& p) {
-        z.push_back(p.tip_depth);
-        F.push_back(p.force.z);
-    };
-    dem::run_penetration(s, sc, bed, hooks);
+    const ForceDepth f = push_and_record(s, sc, bed);
 
     const auto w =
         models::continuum_window(sc.intruder.half_angle, sc.intruder.radius, bed.mean_diameter);
-    const models::SlopeFit fit = models::loglog_slope_between(z, F, w.z_from, w.z_to);
+    const models::SlopeFit fit = models::loglog_slope_between(f.z_p, f.F_z, w.z_from, w.z_to);
     ASSERT_TRUE(fit.ok()) << fit.reason;
     std::printf("psi = %.4f, window %.2f-%.2f d: n = %.3f +- %.3f on z_p (%zu samples)\n",
                 bed.psi_bulk, w.z_from / bed.mean_diameter, w.z_to / bed.mean_diameter, fit.slope,
