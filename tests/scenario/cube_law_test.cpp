@@ -136,11 +136,11 @@ TEST(CubeLaw, SlowFrictionlessBedCarriesTheConeWithTheCubeOfItsDepth) {
 // high, 7542 grains, R = 8 mm = 4 d, 0.02 m/s, seed 1). Its continuum window, 7.5-15 d, lies
 // twice as deep in grains as the 30 deg cone's, so the grain-scale origin weighs least there:
 // an exact (z_p + 0.6 d)^3 fitted against z_p over 7.5-15 d gives 2.84 (0.6 d is the origin
-// that brings these beds to n = 3, 0.60 +- 0.34 d).
+// that brings these beds to n = 3, 0.60 +- 0.34 d, SD).
 //
 // Measured (python3 data/reference/make_slope.py): n on z_p = 2.87, 2.72, 2.89, 2.89 over the
 // four beds C0_cone15_R4d_s1-s4, 2.84 +- 0.08 (SD). This test is the first of them, pushed the
-// way `conepen run` pushes it. Tolerance 0.3, the issue's: with the four beds' spread, a new
+// way `conepen simulate` pushes it. Tolerance 0.3, the issue's: with the four beds' spread, a new
 // draw (each engine version's) falls below 2.7 with a probability of about 5 % (normal
 // approximation); this bed is 2.0 standard deviations above the bound.
 TEST(CubeLaw, SlowSharpConeCarriesTheCubeOfItsDepthBelowTheSurface) {
