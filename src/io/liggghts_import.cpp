@@ -270,6 +270,9 @@ LiggghtsImportReport import_liggghts_run(const std::string& deck_dir,
     if (bed.frame.step != 0)
         throw InputError({bed_path.string(), 2, ""}, std::to_string(bed.frame.step),
                          "the bed dump is not at the penetration start", "timestep 0");
+    if (bed.frame.size() == 0)  // no psi_bulk, z_s or mean diameter to measure
+        throw InputError({bed_path.string(), 0, ""}, "0 grains", "the bed dump holds no grains",
+                         "the settled bed's grains");
     const double z_mass = 2.0 * mass_weighted_mean_z(bed.frame);  // the deck's z_s = 2 <z>
 
     double surface_z_deck = z_mass;

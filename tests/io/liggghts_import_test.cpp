@@ -263,6 +263,24 @@ TEST_F(LiggghtsImport, DumpOfAnotherBedIsRefused) {
     }
 }
 
+TEST_F(LiggghtsImport, BedDumpWithoutGrainsIsRefused) {
+    // A bed dump of step 0 with no atoms: no psi_bulk and no z_s can be measured on it.
+    Frame empty = lattice(0);
+    empty.id.clear();
+    empty.radius.clear();
+    for (auto* v : {&empty.position, &empty.velocity, &empty.angular_velocity}) v->clear();
+    write_dump(deck() / plan_.bed_file, empty);
+    try {
+        import_liggghts_run(deck().string(), in_, out());
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("no grains"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(plan_.bed_file), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(out()));
+    EXPECT_FALSE(fs::exists(out() + ".partial"));
+}
+
 TEST_F(LiggghtsImport, ManifestErrorsNameTheKey) {
     std::ofstream(deck() / "conepen_deck.json") << R"({"format": "conepen-liggghts-deck",
         "format_version": 1, "scene": "x", "kind": "penetration", "grains": 600,
