@@ -2,8 +2,8 @@
 // placement in the order given. Each label takes the first of four positions beside its
 // marker, right, left, above, below (left first where the marker lies in the plot's right
 // quarter, so that the label stays inside), whose box keeps clear of the labels placed before
-// it and of every obstacle but its own marker and lies inside the plot; where none does, the position that
-// overlaps least. Display pixels, y upwards; pure geometry, no VTK.
+// it and of every obstacle but its own marker and lies inside the plot; where none does, the
+// position that overlaps least. Display pixels, y upwards; pure geometry, no VTK.
 #pragma once
 
 #include <vector>
