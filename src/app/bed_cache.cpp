@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "app/progress.hpp"
@@ -55,15 +56,30 @@ std::string bed_cache_key(const Scene& sc, double dt) {
 
 dem::BedReport prepare_or_load_bed(dem::System& s, const Scene& sc, const std::string& cache_dir,
                                    const dem::BedProgress& progress, bool* from_cache,
-                                   const dem::BedPreparationState* resume) {
+                                   const dem::BedPreparationState* resume,
+                                   std::int64_t* steps_loaded) {
     if (from_cache) *from_cache = false;
+    if (steps_loaded) *steps_loaded = 0;
     if (cache_dir.empty()) return dem::prepare_bed(s, sc, progress, resume);
     namespace fs = std::filesystem;
     const std::string key = bed_cache_key(sc, s.dt);
     const std::string bed_path = (fs::path(cache_dir) / ("bed_" + key + ".h5")).string();
-    if (!resume && load_state_file(bed_path, s, key)) {
-        if (from_cache) *from_cache = true;
-        return dem::measure_bed(s, sc);
+    if (!resume) {
+        // The cached bed reports the deposition and relaxation that made it, as it did when
+        // it was prepared: /bed does not depend on the cache.
+        dem::SettleResult relaxation, deposition;
+        const std::string dpath =
+            (fs::path(cache_dir) / ("deposit_" + bed_deposit_key(sc, s.dt) + ".h5")).string();
+        const auto deposited = read_state_file_settling(dpath, bed_deposit_key(sc, s.dt));
+        if (deposited && load_state_file(bed_path, s, key, &relaxation)) {
+            deposition = *deposited;
+            if (from_cache) *from_cache = true;
+            if (steps_loaded) *steps_loaded = deposition.steps + relaxation.steps;
+            dem::BedReport b = dem::measure_bed(s, sc);
+            b.preparation = deposition;
+            b.relaxation = relaxation;
+            return b;
+        }
     }
     // The deposited bed is shared by the materials that differ only in friction and chi.
     const std::string dkey = bed_deposit_key(sc, s.dt);
@@ -72,14 +88,16 @@ dem::BedReport prepare_or_load_bed(dem::System& s, const Scene& sc, const std::s
     dem::SettleResult deposition;
     if (relaxing) {
         deposition = resume->deposition;
-    } else if (resume || !load_state_file(deposit_path, s, dkey)) {
+    } else if (resume || !load_state_file(deposit_path, s, dkey, &deposition)) {
         deposition = dem::deposit_bed(s, sc, progress, resume);
         fs::create_directories(cache_dir);
-        save_state_file(deposit_path, s, dkey);
+        save_state_file(deposit_path, s, dkey, deposition);
+    } else if (steps_loaded) {
+        *steps_loaded = deposition.steps;
     }
     dem::BedReport b = dem::relax_bed(s, sc, deposition, progress, relaxing ? resume : nullptr);
     fs::create_directories(cache_dir);
-    save_state_file(bed_path, s, key);
+    save_state_file(bed_path, s, key, b.relaxation);
     return b;
 }
 
@@ -102,8 +120,11 @@ dem::BedReport prepare_or_load_bed_reporting(dem::System& s, const Scene& sc,
 }
 
 std::string bed_done_note(const dem::BedReport& bed, bool from_cache) {
-    return fmt::format("{} grains, psi_bulk = {:.4f}, z_s = {:.2f} mm{}", bed.grains, bed.psi_bulk,
-                       1e3 * bed.surface_z, from_cache ? ", loaded from the cache" : "");
+    const std::string z_s = std::isfinite(bed.surface_z)
+                                ? fmt::format("z_s = {:.2f} mm", 1e3 * bed.surface_z)
+                                : std::string("z_s unknown (too few grains for a surface)");
+    return fmt::format("{} grains, psi_bulk = {:.4f}, {}{}", bed.grains, bed.psi_bulk, z_s,
+                       from_cache ? ", loaded from the cache" : "");
 }
 
 }  // namespace conepen::app

@@ -17,12 +17,15 @@ std::string bed_cache_key(const Scene& sc, double dt);
 std::string bed_deposit_key(const Scene& sc, double dt);
 
 // Loads the bed from `cache_dir` if present, else prepares it and stores it there. An empty
-// cache_dir disables the cache. `from_cache` tells which happened. With `resume` (a
-// preparation stopped at that state, `s` restored to it) the preparation goes on from there
-// and the cache is only written to.
+// cache_dir disables the cache. `from_cache` tells which happened; `steps_loaded`, how many of
+// the report's settling steps came from the cache (the deposition alone, or all of them) and
+// were not simulated here. The report is the same either way. With `resume` (a preparation
+// stopped at that state, `s` restored to it) the preparation goes on from there and the cache
+// is only written to.
 dem::BedReport prepare_or_load_bed(dem::System& s, const Scene& sc, const std::string& cache_dir,
                                    const dem::BedProgress& progress, bool* from_cache,
-                                   const dem::BedPreparationState* resume = nullptr);
+                                   const dem::BedPreparationState* resume = nullptr,
+                                   std::int64_t* steps_loaded = nullptr);
 
 // "preparing bed: t = 0.052 s, KE/grain = 3.1e-08 J": a progress note of the settling.
 std::string bed_progress_note(const dem::BedPreparationState& b);

@@ -1,13 +1,12 @@
 #include "app/checkpoint.hpp"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <functional>
 
 #include "app/state_file.hpp"
+#include "core/shell_quote.hpp"
 #include "core/version.hpp"
 #include "core/error.hpp"
 #include "io/h5.hpp"
@@ -20,54 +19,20 @@ namespace {
 
 const char* kStateName = "state.h5";
 
-void fsync_path(const std::string& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY);
-    if (fd < 0) return;  // best effort: the rename below still orders the files for a kill
-    ::fsync(fd);
-    ::close(fd);
-}
-
-// Writes an HDF5 file through `fill` into path.tmp and renames it to path: readers see the old
-// file or the new one, never a half-written one.
+// Builds an HDF5 file through `fill` in memory and writes it to path atomically: readers see
+// the old file or the new one, never a half-written one, and a full disk leaves the old one.
 void write_atomically(const std::string& path, const std::function<void(hid_t)>& fill) {
-    const std::string tmp = path + ".tmp";
-    {
-        h5::QuietErrors quiet;
-        h5::Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
-        if (!f.valid()) throw RuntimeFailure("cannot create checkpoint file " + tmp);
-        fill(f.get());
-    }
-    fsync_path(tmp);
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) throw RuntimeFailure(fmt::format("cannot move {} into place: {}", tmp, ec.message()));
-    fsync_path(fs::path(path).parent_path().string());
+    h5::MemoryFile f;
+    fill(f.get());
+    f.commit_to(path);
 }
 
 h5::Handle open_checked(const std::string& path) {
     const InputLocation where{path, 0, ""};
-    h5::QuietErrors quiet;
     if (!fs::exists(path)) throw InputError(where, "", "checkpoint file not found");
     if (H5Fis_hdf5(path.c_str()) <= 0)
         throw InputError(where, "", "not an HDF5 file (truncated, corrupted or another format)");
-    h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-    if (!f.valid()) throw InputError(where, "", "cannot open HDF5 file (truncated or corrupted)");
-    return f;
-}
-
-void write_settle(hid_t g, const std::string& prefix, const dem::SettleResult& r) {
-    h5::write_attr(g, prefix + "_time", r.time);
-    h5::write_attr(g, prefix + "_steps", r.steps);
-    h5::write_attr(g, prefix + "_ke_per_grain", r.kinetic_energy_per_grain);
-    h5::write_attr(g, prefix + "_converged", static_cast<std::int64_t>(r.converged));
-}
-dem::SettleResult read_settle(hid_t g, const std::string& prefix) {
-    dem::SettleResult r;
-    r.time = h5::read_attr_double(g, prefix + "_time");
-    r.steps = h5::read_attr_int(g, prefix + "_steps");
-    r.kinetic_energy_per_grain = h5::read_attr_double(g, prefix + "_ke_per_grain");
-    r.converged = h5::read_attr_int(g, prefix + "_converged") != 0;
-    return r;
+    return h5::open_read_only(path);
 }
 
 void write_bed(hid_t g, const dem::BedReport& b) {
@@ -211,7 +176,9 @@ void save_checkpoint(const std::string& dir, const Checkpoint& c, const dem::Sys
         h5::write_string(f, "scene_toml", c.scene_toml);
         write_preparation(h5::create_group(f, "preparation").get(), c.preparation);
         write_sandpile_state(h5::create_group(f, "sandpile").get(), c.sandpile);
-        write_bed(h5::create_group(f, "bed").get(), c.bed);
+        h5::Handle bed = h5::create_group(f, "bed");
+        write_bed(bed.get(), c.bed);
+        h5::write_attr(bed.get(), "steps_loaded", c.bed_steps_loaded);
         write_penetration(h5::create_group(f, "penetration").get(), c.penetration);
         write_series_to(h5::create_group(f, "series").get(), c.series);
         write_state(h5::create_group(f, "state").get(), s, /*compress=*/false);  // 14x faster
@@ -253,7 +220,11 @@ Checkpoint read_header_fields(hid_t f, const std::string& path) {
     c.scene_toml = h5::read_string(f, "scene_toml");
     c.preparation = read_preparation(h5::open_group(f, "preparation").get(), path);
     c.sandpile = read_sandpile_state(h5::open_group(f, "sandpile").get());
-    c.bed = read_bed(h5::open_group(f, "bed").get());
+    {
+        h5::Handle bed = h5::open_group(f, "bed");
+        c.bed = read_bed(bed.get());
+        c.bed_steps_loaded = h5::read_attr_int(bed.get(), "steps_loaded");
+    }
     c.penetration = read_penetration(h5::open_group(f, "penetration").get());
     c.series = read_series_from(h5::open_group(f, "series").get(), path);
     return c;
@@ -365,12 +336,30 @@ CheckpointClock::CheckpointClock(double every_s)
 bool CheckpointClock::due() const { return on_ && std::chrono::steady_clock::now() >= next_; }
 void CheckpointClock::restart() { next_ = std::chrono::steady_clock::now() + every_; }
 
+std::string resume_command(const Scene& sc, const std::string& out_path, int threads,
+                           const std::string& bed_cache, const GlobalOptions& g) {
+    if (!g.study_command.empty()) return g.study_command;
+    std::string cmd = fmt::format("conepen --threads {} simulate {} -o {}", threads,
+                                  shell_quote(sc.source_path.empty() ? "SCENE.toml"
+                                                                     : sc.source_path),
+                                  shell_quote(out_path));
+    if (!bed_cache.empty()) cmd += " --bed-cache " + shell_quote(bed_cache);
+    return cmd + " --resume";
+}
+
 Interrupted interrupted_run(int signal, std::int64_t step, const std::string& dir,
-                            const Scene& sc, const std::string& out_path) {
-    return Interrupted(fmt::format(
-        "interrupted by signal {} at step {}; checkpoint saved in {}; resume with: conepen "
-        "simulate {} -o {} --resume",
-        signal, step, dir, sc.source_path.empty() ? "SCENE.toml" : sc.source_path, out_path));
+                            const std::string& resume) {
+    return Interrupted(
+        fmt::format("interrupted by signal {} at step {}; checkpoint saved in {}; resume with: {}",
+                    signal, step, dir, resume));
+}
+
+RuntimeFailure write_failure_keeping_checkpoint(const RuntimeFailure& e, const std::string& dir,
+                                                const std::string& resume) {
+    return RuntimeFailure(fmt::format(
+        "{}\n  nothing of the run is lost: its last checkpoint is kept in {}; once the cause is "
+        "fixed (space freed), finish it with: {}",
+        e.what(), dir, resume));
 }
 
 RuntimeFailure failure_keeping_checkpoint(const RuntimeFailure& e, const std::string& dir,

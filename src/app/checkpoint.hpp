@@ -37,7 +37,8 @@ namespace conepen::app {
 // 4: checkpoints while the bed settles: the phases "deposition" and "relaxation" and the
 //    group /preparation (the settling's state); of sandpile runs: the phase "sandpile" and
 //    the group /sandpile (the pour's state).
-inline constexpr int kCheckpointFormatVersion = 4;
+// 5: the bed group keeps steps_loaded (settling steps that came from the bed cache).
+inline constexpr int kCheckpointFormatVersion = 5;
 
 // Everything of a run in progress but the System (which travels beside it).
 struct Checkpoint {
@@ -52,6 +53,7 @@ struct Checkpoint {
     dem::BedPreparationState preparation;
     dem::SandpileState sandpile;
     dem::BedReport bed;
+    std::int64_t bed_steps_loaded = 0;  // of bed's settling steps, those loaded from the cache
     dem::PenetrationState penetration;
     Series series;
     std::int64_t frames = 0;  // frame_000000 .. frame_{frames-1} are in place
@@ -95,14 +97,23 @@ class CheckpointClock {
     bool on_;
 };
 
+// The command that resumes the run of `sc` into out_path, ready to paste into a shell (paths
+// quoted, the thread count and the bed cache named); inside a study, the study's own command.
+std::string resume_command(const Scene& sc, const std::string& out_path, int threads,
+                           const std::string& bed_cache, const GlobalOptions& g);
+
 // What a run stopped by `signal` at `step` says once its checkpoint is saved in `dir`: the
 // step, the folder and the command that resumes it.
 Interrupted interrupted_run(int signal, std::int64_t step, const std::string& dir,
-                            const Scene& sc, const std::string& out_path);
+                            const std::string& resume);
 
 // `e` with the note that the last checkpoint (`of_what`, e.g. " of the pile"; may be empty) is
 // kept in `dir` and that --resume would repeat the failure.
 RuntimeFailure failure_keeping_checkpoint(const RuntimeFailure& e, const std::string& dir,
                                           const std::string& of_what = "");
+// `e`, a file that could not be written (a full disk), with the note that the last checkpoint
+// is kept in `dir` and that `resume` finishes the run once the cause is fixed.
+RuntimeFailure write_failure_keeping_checkpoint(const RuntimeFailure& e, const std::string& dir,
+                                                const std::string& resume);
 
 }  // namespace conepen::app

@@ -17,7 +17,9 @@
 #include "app/commands.hpp"
 #include "app/run_summary.hpp"
 #include "app/sandpile_run.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/file_lock.hpp"
 #include "core/units.hpp"
 
 #ifdef CONEPEN_HAVE_ANALYSIS
@@ -99,17 +101,7 @@ json read_summary(const fs::path& path) {
 }
 
 void write_summary(const fs::path& path, const json& j) {
-    const fs::path tmp = path.string() + ".partial";
-    {
-        std::ofstream out(tmp);
-        out << j.dump(2) << "\n";
-        if (!out) throw RuntimeFailure("cannot write " + tmp.string());
-    }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec)
-        throw RuntimeFailure(
-            fmt::format("cannot move {} into place: {}", tmp.string(), ec.message()));
+    write_file_atomically(path.string(), j.dump(2) + "\n");
 }
 
 std::string sz_line(const analysis::StagnantZone& sz) {
@@ -146,6 +138,8 @@ int analyze(const AnalyzeArgs& args, const GlobalOptions& g) {
         models::check_repose_angle(*o.phi_measured, "--phi-measured");
     }
     if (g.threads > 0) omp_set_num_threads(g.threads);
+    // analyze rewrites the run file and its summary.json: one writer at a time.
+    const FileLock lock(run_lock_path(args.run), "run file " + args.run, g.quiet);
 
     const fs::path summary_path = fs::path(args.run).parent_path() / "summary.json";
     json summary;

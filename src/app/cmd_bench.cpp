@@ -24,28 +24,17 @@
 #include "app/progress.hpp"
 #include "core/scene.hpp"
 #include "dem/integrator.hpp"
+#include "dem/memory_estimate.hpp"
 #include "dem/scene_setup.hpp"
 
 namespace conepen::app {
 
 namespace {
 
-template <class T>
-std::size_t bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
-
 // Heap bytes the engine holds, divided by the grain count.
 double bytes_per_grain(const dem::System& s) {
-    const dem::Particles& p = s.particles;
-    std::size_t b = bytes(p.id) + bytes(p.radius) + bytes(p.inv_mass) + bytes(p.inv_inertia) +
-                    bytes(p.position) + bytes(p.velocity) + bytes(p.omega) + bytes(p.force) +
-                    bytes(p.torque) + bytes(p.floor_history) + bytes(p.cone_history);
-    const dem::NeighborList& nl = s.neighbors;
-    b += bytes(nl.offset) + bytes(nl.partner) + bytes(nl.partner_id) + bytes(nl.owner_id) +
-         bytes(nl.history) + bytes(nl.reference_position) + bytes(nl.r_eff) +
-         bytes(nl.sqrt_m_eff) + bytes(nl.inv_r_min) + bytes(nl.maybe_active);
-    b += bytes(s.scratch);
-    for (const auto& t : s.scratch) b += bytes(t.cross) + bytes(t.touching) + t.lanes.heap_bytes();
-    return static_cast<double>(b) / std::max<std::size_t>(1, p.size());
+    return static_cast<double>(dem::engine_heap_bytes(s)) /
+           static_cast<double>(std::max<std::size_t>(1, s.particles.size()));
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {

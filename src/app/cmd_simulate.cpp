@@ -2,7 +2,10 @@
 // the run. While it runs, everything needed to continue lives in RUN.h5.checkpoint/ (see
 // checkpoint.hpp): a checkpoint every --checkpoint-every seconds of wall time while the bed
 // settles and while the cone moves, one at the end of bed preparation, and one on
-// SIGINT/SIGTERM; RUN.h5 is assembled from it at the end and the folder removed.
+// SIGINT/SIGTERM; RUN.h5 is assembled from it at the end and the folder removed only once
+// RUN.h5 is on the disk. Before anything is allocated the output path is checked (never the
+// scene itself, nor a file that is not a run) and the scene's memory estimated; RUN.h5.lock
+// keeps a second writer of the same run out.
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -20,11 +23,15 @@
 #include "app/run_output.hpp"
 #include "app/simulate_sandpile.hpp"
 #include "app/stop_signal.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/file_lock.hpp"
+#include "core/machine_info.hpp"
 #include "core/scene.hpp"
 #include "core/time_step.hpp"
 #include "core/version.hpp"
 #include "dem/integrator.hpp"
+#include "dem/memory_estimate.hpp"
 #include "dem/scene_setup.hpp"
 
 namespace conepen::app {
@@ -74,9 +81,61 @@ SimulateResult simulate(const std::string& scene_path, const std::string& out_pa
     return simulate_scene(load_scene(scene_path), out_path, g, bed_cache, use);
 }
 
+namespace {
+
+// The run file may replace an earlier run file, never the scene or any other file.
+void check_output_path(const Scene& sc, const std::string& out_path) {
+    const InputLocation where{out_path, 0, "-o"};
+    if (!sc.source_path.empty() && same_file(sc.source_path, out_path))
+        throw InputError(where, out_path, "the run file would overwrite the scene it simulates",
+                         "a new path, or an earlier run file");
+    if (std::filesystem::is_directory(out_path))
+        throw InputError(where, out_path, "is a folder", "a run file path, e.g. out/run.h5");
+    if (std::filesystem::exists(out_path) && !is_conepen_run_file(out_path))
+        throw InputError(where, out_path,
+                         "exists and is not a conepen run file: it would be overwritten",
+                         "a new path, or an earlier run file");
+}
+
+// Refuses a scene whose estimated memory exceeds what the machine has, before allocating it.
+void check_memory(const Scene& sc, const GlobalOptions& g) {
+    const dem::MemoryEstimate e = dem::estimate_memory(sc);
+    const std::optional<double> avail = available_memory_bytes();
+    constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
+    if (!g.quiet)
+        fmt::print(stderr, "conepen: scene '{}': about {} grains, {} frame(s): about {:.2f} GiB{}\n",
+                   sc.name, e.grains, e.frames, e.bytes / kGiB,
+                   avail ? fmt::format(" of the {:.1f} GiB available", *avail / kGiB) : "");
+    if (!avail || e.bytes <= *avail || g.ignore_memory_estimate) return;
+    throw InputError(
+        {sc.source_path, 0, "bed"}, fmt::format("about {} grains", e.grains),
+        fmt::format("the scene needs about {:.1f} GiB ({} grains, {} frames), more than the "
+                    "{:.1f} GiB this machine has available",
+                    e.bytes / kGiB, e.grains, e.frames, *avail / kGiB),
+        "a smaller bed or coarser grains (bed.width, bed.depth, bed.height, bed.grain_scale), "
+        "or --no-memory-check to try anyway");
+}
+
+SimulateResult simulate_penetration(const Scene& sc, const std::string& out_path,
+                                    const GlobalOptions& g, const std::string& bed_cache,
+                                    CheckpointUse use);
+
+}  // namespace
+
 SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, const GlobalOptions& g,
                               const std::string& bed_cache, CheckpointUse use) {
+    check_output_path(sc, out_path);
+    check_memory(sc, g);
+    const FileLock lock(run_lock_path(out_path), "run file " + out_path, g.quiet);
     if (sc.kind == "sandpile") return simulate_sandpile(sc, out_path, g, use);
+    return simulate_penetration(sc, out_path, g, bed_cache, use);
+}
+
+namespace {
+
+SimulateResult simulate_penetration(const Scene& sc, const std::string& out_path,
+                                    const GlobalOptions& g, const std::string& bed_cache,
+                                    CheckpointUse use) {
     const auto t0 = Clock::now();
     const int threads = resolve_threads(g, sc);
     dem::System s = dem::system_for_scene(sc, threads);
@@ -88,9 +147,8 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
                    "({:.3f} T_R), {} thread(s)\n",
                    sc.name, t_r, s.dt, s.dt / t_r, threads);
 
-    std::filesystem::path out(out_path);
-    if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
     const std::string dir = checkpoint_dir(out_path);
+    const std::string resume = resume_command(sc, out_path, threads, bed_cache, g);
     const bool resumed = decide_resume(sc, threads, dir, out_path, use, g.quiet);
     StopSignals signals;
 
@@ -110,7 +168,7 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
     };
     auto interrupted = [&] {
         save();
-        return interrupted_run(StopSignals::signal(), s.step, dir, sc, out_path);
+        return interrupted_run(StopSignals::signal(), s.step, dir, resume);
     };
     if (resumed) {
         ck = load_checkpoint(dir, s);
@@ -149,14 +207,25 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
                     if (StopSignals::requested()) throw interrupted();
                     checkpoint_when_due();
                 },
-                &cached, from ? &*from : nullptr);
+                &cached, from ? &*from : nullptr, &ck.bed_steps_loaded);
+        } catch (const WriteFailure& e) {
+            if (!has_checkpoint(dir)) throw;
+            throw write_failure_keeping_checkpoint(e, dir, resume);
         } catch (const RuntimeFailure& e) {
             if (!has_checkpoint(dir)) throw;
             throw failure_keeping_checkpoint(e, dir, " (of the settling bed)");
         }
         pr.done(bed_done_note(ck.bed, cached));
         ck.phase = "bed";
-        save();
+        try {
+            save();
+        } catch (const WriteFailure& e) {
+            if (has_checkpoint(dir)) throw write_failure_keeping_checkpoint(e, dir, resume);
+            remove_checkpoint(dir);  // the first checkpoint: nothing of it is on the disk
+            throw WriteFailure(std::string(e.what()) +
+                               "\n  no checkpoint could be kept: the run starts over once the "
+                               "cause is fixed");
+        }
     }
     const dem::BedReport& bed = ck.bed;
     if (StopSignals::requested()) throw interrupted();
@@ -192,13 +261,15 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
             checkpoint_when_due();
             return true;
         };
-        if (ck.phase == "bed") {
-            ck.penetration = dem::begin_penetration(s, sc, bed, hooks);
-            ck.phase = "penetration";
-        }
         bool finished = false;
         try {
+            if (ck.phase == "bed") {
+                ck.penetration = dem::begin_penetration(s, sc, bed, hooks);
+                ck.phase = "penetration";
+            }
             finished = dem::continue_penetration(s, sc, bed, ck.penetration, hooks);
+        } catch (const WriteFailure& e) {
+            throw write_failure_keeping_checkpoint(e, dir, resume);
         } catch (const RuntimeFailure& e) {
             throw failure_keeping_checkpoint(e, dir);
         }
@@ -207,7 +278,14 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
                             s.last.cone_force.z));
     }
     const double wall = wall_before + seconds_since(t0);
-    write_run_file(out_path, dir, sc, s, ck, t_r, threads, wall);
+    // The finished state is saved first, so that a run file the disk refuses costs a resume no
+    // simulation; the checkpoint goes only once the run file is on the disk.
+    try {
+        save();
+        write_run_file(out_path, dir, sc, s, ck, t_r, threads, wall);
+    } catch (const WriteFailure& e) {
+        throw write_failure_keeping_checkpoint(e, dir, resume);
+    }
     remove_checkpoint(dir);
 
     SimulateResult r;
@@ -217,7 +295,7 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
     // parts loaded from the bed cache) and the push. The engine's step counter also counts a
     // cached bed's steps, which would overstate the throughput against the wall time.
     const std::int64_t push_steps = sc.kind == "penetration" ? ck.penetration.steps_done : 0;
-    r.steps = bed.preparation.steps + bed.relaxation.steps + push_steps;
+    r.steps = bed.preparation.steps + bed.relaxation.steps - ck.bed_steps_loaded + push_steps;
     r.wall_s = wall;
     r.psi_bulk = bed.psi_bulk;
     r.surface_z = bed.surface_z;
@@ -233,6 +311,8 @@ SimulateResult simulate_scene(const Scene& sc, const std::string& out_path, cons
                    format_duration(wall), r.particle_steps_per_s);
     return r;
 }
+
+}  // namespace
 
 void register_simulate(CLI::App& cli, const GlobalOptions& g, CommandAction& action) {
     struct Args {

@@ -27,6 +27,11 @@ struct GlobalOptions {
     // Wall-clock seconds between checkpoints of simulate and study runs [s]; 0: only the one
     // at the end of bed preparation and the one written on SIGINT/SIGTERM.
     double checkpoint_every_s = 300;
+    // Set by `study` for its runs: the command that resumes the whole study, which the messages
+    // of a stopped run name instead of a `simulate` of its generated scene.
+    std::string study_command;
+    // Refuse no scene for its estimated memory (core/memory_estimate.hpp).
+    bool ignore_memory_estimate = false;
 };
 
 // A command stopped by SIGINT or SIGTERM after saving what it could; main prints the message

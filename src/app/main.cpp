@@ -65,6 +65,8 @@ int main(int argc, char** argv) {
                    "after bed preparation and on SIGINT/SIGTERM)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
+    cli.add_flag("--no-memory-check", g.ignore_memory_estimate,
+                 "run a scene even when its estimated memory exceeds what the machine has");
     app::CommandAction action;
     for (auto reg : app::kCommands) reg(cli, g, action);
 

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <vector>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/scene.hpp"
 #include "core/units.hpp"
@@ -43,13 +44,7 @@ nlohmann::json virtual_mass_keys(double grain_volume, double psi, double theta, 
 }
 
 void write_json_file(const std::string& path, const nlohmann::json& j) {
-    const std::string partial = path + ".partial";
-    {
-        std::ofstream out(partial);
-        out << j.dump(2) << "\n";
-        if (!out) throw RuntimeFailure("cannot write " + partial);
-    }
-    std::filesystem::rename(partial, path);
+    write_file_atomically(path, j.dump(2) + "\n");
 }
 
 nlohmann::json run_summary(const std::string& run_path, const std::string& run_name,

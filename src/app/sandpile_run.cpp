@@ -38,18 +38,12 @@ constexpr ScalarField kScalars[] = {
     {"rms_residual", &SandpileRecord::rms_residual, "m"},
 };
 
-h5::Handle open_file(const std::string& path, unsigned flags) {
-    h5::QuietErrors quiet;
-    h5::Handle f(H5Fopen(path.c_str(), flags, H5P_DEFAULT));
-    if (!f.valid()) throw RuntimeFailure("cannot open run file " + path);
-    return f;
-}
+h5::Handle open_file(const std::string& path) { return h5::open_read_only(path); }
 
 }  // namespace
 
-void write_sandpile_record(const std::string& path, const SandpileRecord& rec) {
-    h5::Handle f = open_file(path, H5F_ACC_RDWR);
-    h5::Handle g = h5::create_group(f.get(), "sandpile");
+void write_sandpile_record(hid_t run_file, const SandpileRecord& rec) {
+    h5::Handle g = h5::create_group(run_file, "sandpile");
     h5::write_attr(g.get(), "material", rec.material);
     h5::write_attr(g.get(), "fit_status", rec.fit_status);
     for (const ScalarField& s : kScalars) h5::write_scalar(g.get(), s.name, rec.*s.field, s.units);
@@ -58,18 +52,17 @@ void write_sandpile_record(const std::string& path, const SandpileRecord& rec) {
     h5::write_doubles(g.get(), "surface_r", rec.surface_r, 1, "m", true);
     h5::write_doubles(g.get(), "surface_h", rec.surface_h, 1, "m", true);
     h5::write_doubles(g.get(), "surface_azimuth", rec.surface_azimuth, 1, "rad", true);
-    if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) throw RuntimeFailure("cannot write " + path);
 }
 
 bool is_sandpile_run(const std::string& run_path) {
     const RunReader r(run_path, /*allow_incomplete=*/true);  // InputError unless a conepen run
-    h5::Handle f = open_file(run_path, H5F_ACC_RDONLY);
+    h5::Handle f = open_file(run_path);
     return h5::exists(f.get(), "sandpile");
 }
 
 SandpileRecord read_sandpile_record(const std::string& run_path) {
     const RunReader r(run_path);  // InputError unless a complete conepen run
-    h5::Handle f = open_file(run_path, H5F_ACC_RDONLY);
+    h5::Handle f = open_file(run_path);
     if (!h5::exists(f.get(), "sandpile"))
         throw InputError({run_path, 0, "/sandpile"}, "", "not a sandpile run (no /sandpile group)",
                          "a run file of a kind = \"sandpile\" scene");

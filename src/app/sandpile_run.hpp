@@ -16,9 +16,11 @@
 //     surface_r, surface_h [m], surface_azimuth [rad]
 //                                      one surface point per column of the height map
 //
-// The group is added to the finished run file under a temporary name before it is renamed into
-// place, so a run file is complete with its /sandpile group or not there at all.
+// The group is written into the run file while it is built in memory, before RunWriter::finish
+// writes it, so a run file is complete with its /sandpile group or not there at all.
 #pragma once
+
+#include <hdf5.h>
 
 #include <cmath>
 #include <string>
@@ -46,7 +48,7 @@ struct SandpileRecord {
 };
 
 // Adds /sandpile to the HDF5 file at `path` (a finished run file not yet in place).
-void write_sandpile_record(const std::string& path, const SandpileRecord& rec);
+void write_sandpile_record(hid_t run_file, const SandpileRecord& rec);
 
 // True when the run file (complete or not) holds a /sandpile group.
 bool is_sandpile_run(const std::string& run_path);

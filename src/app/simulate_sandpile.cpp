@@ -122,6 +122,7 @@ SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path,
                                  const GlobalOptions& g, CheckpointUse use) {
     const auto t0 = Clock::now();
     const int threads = resolve_threads(g, sc);
+    const std::string resume = resume_command(sc, out_path, threads, "", g);
     const dem::SandpileSpec spec = dem::sandpile_spec_for_scene(sc, threads);
     dem::System s = dem::sandpile_system(spec);
     const auto d = sc.scaled_diameters();
@@ -187,7 +188,7 @@ SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path,
                 ck.sandpile = st;
                 if (StopSignals::requested()) {
                     save();
-                    throw interrupted_run(StopSignals::signal(), s.step, dir, sc, out_path);
+                    throw interrupted_run(StopSignals::signal(), s.step, dir, resume);
                 }
                 if (clock.due()) {
                     save();
@@ -195,6 +196,9 @@ SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path,
                 }
             },
             from ? &*from : nullptr);
+    } catch (const WriteFailure& e) {
+        if (!has_checkpoint(dir)) throw;
+        throw write_failure_keeping_checkpoint(e, dir, resume);
     } catch (const RuntimeFailure& e) {
         if (!has_checkpoint(dir)) throw;
         throw failure_keeping_checkpoint(e, dir, " of the pile");
@@ -210,26 +214,22 @@ SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path,
                    spec.max_settle_time, rep.kinetic_energy_per_grain,
                    spec.kinetic_energy_per_grain);
 
-    // Written complete under a temporary name, /sandpile added, then renamed into place.
+    // Built whole in memory, /sandpile included, then written into place; the checkpoint goes
+    // only once the run file is on the disk.
     const double wall =
         wall_before + std::chrono::duration<double>(Clock::now() - t0).count();
-    const std::string staged = out_path + ".sandpile";
     try {
-        RunWriter w(staged);
+        RunWriter w(out_path);
         w.write_scene(sc.source_text, sc.resolved_toml, sandpile_scene_scalars(sc, s.dt, t_r));
         w.write_group_scalars("bed", pile_scalars(rep, spec.mean_diameter()));
         w.write_frame(frame_of(s, std::nan("")));
         w.write_provenance(provenance_now(threads, wall));
+        write_sandpile_record(w.file(), rec);
         w.finish();
-        write_sandpile_record(staged, rec);
-        fs::rename(staged, out_path);
-        remove_checkpoint(dir);
-    } catch (...) {
-        std::error_code ec;
-        fs::remove(staged, ec);
-        fs::remove(staged + ".partial", ec);
-        throw;
+    } catch (const WriteFailure& e) {
+        throw write_failure_keeping_checkpoint(e, dir, resume);
     }
+    remove_checkpoint(dir);
 
     SimulateResult r;
     r.run_path = out_path;

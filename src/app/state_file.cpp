@@ -162,28 +162,52 @@ void read_state(hid_t g, dem::System& s) {
     }
 }
 
-void save_state_file(const std::string& path, const dem::System& s, const std::string& key) {
-    const std::string partial = path + ".partial";
-    {
-        h5::Handle f(H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
-        if (!f.valid()) throw RuntimeFailure("cannot create " + partial);
-        h5::write_attr(f.get(), "format", std::string("conepen-state"));
-        h5::write_attr(f.get(), "key", key);
-        h5::Handle g = h5::create_group(f.get(), "state");
-        write_state(g.get(), s);
-    }
-    std::filesystem::rename(partial, path);
+void write_settle(hid_t g, const std::string& prefix, const dem::SettleResult& r) {
+    h5::write_attr(g, prefix + "_time", r.time);
+    h5::write_attr(g, prefix + "_steps", r.steps);
+    h5::write_attr(g, prefix + "_ke_per_grain", r.kinetic_energy_per_grain);
+    h5::write_attr(g, prefix + "_converged", static_cast<std::int64_t>(r.converged));
 }
 
-bool load_state_file(const std::string& path, dem::System& s, const std::string& key) {
-    if (!std::filesystem::exists(path)) return false;
-    h5::QuietErrors quiet;
+dem::SettleResult read_settle(hid_t g, const std::string& prefix) {
+    dem::SettleResult r;
+    r.time = h5::read_attr_double(g, prefix + "_time");
+    r.steps = h5::read_attr_int(g, prefix + "_steps");
+    r.kinetic_energy_per_grain = h5::read_attr_double(g, prefix + "_ke_per_grain");
+    r.converged = h5::read_attr_int(g, prefix + "_converged") != 0;
+    return r;
+}
+
+void save_state_file(const std::string& path, const dem::System& s, const std::string& key,
+                     const dem::SettleResult& settled) {
+    h5::MemoryFile f;
+    h5::write_attr(f.get(), "format", std::string("conepen-state"));
+    h5::write_attr(f.get(), "key", key);
+    write_settle(f.get(), "settled", settled);
+    write_state(h5::create_group(f.get(), "state").get(), s);
+    f.commit_to(path);
+}
+
+std::optional<dem::SettleResult> read_state_file_settling(const std::string& path,
+                                                          const std::string& key) {
+    if (!std::filesystem::exists(path)) return std::nullopt;
     h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
     if (!f.valid() || !h5::has_attr(f.get(), "key") ||
-        h5::read_attr_string(f.get(), "key") != key)
+        h5::read_attr_string(f.get(), "key") != key || !h5::has_attr(f.get(), "settled_time"))
+        return std::nullopt;
+    return read_settle(f.get(), "settled");
+}
+
+bool load_state_file(const std::string& path, dem::System& s, const std::string& key,
+                     dem::SettleResult* settled) {
+    if (!std::filesystem::exists(path)) return false;
+    h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+    if (!f.valid() || !h5::has_attr(f.get(), "key") ||
+        h5::read_attr_string(f.get(), "key") != key || !h5::has_attr(f.get(), "settled_time"))
         return false;
     h5::Handle g = h5::open_group(f.get(), "state");
     read_state(g.get(), s);
+    if (settled) *settled = read_settle(f.get(), "settled");
     return true;
 }
 

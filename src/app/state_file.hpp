@@ -9,8 +9,10 @@
 
 #include <hdf5.h>
 
+#include <optional>
 #include <string>
 
+#include "dem/bed.hpp"
 #include "dem/system.hpp"
 
 namespace conepen::app {
@@ -22,9 +24,23 @@ void write_state(hid_t group, const dem::System& s, bool compress = true);
 // and dt are the scene's; the state file supplies everything that evolves).
 void read_state(hid_t group, dem::System& s);
 
-// Whole-file helpers: written to PATH.partial and renamed into place.
-void save_state_file(const std::string& path, const dem::System& s, const std::string& key);
-// Returns false when the file is missing or its key differs (a stale cache entry).
-bool load_state_file(const std::string& path, dem::System& s, const std::string& key);
+// A settling's outcome as attributes PREFIX_time, _steps, _ke_per_grain, _converged of `g`.
+void write_settle(hid_t g, const std::string& prefix, const dem::SettleResult& r);
+dem::SettleResult read_settle(hid_t g, const std::string& prefix);
+
+// Whole-file helpers: built in memory, written to PATH.partial, flushed and renamed into place.
+// `settled`: how the state was reached (the deposition, else the relaxation), kept with it so
+// that a bed loaded from the cache reports what its preparation did, as the run that prepared
+// it did.
+void save_state_file(const std::string& path, const dem::System& s, const std::string& key,
+                     const dem::SettleResult& settled);
+// Returns false when the file is missing, its key differs (a stale cache entry) or it holds
+// no settling record (written by an older conepen).
+bool load_state_file(const std::string& path, dem::System& s, const std::string& key,
+                     dem::SettleResult* settled);
+// The settling record alone, without loading the state; nullopt where load_state_file would
+// return false.
+std::optional<dem::SettleResult> read_state_file_settling(const std::string& path,
+                                                          const std::string& key);
 
 }  // namespace conepen::app

@@ -36,6 +36,14 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// A file could not be written (a full disk, a read-only folder): the message names the file and
+// the system's cause. Unlike a failure of the physics, running again once the cause is fixed
+// succeeds. Exit status 1, like any RuntimeFailure.
+class WriteFailure : public RuntimeFailure {
+public:
+    using RuntimeFailure::RuntimeFailure;
+};
+
 [[noreturn]] void check_failed(const char* expr, const char* file, int line, const std::string& msg);
 
 }  // namespace conepen

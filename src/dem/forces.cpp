@@ -291,11 +291,19 @@ void force_pass_publish(System& s, int nt) {
         const std::string other = w.id_j == -1   ? "the floor"
                                   : w.id_j == -2 ? "the cone"
                                                  : fmt::format("grain {}", w.id_j);
+        // While the cone moves, its speed is the usual cause: name it and what it does per step.
+        const double speed = s.cone.active ? norm(s.cone.velocity) : 0.0;  // [m/s]
+        const std::string advice =
+            speed > 0.0
+                ? fmt::format("lower the cone speed (intruder.speed = {:.3g} m/s moves the cone "
+                              "{:.3g} um a step), reduce dt or soften less",
+                              speed, 1e6 * speed * s.dt)
+                : std::string("reduce dt or soften less");
         throw RuntimeFailure(fmt::format(
             "unstable at step {} (t = {:.6g} s): overlap of grain {}{} with {} is {:.3g} % of the "
-            "smaller radius (limit {:.3g} %); reduce dt or soften less",
+            "smaller radius (limit {:.3g} %); {}",
             s.step, s.time, w.id_i, where_grain(s, w.id_i), other, 100 * w.ratio,
-            100 * s.max_overlap_ratio));
+            100 * s.max_overlap_ratio, advice));
     }
 }
 

@@ -1,20 +1,112 @@
 #include "io/h5.hpp"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "io/lookup3.hpp"
 
 namespace conepen::h5 {
 
 namespace {
-void ok(herr_t status, const std::string& what) {
-    if (status < 0) throw RuntimeFailure("HDF5: " + what + " failed");
+
+// HDF5 prints its error stack to stderr by default; conepen reports errors itself, with the
+// stack's innermost causes in its own message (fail() below).
+const bool kSilenced = (H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr), true);
+
+// The innermost descriptions on HDF5's error stack (e.g. "data error detected by Fletcher32
+// checksum"), joined; "" when the stack is empty. Read before the next HDF5 call clears it.
+std::string stack_causes() {
+    std::vector<std::string> lines;
+    H5Ewalk2(
+        H5E_DEFAULT, H5E_WALK_UPWARD,
+        [](unsigned, const H5E_error2_t* e, void* data) -> herr_t {
+            auto* v = static_cast<std::vector<std::string>*>(data);
+            if (e->desc && *e->desc && v->size() < 2) v->emplace_back(e->desc);
+            return 0;
+        },
+        &lines);
+    std::string out;
+    for (const auto& l : lines) out += (out.empty() ? "" : "; ") + l;
+    return out;
 }
-hid_t ok_id(hid_t id, const std::string& what) {
-    if (id < 0) throw RuntimeFailure("HDF5: " + what + " failed");
+
+std::string file_of(hid_t loc) {
+    const ssize_t n = loc >= 0 ? H5Fget_name(loc, nullptr, 0) : -1;
+    if (n <= 0) return "";
+    std::string name(static_cast<std::size_t>(n) + 1, '\0');
+    H5Fget_name(loc, name.data(), name.size());
+    name.resize(static_cast<std::size_t>(n));
+    // In-memory files (MemoryFile) carry a made-up name: it names no file of the user's.
+    return name.rfind("conepen-memory-", 0) == 0 ? "" : name;
+}
+
+std::string object_path(hid_t loc, const std::string& name) {
+    const ssize_t n = loc >= 0 ? H5Iget_name(loc, nullptr, 0) : -1;
+    std::string base;
+    if (n > 0) {
+        base.resize(static_cast<std::size_t>(n) + 1);
+        H5Iget_name(loc, base.data(), base.size());
+        base.resize(static_cast<std::size_t>(n));
+    }
+    if (base == "/") base.clear();
+    return name.empty() ? (base.empty() ? "/" : base) : base + "/" + name;
+}
+
+// Throws for a failed HDF5 call on `name` under `loc`: corruption (a checksum that does not
+// match) as InputError naming the file and the object, anything else as RuntimeFailure.
+[[noreturn]] void fail(hid_t loc, const std::string& name, const std::string& what) {
+    const std::string causes = stack_causes();
+    const std::string file = file_of(loc), object = object_path(loc, name);
+    if (causes.find("checksum") != std::string::npos)
+        throw InputError({file, 0, object}, "",
+                         "corrupted: its checksum does not match (" + causes + ")",
+                         "an intact file: restore it from a copy or run it again");
+    throw RuntimeFailure(fmt::format("HDF5: {} {} failed{}{}", what, object,
+                                     file.empty() ? "" : " in " + file,
+                                     causes.empty() ? "" : " (" + causes + ")"));
+}
+void ok(herr_t status, hid_t loc, const std::string& name, const std::string& what) {
+    if (status < 0) fail(loc, name, what);
+}
+hid_t ok_id(hid_t id, hid_t loc, const std::string& name, const std::string& what) {
+    if (id < 0) fail(loc, name, what);
     return id;
 }
+
+// In-memory files grow by this much at a time [bytes].
+constexpr std::size_t kCoreIncrement = 16u << 20;
+
+// The access properties of every file conepen writes: in memory, in the 1.10 format (whose
+// metadata all carry checksums; readable by any HDF5 >= 1.10, h5py and ParaView included).
+Handle memory_access() {
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
+    ok(H5Pset_fapl_core(fapl.get(), kCoreIncrement, /*backing_store=*/0), -1, "", "set up");
+    ok(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_V110), -1, "", "set up");
+    return fapl;
+}
+
+// H5Fget_file_image of HDF5 1.10 clears the superblock's status flags ("open for writing") in
+// the image but leaves the checksum computed with them set: such an image does not open. The
+// superblock of versions 2 and 3 (at offset 0: conepen writes no user block) is signature [8],
+// version, size of offsets O, size of lengths, flags, four addresses [O each], then the lookup3
+// checksum of all that. Recomputed here; a correct checksum stays as it was.
+void reseal_superblock(std::string& image) {
+    static const unsigned char kSignature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+    if (image.size() < 12 || std::memcmp(image.data(), kSignature, 8) != 0) return;
+    auto* bytes = reinterpret_cast<unsigned char*>(image.data());
+    if (bytes[8] < 2) return;  // versions 0 and 1 carry no checksum
+    const std::size_t at = 12 + 4 * static_cast<std::size_t>(bytes[9]);
+    if (image.size() < at + 4) return;
+    const std::uint32_t sum = lookup3(bytes, at);
+    for (int i = 0; i < 4; ++i) bytes[at + i] = static_cast<unsigned char>(sum >> (8 * i));
+}
+
 }  // namespace
 
 Handle& Handle::operator=(Handle&& o) noexcept {
@@ -47,8 +139,51 @@ QuietErrors::QuietErrors() {
 }
 QuietErrors::~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
 
+MemoryFile::MemoryFile() {
+    // The core driver keys open files by name: one name per in-memory file of this process.
+    static std::atomic<long> count{0};
+    const std::string name = fmt::format("conepen-memory-{}-{}", ::getpid(), count++);
+    Handle fapl = memory_access();
+    file_ = Handle(ok_id(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), -1, "",
+                         "create in-memory file"));
+}
+
+MemoryFile MemoryFile::copy_of(const std::string& path) {
+    Handle fapl = memory_access();
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get());
+    if (f < 0) {
+        const std::string causes = stack_causes();
+        throw InputError({path, 0, ""}, "",
+                         "cannot read the HDF5 file" + (causes.empty() ? "" : " (" + causes + ")"));
+    }
+    return MemoryFile(Handle(f));
+}
+
+void MemoryFile::commit_to(const std::string& path) {
+    CONEPEN_CHECK(file_.valid(), "MemoryFile committed twice");
+    const hid_t f = file_.get();
+    ok(H5Fflush(f, H5F_SCOPE_GLOBAL), f, "", "flush");
+    const ssize_t n = H5Fget_file_image(f, nullptr, 0);
+    if (n < 0) fail(f, "", "size the image of");
+    std::string image(static_cast<std::size_t>(n), '\0');
+    if (H5Fget_file_image(f, image.data(), image.size()) != n) fail(f, "", "copy the image of");
+    file_.reset();
+    reseal_superblock(image);
+    write_file_atomically(path, image);
+}
+
+Handle open_read_only(const std::string& path) {
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) {
+        const std::string causes = stack_causes();
+        throw InputError({path, 0, ""}, "",
+                         "cannot open the HDF5 file (truncated, corrupted or in use)" +
+                             (causes.empty() ? "" : ": " + causes));
+    }
+    return Handle(f);
+}
+
 bool exists(hid_t loc, const std::string& path) {
-    QuietErrors quiet;
     std::string partial;
     size_t pos = 0;
     while (pos != std::string::npos) {
@@ -56,20 +191,22 @@ bool exists(hid_t loc, const std::string& path) {
         partial = path.substr(0, next);
         pos = next == std::string::npos ? next : next + 1;
         if (partial.empty()) continue;
-        if (H5Lexists(loc, partial.c_str(), H5P_DEFAULT) <= 0) return false;
+        const htri_t e = H5Lexists(loc, partial.c_str(), H5P_DEFAULT);
+        if (e < 0) fail(loc, partial, "look up");
+        if (e == 0) return false;
     }
     return true;
 }
 
 Handle open_group(hid_t loc, const std::string& path) {
-    return Handle(ok_id(H5Gopen2(loc, path.c_str(), H5P_DEFAULT), "open group " + path));
+    return Handle(ok_id(H5Gopen2(loc, path.c_str(), H5P_DEFAULT), loc, path, "open group"));
 }
 
 Handle create_group(hid_t loc, const std::string& path) {
     Handle lcpl(H5Pcreate(H5P_LINK_CREATE));
     H5Pset_create_intermediate_group(lcpl.get(), 1);
     return Handle(ok_id(H5Gcreate2(loc, path.c_str(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT),
-                        "create group " + path));
+                        loc, path, "create group"));
 }
 
 Handle require_group(hid_t loc, const std::string& path) {
@@ -84,9 +221,9 @@ void write_attr(hid_t obj, const std::string& name, const std::string& value) {
     Handle space(H5Screate(H5S_SCALAR));
     Handle attr(ok_id(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT,
                                  H5P_DEFAULT),
-                      "create attribute " + name));
-    ok(H5Awrite(attr.get(), type.get(), value.empty() ? "" : value.data()),
-       "write attribute " + name);
+                      obj, "@" + name, "create attribute"));
+    ok(H5Awrite(attr.get(), type.get(), value.empty() ? "" : value.data()), obj, "@" + name,
+       "write attribute");
 }
 
 template <class T>
@@ -96,8 +233,8 @@ static void write_num_attr(hid_t obj, const std::string& name, T value, hid_t me
     Handle space(H5Screate(H5S_SCALAR));
     Handle attr(ok_id(H5Acreate2(obj, name.c_str(), file_type, space.get(), H5P_DEFAULT,
                                  H5P_DEFAULT),
-                      "create attribute " + name));
-    ok(H5Awrite(attr.get(), mem_type, &value), "write attribute " + name);
+                      obj, "@" + name, "create attribute"));
+    ok(H5Awrite(attr.get(), mem_type, &value), obj, "@" + name, "write attribute");
 }
 
 void write_attr(hid_t obj, const std::string& name, double value) {
@@ -107,19 +244,24 @@ void write_attr(hid_t obj, const std::string& name, std::int64_t value) {
     write_num_attr(obj, name, value, H5T_NATIVE_INT64, H5T_STD_I64LE);
 }
 
-bool has_attr(hid_t obj, const std::string& name) { return H5Aexists(obj, name.c_str()) > 0; }
+bool has_attr(hid_t obj, const std::string& name) {
+    const htri_t e = H5Aexists(obj, name.c_str());
+    if (e < 0) fail(obj, "@" + name, "look up attribute");
+    return e > 0;
+}
 
 std::string read_attr_string(hid_t obj, const std::string& name) {
-    Handle attr(ok_id(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "open attribute " + name));
+    Handle attr(ok_id(H5Aopen(obj, name.c_str(), H5P_DEFAULT), obj, "@" + name, "open attribute"));
     Handle ftype(H5Aget_type(attr.get()));
     if (H5Tget_class(ftype.get()) != H5T_STRING)
-        throw RuntimeFailure("HDF5: attribute " + name + " is not a string");
+        throw InputError({file_of(obj), 0, object_path(obj, "@" + name)}, "",
+                         "attribute is not a string");
     if (H5Tis_variable_str(ftype.get()) > 0) {
         Handle mtype(H5Tcopy(H5T_C_S1));
         H5Tset_size(mtype.get(), H5T_VARIABLE);
         H5Tset_cset(mtype.get(), H5Tget_cset(ftype.get()));
         char* buf = nullptr;
-        ok(H5Aread(attr.get(), mtype.get(), &buf), "read attribute " + name);
+        ok(H5Aread(attr.get(), mtype.get(), &buf), obj, "@" + name, "read attribute");
         std::string s = buf ? buf : "";
         H5free_memory(buf);
         return s;
@@ -129,42 +271,66 @@ std::string read_attr_string(hid_t obj, const std::string& name) {
     Handle mtype(H5Tcopy(H5T_C_S1));
     H5Tset_size(mtype.get(), n);
     H5Tset_cset(mtype.get(), H5Tget_cset(ftype.get()));
-    ok(H5Aread(attr.get(), mtype.get(), s.data()), "read attribute " + name);
+    ok(H5Aread(attr.get(), mtype.get(), s.data()), obj, "@" + name, "read attribute");
     s.resize(std::strlen(s.c_str()));
     return s;
 }
 
 double read_attr_double(hid_t obj, const std::string& name) {
-    Handle attr(ok_id(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "open attribute " + name));
+    Handle attr(ok_id(H5Aopen(obj, name.c_str(), H5P_DEFAULT), obj, "@" + name, "open attribute"));
     double v = 0;
-    ok(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v), "read attribute " + name);
+    ok(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v), obj, "@" + name, "read attribute");
     return v;
 }
 
 std::int64_t read_attr_int(hid_t obj, const std::string& name) {
-    Handle attr(ok_id(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "open attribute " + name));
+    Handle attr(ok_id(H5Aopen(obj, name.c_str(), H5P_DEFAULT), obj, "@" + name, "open attribute"));
     std::int64_t v = 0;
-    ok(H5Aread(attr.get(), H5T_NATIVE_INT64, &v), "read attribute " + name);
+    ok(H5Aread(attr.get(), H5T_NATIVE_INT64, &v), obj, "@" + name, "read attribute");
     return v;
 }
 
 namespace {
+// Scalars and texts up to this size are stored compact, inside their (checksummed) object
+// header [bytes]; a longer text is stored contiguous, outside any checksum.
+constexpr std::size_t kCompactLimit = 60000;
+
+void replace_link(hid_t loc, const std::string& name) {
+    if (H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0)
+        ok(H5Ldelete(loc, name.c_str(), H5P_DEFAULT), loc, name, "replace");
+}
+
 Handle make_dataset(hid_t loc, const std::string& name, hid_t file_type, size_t rows, size_t cols,
                     bool compress) {
-    if (H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0) H5Ldelete(loc, name.c_str(), H5P_DEFAULT);
+    replace_link(loc, name);
     const hsize_t dims[2] = {rows, cols};
     Handle space(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr));
     Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
-    if (compress && rows > 0) {
+    if (rows > 0) {  // an empty dataset has no chunk, and no byte to check
         const hsize_t chunk[2] = {std::min<hsize_t>(rows, std::max<hsize_t>(1, 65536 / cols)),
                                   cols};
-        H5Pset_chunk(dcpl.get(), cols == 1 ? 1 : 2, chunk);
-        H5Pset_shuffle(dcpl.get());
-        H5Pset_deflate(dcpl.get(), 4);
+        ok(H5Pset_chunk(dcpl.get(), cols == 1 ? 1 : 2, chunk), loc, name, "chunk");
+        if (compress) {
+            H5Pset_shuffle(dcpl.get());
+            H5Pset_deflate(dcpl.get(), 4);
+        }
+        // Last in the pipeline: the checksum covers the bytes as stored.
+        ok(H5Pset_fletcher32(dcpl.get()), loc, name, "checksum");
     }
     return Handle(ok_id(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT,
                                    dcpl.get(), H5P_DEFAULT),
-                        "create dataset " + name));
+                        loc, name, "create dataset"));
+}
+
+// A scalar dataset, compact when it fits.
+Handle make_scalar(hid_t loc, const std::string& name, hid_t file_type, std::size_t bytes) {
+    replace_link(loc, name);
+    Handle space(H5Screate(H5S_SCALAR));
+    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+    if (bytes <= kCompactLimit) H5Pset_layout(dcpl.get(), H5D_COMPACT);
+    return Handle(ok_id(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT,
+                                   dcpl.get(), H5P_DEFAULT),
+                        loc, name, "create dataset"));
 }
 }  // namespace
 
@@ -173,8 +339,8 @@ void write_doubles(hid_t loc, const std::string& name, const std::vector<double>
     CONEPEN_CHECK(cols > 0 && v.size() % cols == 0, name);
     Handle ds = make_dataset(loc, name, H5T_IEEE_F64LE, v.size() / cols, cols, compress);
     if (!v.empty())
-        ok(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
-           "write " + name);
+        ok(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), loc,
+           name, "write");
     write_attr(ds.get(), "units", units);
 }
 
@@ -182,86 +348,85 @@ void write_ints(hid_t loc, const std::string& name, const std::vector<std::int64
                 const std::string& units, bool compress) {
     Handle ds = make_dataset(loc, name, H5T_STD_I64LE, v.size(), 1, compress);
     if (!v.empty())
-        ok(H5Dwrite(ds.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
-           "write " + name);
+        ok(H5Dwrite(ds.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), loc,
+           name, "write");
     write_attr(ds.get(), "units", units);
 }
 
 void write_scalar(hid_t loc, const std::string& name, double value, const std::string& units) {
-    if (H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0) H5Ldelete(loc, name.c_str(), H5P_DEFAULT);
-    Handle space(H5Screate(H5S_SCALAR));
-    Handle ds(ok_id(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
-                               H5P_DEFAULT, H5P_DEFAULT),
-                    "create dataset " + name));
-    ok(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value),
-       "write " + name);
+    Handle ds = make_scalar(loc, name, H5T_IEEE_F64LE, sizeof(double));
+    ok(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value), loc, name,
+       "write");
     write_attr(ds.get(), "units", units);
 }
 
 void write_string(hid_t loc, const std::string& name, const std::string& text) {
-    if (H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0) H5Ldelete(loc, name.c_str(), H5P_DEFAULT);
     Handle type(H5Tcopy(H5T_C_S1));
     H5Tset_size(type.get(), std::max<size_t>(1, text.size()));
     H5Tset_cset(type.get(), H5T_CSET_UTF8);
-    Handle space(H5Screate(H5S_SCALAR));
-    Handle ds(ok_id(H5Dcreate2(loc, name.c_str(), type.get(), space.get(), H5P_DEFAULT,
-                               H5P_DEFAULT, H5P_DEFAULT),
-                    "create dataset " + name));
-    ok(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.empty() ? "" : text.data()),
-       "write " + name);
+    Handle ds = make_scalar(loc, name, type.get(), text.size());
+    ok(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                text.empty() ? "" : text.data()),
+       loc, name, "write");
     write_attr(ds.get(), "units", std::string("text"));
 }
 
 std::vector<double> read_doubles(hid_t loc, const std::string& name, size_t* cols) {
-    Handle ds(ok_id(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), "open dataset " + name));
+    Handle ds(ok_id(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), loc, name, "open dataset"));
     Handle space(H5Dget_space(ds.get()));
     const int rank = H5Sget_simple_extent_ndims(space.get());
     hsize_t dims[2] = {1, 1};
-    if (rank < 0 || rank > 2) throw RuntimeFailure("HDF5: dataset " + name + " has rank > 2");
+    if (rank < 0 || rank > 2)
+        throw InputError({file_of(loc), 0, object_path(loc, name)}, std::to_string(rank),
+                         "dataset of unexpected rank", "0, 1 or 2");
     H5Sget_simple_extent_dims(space.get(), dims, nullptr);
     const size_t n = rank == 0 ? 1 : dims[0] * (rank == 2 ? dims[1] : 1);
     if (cols) *cols = rank == 2 ? dims[1] : 1;
     std::vector<double> v(n);
-    if (n) ok(H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
-              "read " + name);
+    if (n)
+        ok(H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), loc,
+           name, "read");
     return v;
 }
 
 std::vector<std::int64_t> read_ints(hid_t loc, const std::string& name) {
-    Handle ds(ok_id(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), "open dataset " + name));
+    Handle ds(ok_id(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), loc, name, "open dataset"));
     Handle space(H5Dget_space(ds.get()));
     const hssize_t n = H5Sget_simple_extent_npoints(space.get());
     std::vector<std::int64_t> v(static_cast<size_t>(std::max<hssize_t>(0, n)));
     if (!v.empty())
-        ok(H5Dread(ds.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
-           "read " + name);
+        ok(H5Dread(ds.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), loc,
+           name, "read");
     return v;
 }
 
 std::string read_string(hid_t loc, const std::string& name) {
-    Handle ds(ok_id(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), "open dataset " + name));
+    Handle ds(ok_id(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), loc, name, "open dataset"));
     Handle ftype(H5Dget_type(ds.get()));
     if (H5Tget_class(ftype.get()) != H5T_STRING)
-        throw RuntimeFailure("HDF5: dataset " + name + " is not a string");
+        throw InputError({file_of(loc), 0, object_path(loc, name)}, "",
+                         "dataset is not a string");
     const size_t n = H5Tget_size(ftype.get());
     std::string s(n, '\0');
     Handle mtype(H5Tcopy(H5T_C_S1));
     H5Tset_size(mtype.get(), n);
     H5Tset_cset(mtype.get(), H5Tget_cset(ftype.get()));
-    ok(H5Dread(ds.get(), mtype.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, s.data()), "read " + name);
+    ok(H5Dread(ds.get(), mtype.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, s.data()), loc, name,
+       "read");
     s.resize(std::strlen(s.c_str()));
     return s;
 }
 
 std::vector<std::string> list(hid_t group) {
     std::vector<std::string> names;
-    H5Literate(
+    const herr_t st = H5Literate(
         group, H5_INDEX_NAME, H5_ITER_INC, nullptr,
         [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
             static_cast<std::vector<std::string>*>(data)->emplace_back(name);
             return 0;
         },
         &names);
+    ok(st, group, "", "list");
     std::sort(names.begin(), names.end());
     return names;
 }

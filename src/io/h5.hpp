@@ -1,5 +1,16 @@
 // Thin RAII helpers over the HDF5 C API, used only inside src/io.
 // Every dataset conepen writes carries a `units` string attribute.
+//
+// What keeps a file honest:
+// - Files are written in memory (MemoryFile: HDF5's core driver without a backing store) and
+//   reach the disk only through write_file_atomically (core/atomic_file.hpp). HDF5 itself never
+//   writes to the disk, so a full disk cannot leave it holding a file it can neither flush nor
+//   close (which crashes the library at exit); the disk's error is reported by our own checked
+//   writes, naming the file and the cause.
+// - Every byte that matters is under a checksum: the file format of HDF5 1.10 checksums all
+//   metadata (object headers with their attributes, B-trees, heaps); scalars and short strings
+//   are stored compact, inside their object header; arrays are chunked with the Fletcher32
+//   filter. A flipped bit is reported as corruption (InputError) naming the file and dataset.
 #pragma once
 
 #include <hdf5.h>
@@ -39,6 +50,24 @@ private:
     void* data_ = nullptr;
 };
 
+// An HDF5 file held in memory until commit_to() writes it atomically.
+class MemoryFile {
+public:
+    MemoryFile();  // a new, empty file
+    // The whole content of an existing file, to change in memory; the file is not touched.
+    static MemoryFile copy_of(const std::string& path);
+    hid_t get() const { return file_.get(); }
+    // Closes the file and writes its image to `path` (PATH.partial, fsync, rename).
+    void commit_to(const std::string& path);
+
+private:
+    explicit MemoryFile(Handle f) : file_(std::move(f)) {}
+    Handle file_;
+};
+
+// Opens an existing HDF5 file read-only; throws InputError naming it when that fails.
+Handle open_read_only(const std::string& path);
+
 bool exists(hid_t loc, const std::string& path);  // link exists (intermediate groups too)
 Handle open_group(hid_t loc, const std::string& path);
 Handle create_group(hid_t loc, const std::string& path);  // creates parents as needed
@@ -52,7 +81,8 @@ double read_attr_double(hid_t obj, const std::string& name);
 std::int64_t read_attr_int(hid_t obj, const std::string& name);
 bool has_attr(hid_t obj, const std::string& name);
 
-// 1-D or N x cols datasets (cols = 1 for 1-D). `compress`: chunked + deflate level 4.
+// 1-D or N x cols datasets (cols = 1 for 1-D), chunked with a Fletcher32 checksum;
+// `compress`: and shuffle + deflate level 4.
 void write_doubles(hid_t loc, const std::string& name, const std::vector<double>& v,
                    size_t cols, const std::string& units, bool compress = false);
 void write_ints(hid_t loc, const std::string& name, const std::vector<std::int64_t>& v,

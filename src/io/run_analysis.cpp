@@ -192,27 +192,7 @@ AnalysisGridRecord read_grid(hid_t loc, const std::string& path, const std::stri
 
 h5::Handle open_read_only(const std::string& run_path) {
     RunReader check(run_path, /*allow_incomplete=*/true);  // existence, HDF5, conepen format
-    h5::QuietErrors quiet;
-    h5::Handle f(H5Fopen(run_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-    if (!f.valid()) throw InputError({run_path, 0, ""}, "", "cannot open HDF5 file");
-    return f;
-}
-
-// A "<run>.partial" that must not be overwritten: a run being written (HDF5 keeps it locked) or
-// left unfinished by `simulate` (marked incomplete). A copy left by an interrupted update
-// (marked complete) or a file that is not HDF5 at all may go.
-void refuse_unfinished_partial(const std::string& partial) {
-    if (!fs::exists(partial)) return;
-    h5::QuietErrors quiet;
-    if (H5Fis_hdf5(partial.c_str()) <= 0) return;
-    const InputLocation where{partial, 0, ""};
-    h5::Handle f(H5Fopen(partial.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-    if (!f.valid())
-        throw InputError(where, "", "in use or unreadable: a run may be writing it",
-                         "no such file while the run file is updated");
-    if (h5::has_attr(f.get(), "status") && h5::read_attr_string(f.get(), "status") != "complete")
-        throw InputError(where, "", "an unfinished run left this file; resume it, or remove it",
-                         "no unfinished run beside the run file");
+    return h5::open_read_only(run_path);
 }
 
 }  // namespace
@@ -237,37 +217,11 @@ std::vector<FrameStamp> frame_stamps(const std::string& run_path) {
 
 void write_run_analysis(const std::string& run_path, const RunAnalysis& analysis) {
     { RunReader complete(run_path); }  // InputError unless a complete conepen run
-    const std::string partial = run_path + ".partial";
-    refuse_unfinished_partial(partial);
-    std::error_code ec;
-    fs::copy_file(run_path, partial, fs::copy_options::overwrite_existing, ec);
-    if (ec) {
-        fs::remove(partial, ec);
-        throw RuntimeFailure(
-            fmt::format("cannot copy {} to {}: {}", run_path, partial, ec.message()));
-    }
-    try {
-        {
-            h5::QuietErrors quiet;
-            const hid_t f = H5Fopen(partial.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-            if (f < 0) throw RuntimeFailure("cannot open " + partial + " for writing");
-            try {
-                write_analysis_group(f, analysis, run_path);
-            } catch (...) {
-                H5Fclose(f);
-                throw;
-            }
-            if (H5Fclose(f) < 0) throw RuntimeFailure("cannot close " + partial);
-        }
-        fs::rename(partial, run_path, ec);
-        if (ec)
-            throw RuntimeFailure(
-                fmt::format("cannot move {} over {}: {}", partial, run_path, ec.message()));
-    } catch (...) {
-        std::error_code ignore;
-        fs::remove(partial, ignore);
-        throw;
-    }
+    // The run's copy in memory gets the new /analysis; the copy then replaces the run file
+    // atomically (a full disk leaves the run file as it was).
+    h5::MemoryFile f = h5::MemoryFile::copy_of(run_path);
+    write_analysis_group(f.get(), analysis, run_path);
+    f.commit_to(run_path);
 }
 
 std::optional<RunAnalysis> read_run_analysis(const std::string& run_path) {

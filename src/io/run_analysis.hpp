@@ -30,9 +30,10 @@
 //                             NaN: empty cell); attrs section, u_name ("x - axis_x" or "r"),
 //                             status, frames, coarse_graining_m
 //
-// Writing is a safe update of a finished run: the file is copied to "<run>.partial", its old
-// /analysis is replaced there, and the copy is renamed over the original. If anything fails,
-// the partial copy is removed and the original stays as it was.
+// Writing is a safe update of a finished run: the file is read into memory, its old /analysis
+// is replaced there, and the copy is written to "<run>.partial", flushed and renamed over the
+// original. If anything fails (a full disk), the partial copy is removed and the original
+// stays as it was. The caller holds the run's lock (core/file_lock.hpp).
 #pragma once
 
 #include <cmath>

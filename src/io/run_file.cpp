@@ -103,16 +103,24 @@ Frame read_frame_from(hid_t g, const std::string& file, const std::string& key) 
     return fr;
 }
 
+bool is_conepen_run_file(const std::string& path) {
+    if (H5Fis_hdf5(path.c_str()) <= 0) return false;
+    try {
+        h5::Handle f = h5::open_read_only(path);
+        return h5::has_attr(f.get(), "format") &&
+               h5::read_attr_string(f.get(), "format") == "conepen-run";
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
 // ----------------------------------------------------------------------------------- writer
 struct RunWriter::Impl {
-    h5::Handle file;
+    h5::MemoryFile file;
+    bool finished = false;
 };
 
 RunWriter::RunWriter(std::string path) : impl_(std::make_unique<Impl>()), path_(std::move(path)) {
-    const std::string partial = path_ + ".partial";
-    h5::QuietErrors quiet;
-    impl_->file = h5::Handle(H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
-    if (!impl_->file.valid()) throw RuntimeFailure("cannot create run file " + partial);
     const hid_t f = impl_->file.get();
     h5::write_attr(f, "format", std::string("conepen-run"));
     h5::write_attr(f, "format_version", static_cast<std::int64_t>(kRunFormatVersion));
@@ -158,16 +166,13 @@ void RunWriter::write_provenance(const Provenance& p) {
     h5::write_attr(g.get(), "wall_s", p.wall_s);
 }
 
-void RunWriter::flush() { H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL); }
+hid_t RunWriter::file() const { return impl_->file.get(); }
 
 void RunWriter::finish() {
-    CONEPEN_CHECK(impl_->file.valid(), "finish() called twice");
+    CONEPEN_CHECK(!impl_->finished, "finish() called twice");
     h5::write_attr(impl_->file.get(), "status", std::string("complete"));
-    impl_->file.reset();
-    std::error_code ec;
-    fs::rename(path_ + ".partial", path_, ec);
-    if (ec) throw RuntimeFailure(fmt::format("cannot move run file into place at {}: {}", path_,
-                                             ec.message()));
+    impl_->finished = true;
+    impl_->file.commit_to(path_);
 }
 
 // ----------------------------------------------------------------------------------- reader
@@ -185,12 +190,9 @@ RunReader::RunReader(const std::string& path, bool allow_incomplete)
                                        ".partial (resume it or rerun)"
                                  : "run file not found");
     }
-    h5::QuietErrors quiet;
     if (H5Fis_hdf5(path.c_str()) <= 0)
         throw InputError(where, "", "not an HDF5 file (truncated, corrupted or another format)");
-    impl_->file = h5::Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-    if (!impl_->file.valid())
-        throw InputError(where, "", "cannot open HDF5 file (truncated or corrupted)");
+    impl_->file = h5::open_read_only(path);
     const hid_t f = impl_->file.get();
     if (!h5::has_attr(f, "format") || h5::read_attr_string(f, "format") != "conepen-run")
         throw InputError(where, "", "not a conepen run file (no format = \"conepen-run\")");
@@ -225,23 +227,31 @@ ScalarTable RunReader::scalars(const std::string& group) const {
         static void go(hid_t g, const std::string& prefix, ScalarTable& out) {
             for (const auto& name : h5::list(g)) {
                 H5O_info_t info;
-                #if H5_VERSION_GE(1, 12, 0)
-                H5Oget_info_by_name(g, name.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT);
+#if H5_VERSION_GE(1, 12, 0)
+                const herr_t st =
+                    H5Oget_info_by_name(g, name.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT);
 #else
-                H5Oget_info_by_name(g, name.c_str(), &info, H5P_DEFAULT);
+                const herr_t st = H5Oget_info_by_name(g, name.c_str(), &info, H5P_DEFAULT);
 #endif
+                if (st < 0) {
+                    h5::open_group(g, name);  // throws, naming the file and the object
+                    continue;
+                }
                 if (info.type == H5O_TYPE_GROUP) {
                     h5::Handle sub = h5::open_group(g, name);
                     go(sub.get(), prefix + name + "/", out);
                 } else if (info.type == H5O_TYPE_DATASET) {
                     h5::Handle ds(H5Dopen2(g, name.c_str(), H5P_DEFAULT));
+                    if (!ds.valid()) {  // the object header of a scalar did not pass its check
+                        h5::read_doubles(g, name);  // throws, naming the file and the dataset
+                        continue;
+                    }
                     h5::Handle space(H5Dget_space(ds.get()));
                     h5::Handle type(H5Dget_type(ds.get()));
                     if (H5Sget_simple_extent_ndims(space.get()) != 0 ||
                         H5Tget_class(type.get()) != H5T_FLOAT)
                         continue;
-                    double v = 0;
-                    H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v);
+                    const double v = h5::read_doubles(g, name).at(0);
                     const std::string units = h5::has_attr(ds.get(), "units")
                                                   ? h5::read_attr_string(ds.get(), "units")
                                                   : "";

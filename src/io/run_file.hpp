@@ -20,8 +20,11 @@
 //                          host, date
 //   /analysis/...          written by `conepen analyze`
 //
-// A writer works on "<path>.partial" and renames it to <path> in finish(): a crash never
-// leaves a file at <path> that looks complete. A reader refuses files whose format is not
+// A writer builds the file in memory and writes it in finish() (to "<path>.partial", flushed to
+// the disk and renamed to <path>): a crash or a full disk never leaves a file at <path> that
+// looks complete, and never touches an older file there. Arrays carry Fletcher32 checksums and
+// all metadata the checksums of HDF5's 1.10 format (io/h5.hpp): a reader reports a flipped bit
+// as corruption naming the dataset. A reader refuses files whose format is not
 // conepen-run and, unless asked to accept them, files whose status is not "complete".
 #pragma once
 
@@ -71,11 +74,14 @@ Series read_series_from(hid_t group, const std::string& file);
 void write_frame_to(hid_t group, const Frame& f);
 Frame read_frame_from(hid_t group, const std::string& file, const std::string& key);
 
+// True when `path` is an HDF5 file whose root says format = "conepen-run" (complete or not).
+bool is_conepen_run_file(const std::string& path);
+
 class RunWriter {
 public:
-    // Creates "<path>.partial" (truncating an older partial file).
+    // Starts the file in memory; nothing is written to `path` before finish().
     explicit RunWriter(std::string path);
-    ~RunWriter();  // closes; leaves the .partial file if finish() was not called
+    ~RunWriter();  // discards the file if finish() was not called
     RunWriter(const RunWriter&) = delete;
     RunWriter& operator=(const RunWriter&) = delete;
 
@@ -85,8 +91,10 @@ public:
     void write_series(const Series& s);  // replaces /series
     std::string write_frame(const Frame& f);  // returns the frame's name "NNNNNN"
     void write_provenance(const Provenance& p);
-    void flush();
-    // Marks the file complete, closes it and renames it into place.
+    // The open file, for groups of other writers (the sandpile's record) before finish().
+    hid_t file() const;
+    // Marks the file complete and writes it (partial file, fsync, rename, fsync of the
+    // folder). Throws RuntimeFailure naming the file and the cause when the disk refuses it.
     void finish();
 
     const std::string& path() const { return path_; }

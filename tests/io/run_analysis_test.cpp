@@ -1,6 +1,7 @@
 // The /analysis group of a run file: every record round-trips with a `units` attribute on each
 // dataset, a newer analysis replaces an older one completely, and an update that fails midway
 // or meets an incomplete run leaves the original file byte for byte as it was.
+#include "io/h5.hpp"
 #include "io/run_analysis.hpp"
 
 #include <gtest/gtest.h>
@@ -59,11 +60,12 @@ void write_run(const fs::path& path, bool complete = true) {
         f.velocity = f.angular_velocity = std::vector<double>(6, 0.0);
         w.write_frame(f);
     }
-    if (!complete) {
-        w.flush();
-        return;  // only <path>.partial, marked incomplete
-    }
     w.finish();
+    if (!complete) {  // as a run that did not finish would be marked
+        h5::MemoryFile f = h5::MemoryFile::copy_of(path.string());
+        h5::write_attr(f.get(), "status", std::string("incomplete"));
+        f.commit_to(path.string());
+    }
 }
 
 StagnantZoneRecord sz_record(double eps, double beta) {
@@ -292,8 +294,7 @@ TEST(RunAnalysis, FailedUpdateLeavesTheOriginalIntact) {
 TEST(RunAnalysis, RefusesIncompleteAndForeignFiles) {
     const fs::path dir = temp_dir("refuse");
     const fs::path run = dir / "run.h5";
-    write_run(run, /*complete=*/false);
-    fs::rename(run.string() + ".partial", run);  // a file at the final path, marked incomplete
+    write_run(run, /*complete=*/false);  // a file at the final path, marked incomplete
     const std::string before = bytes_of(run);
     try {
         write_run_analysis(run.string(), analysis_record(0.55, {0.1}, 4, 4));
@@ -304,20 +305,10 @@ TEST(RunAnalysis, RefusesIncompleteAndForeignFiles) {
     EXPECT_EQ(bytes_of(run), before);
     EXPECT_FALSE(fs::exists(run.string() + ".partial"));
 
-    // An unfinished run left at <run>.partial beside a complete run is kept, and refused.
+    // A leftover partial file (a write killed before its rename) is overwritten: writers of
+    // the run file hold its lock, so no one else is writing it.
     const fs::path done = dir / "done.h5";
     write_run(done);
-    write_run(done, /*complete=*/false);
-    const std::string unfinished = bytes_of(done.string() + ".partial");
-    try {
-        write_run_analysis(done.string(), analysis_record(0.55, {0.1}, 4, 4));
-        ADD_FAILURE() << "no InputError for an unfinished run at the partial path";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("unfinished run"), std::string::npos) << e.what();
-    }
-    EXPECT_EQ(bytes_of(done.string() + ".partial"), unfinished);
-    EXPECT_FALSE(read_run_analysis(done.string()).has_value());
-    // A leftover that is not HDF5 (an interrupted copy) is overwritten.
     std::ofstream(done.string() + ".partial") << "half a copy";
     write_run_analysis(done.string(), analysis_record(0.55, {0.1}, 4, 4));
     EXPECT_TRUE(read_run_analysis(done.string()).has_value());

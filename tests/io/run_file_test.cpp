@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "io/h5.hpp"
 #include "io/run_file.hpp"
 
 namespace conepen {
@@ -137,12 +138,24 @@ TEST(RunFile, UnfinishedRunIsRefusedAndNamed) {
     {
         RunWriter w(path);
         w.write_series(Series{});
-        w.flush();
-    }  // destroyed without finish(): a crash
+    }  // destroyed without finish(): a crash writes nothing
+    EXPECT_FALSE(fs::exists(path));
+    EXPECT_FALSE(fs::exists(path + ".partial"));
+    // A partial file left by a write killed before its rename is named.
+    { std::ofstream(path + ".partial") << "half"; }
     const std::string msg = expect_input_error(path);
     EXPECT_NE(msg.find("unfinished run left"), std::string::npos) << msg;
-    // Even renamed by hand, the status attribute gives it away.
-    fs::rename(path + ".partial", path);
+    // A file whose status says it did not finish is refused.
+    {
+        RunWriter w(path);
+        w.write_series(Series{});
+        w.finish();
+    }
+    {
+        h5::MemoryFile f = h5::MemoryFile::copy_of(path);
+        h5::write_attr(f.get(), "status", std::string("incomplete"));
+        f.commit_to(path);
+    }
     EXPECT_NE(expect_input_error(path).find("marked incomplete"), std::string::npos);
     EXPECT_NO_THROW(RunReader(path, /*allow_incomplete=*/true));
     fs::remove_all(dir);
