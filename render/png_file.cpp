@@ -1,7 +1,6 @@
 #include "png_file.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
@@ -12,6 +11,7 @@
 #include <cstring>
 #include <system_error>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
 namespace conepen::render {
@@ -28,24 +28,19 @@ void write_png(const RgbImage& image, const std::filesystem::path& path) {
         std::error_code ec;
         std::filesystem::create_directories(path.parent_path(), ec);
     }
-    std::filesystem::path partial = path;
-    partial += fmt::format(".{}.partial", ::getpid());
+    // Encoded in memory, then written by the checked atomic writer (core/atomic_file.hpp).
     vtkNew<vtkPNGWriter> writer;
     writer->SetInputData(data);
-    writer->SetFileName(partial.string().c_str());
+    writer->WriteToMemoryOn();
     writer->Write();
-    if (writer->GetErrorCode() != 0 || !std::filesystem::exists(partial)) {
-        std::error_code ec;
-        std::filesystem::remove(partial, ec);
-        throw RuntimeFailure(fmt::format("could not write PNG {}", path.string()));
-    }
-    std::error_code ec;
-    std::filesystem::rename(partial, path, ec);
-    if (ec) {
-        std::filesystem::remove(partial, ec);
-        throw RuntimeFailure(
-            fmt::format("could not move PNG into place at {}: {}", path.string(), ec.message()));
-    }
+    vtkUnsignedCharArray* png = writer->GetResult();
+    if (writer->GetErrorCode() != 0 || png == nullptr || png->GetNumberOfTuples() == 0)
+        throw RuntimeFailure(fmt::format("could not encode PNG {}", path.string()));
+    write_file_atomically(
+        path.string(),
+        std::string_view(reinterpret_cast<const char*>(png->GetPointer(0)),
+                         static_cast<std::size_t>(png->GetNumberOfTuples() *
+                                                  png->GetNumberOfComponents())));
 }
 
 RgbImage read_png(const std::filesystem::path& path) {

@@ -133,6 +133,15 @@ def render_html(study_dir, study):
     )
 
 
+def _sync(path):
+    """fsync a file or a folder: what is renamed into place is on the disk first."""
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
 def write_report(study_dir, study):
     """Render both files to temporary names in study_dir, then rename them into place."""
     import weasyprint
@@ -152,7 +161,9 @@ def write_report(study_dir, study):
         weasyprint.HTML(string=html, base_url=base).write_pdf(temporaries[1])
         for name, final in zip(temporaries, ("report.html", "report.pdf")):
             os.chmod(name, 0o666 & ~umask)  # mkstemp makes 0600 files
+            _sync(name)  # on the disk before the rename makes it the report
             os.replace(name, pathlib.Path(study_dir) / final)
+        _sync(study_dir)  # and the renames themselves
     finally:
         for name in temporaries:
             if os.path.exists(name):

@@ -24,6 +24,9 @@ namespace conepen::app {
 
 int info(const std::string& run_path, bool json, int series_rows) {
     RunReader r(run_path, /*allow_incomplete=*/true);
+    // Every byte under a checksum is read back first: a corrupted file is reported (exit 2),
+    // never summarised.
+    const std::size_t verified = r.verify();
     const Series s = r.series();
     const auto frames = r.frame_names();
     const Provenance p = r.provenance();
@@ -33,6 +36,7 @@ int info(const std::string& run_path, bool json, int series_rows) {
     j["status"] = r.status();
     for (const auto& [k, v] : scene) j["scene"][k] = {{"value", v.value}, {"units", v.units}};
     for (const auto& [k, v] : bed) j["bed"][k] = {{"value", v.value}, {"units", v.units}};
+    j["verified_datasets"] = verified;
     j["series_samples"] = s.size();
     j["frames"] = frames.size();
     if (s.size()) {
@@ -121,6 +125,7 @@ int info(const std::string& run_path, bool json, int series_rows) {
         fmt::print("\n");
     }
     fmt::print("frames     {}{}\n", frames.size(), pile ? " (the final pile and its base)" : "");
+    fmt::print("checksums  {} datasets read back, all intact\n", verified);
     fmt::print("provenance conepen {} ({}), {}, {} thread(s), {:.1f} s wall, {}\n",
                p.conepen_version, p.git_commit, p.compiler, p.threads, p.wall_s, p.date);
     return 0;

@@ -19,6 +19,7 @@
 
 #include "app/commands.hpp"
 #include "app/run_output.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/scene.hpp"
 #include "core/time_step.hpp"
@@ -150,7 +151,7 @@ int export_paper(const std::string& dir, const DeckOptions& o, double throughput
         dt = p.dt;
     }
     const std::string report = cost_report(costs, dt, throughput, efficiency, o.ranks);
-    std::ofstream(fs::path(dir) / "COST.md") << report;
+    write_file_atomically((fs::path(dir) / "COST.md").string(), report);
     fmt::print("{}\nwrote {} decks and COST.md to {}\n", report, costs.size(), dir);
     return 0;
 }

@@ -21,6 +21,8 @@
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
+#include "core/file_lock.hpp"
+#include "core/path_inside.hpp"
 #include "core/units.hpp"
 
 #ifdef CONEPEN_HAVE_RENDER
@@ -181,13 +183,17 @@ int render(const RenderArgs& a, const GlobalOptions& g) {
     const fs::path out_root = a.out_dir.empty() ? input : fs::path(a.out_dir);
     std::error_code ec;
     const bool in_place = a.out_dir.empty() || fs::equivalent(out_root, input, ec);
+    // The study folder is written (images, study.json): one writer at a time.
+    const FileLock lock(study_lock_path(a.input), "study folder " + a.input, g.quiet);
     nlohmann::json index = load_or_build_study_index(a.input, in_place);
     int status = 0;
     for (const nlohmann::json& entry : index.value("runs", nlohmann::json::array())) {
         const std::string name = entry.value("run", "");
-        const fs::path run = input / entry.value("path", name + "/run.h5");
-        const fs::path out = out_root / run.parent_path().lexically_relative(input);
         try {
+            // Only run files inside the study folder, images only beside them (or under -o).
+            const fs::path run = path_inside(input, entry.value("path", name + "/run.h5"),
+                                             (input / "study.json").string(), "runs[].path");
+            const fs::path out = out_root / run.parent_path().lexically_relative(input);
             for (const auto& f : render_run(run.string(), out, g)) {
                 std::fprintf(stderr, "conepen: failed: render: %s\n", f.c_str());
                 status = 1;
@@ -196,7 +202,7 @@ int render(const RenderArgs& a, const GlobalOptions& g) {
             std::fprintf(stderr, "conepen: error: %s\n", e.what());
             if (status == 0) status = 2;
         } catch (const std::exception& e) {
-            std::fprintf(stderr, "conepen: failed: %s: %s\n", run.c_str(), e.what());
+            std::fprintf(stderr, "conepen: failed: %s: %s\n", name.c_str(), e.what());
             status = 1;
         }
     }

@@ -24,6 +24,7 @@
 #include "app/commands.hpp"
 #include "app/study_json.hpp"
 #include "core/error.hpp"
+#include "core/file_lock.hpp"
 #include "core/version.hpp"
 
 extern char** environ;
@@ -63,6 +64,8 @@ int report(const std::string& dir, const GlobalOptions& g) {
     if (!fs::is_directory(dir))
         throw InputError({dir, 0, ""}, "", "no such folder",
                          "a study folder (DIR/study.json) or a folder of <run>/run.h5");
+    // The report is written into the study folder: one writer at a time.
+    const FileLock lock(study_lock_path(dir), "study folder " + dir, g.quiet);
     load_or_build_study_index(dir);  // indexes a folder of runs that has no study.json
     const fs::path script = report_script();
     if (!fs::is_regular_file(script))

@@ -22,7 +22,10 @@
 #include "app/study_file.hpp"
 #include "app/study_json.hpp"
 #include "core/config.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/file_lock.hpp"
+#include "core/shell_quote.hpp"
 #include "core/scene.hpp"
 #include "core/units.hpp"
 #include "io/run_analysis.hpp"
@@ -69,10 +72,7 @@ nlohmann::json run_once(const StudyRun& run, const Scene& scene, const fs::path&
     simulate_scene(sc, (dir / "run.h5").string(), g, cache);
     const nlohmann::json summary = summarise((dir / "run.h5").string());
     write_json_file((dir / "summary.json").string(), summary);
-    {
-        std::ofstream(dir / "scene.toml.partial") << run.scene_toml;
-        fs::rename(dir / "scene.toml.partial", dir / "scene.toml");
-    }
+    write_file_atomically((dir / "scene.toml").string(), run.scene_toml);
     return summary;
 }
 
@@ -93,10 +93,47 @@ std::string fidelity_notes(const StudySpec& st) {
     }
 }
 
+// Files a run of the study leaves when it is stopped while it writes (a partial file, a
+// checkpoint of a run that finished since): removed before the study goes on, saying so. A
+// checkpoint of a run that has not finished is kept: the run resumes from it.
+void remove_debris(const fs::path& out_dir, const std::vector<StudyRun>& runs, bool quiet) {
+    std::vector<fs::path> removed;
+    auto remove = [&](const fs::path& p) {
+        std::error_code ec;
+        if (fs::remove_all(p, ec) > 0 && !ec) removed.push_back(p);
+    };
+    for (const StudyRun& run : runs) {
+        const fs::path dir = out_dir / run.name;
+        if (!fs::is_directory(dir)) continue;
+        for (const auto& entry : fs::directory_iterator(dir)) {
+            const std::string name = entry.path().filename().string();
+            const bool partial = name.size() > 8 && name.rfind(".partial") == name.size() - 8;
+            if (partial || name == "run.h5.sandpile") remove(entry.path());
+        }
+        if (finished_with_same_inputs(dir, run.scene_toml)) remove(dir / "run.h5.checkpoint");
+    }
+    const fs::path beds = out_dir / "beds";
+    if (fs::is_directory(beds))
+        for (const auto& entry : fs::directory_iterator(beds)) {
+            const std::string name = entry.path().filename().string();
+            if (name.size() > 8 && name.rfind(".partial") == name.size() - 8) remove(entry.path());
+        }
+    if (!quiet)
+        for (const auto& p : removed)
+            fmt::print(stderr, "conepen study: removed the leftover {} of a stopped run\n",
+                       p.string());
+}
+
 }  // namespace
 
-int study(const std::string& study_path, const std::string& out_dir, const GlobalOptions& g) {
+int study(const std::string& study_path, const std::string& out_dir,
+          const GlobalOptions& g_in) {
     const StudySpec st = load_study(study_path);
+    // A stopped run of the study names the study's own command as the way to go on.
+    GlobalOptions g = g_in;
+    g.study_command = fmt::format("conepen {}study {} -o {}",
+                                  g.threads > 0 ? fmt::format("--threads {} ", g.threads) : "",
+                                  shell_quote(study_path), shell_quote(out_dir));
     // Validate every generated scene before the first run starts: bad input fails up front.
     const auto scene_of = [&](const StudyRun& run) {
         return load_scene_string(run.scene_toml,
@@ -106,6 +143,10 @@ int study(const std::string& study_path, const std::string& out_dir, const Globa
     for (const auto& run : st.sandpiles) sandpile_scenes.push_back(scene_of(run));
     for (const auto& run : st.runs) scenes.push_back(scene_of(run));
     fs::create_directories(out_dir);
+    // One study in a folder at a time; then what stopped runs of earlier ones left is cleared.
+    const FileLock lock(study_lock_path(out_dir), "study folder " + out_dir, g.quiet);
+    remove_debris(out_dir, st.sandpiles, g.quiet);
+    remove_debris(out_dir, st.runs, g.quiet);
     const std::string cache = (fs::path(out_dir) / "beds").string();
     const auto t0 = std::chrono::steady_clock::now();
 

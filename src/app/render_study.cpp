@@ -16,6 +16,7 @@
 #include "app/run_views.hpp"
 #include "app/sandpile_summary.hpp"
 #include "app/study_json.hpp"
+#include "core/path_inside.hpp"
 #include "core/units.hpp"
 #include "deviation_chart.hpp"
 #include "force_depth_chart.hpp"
@@ -41,9 +42,11 @@ std::string text_or(const json& j, const char* key, const std::string& fallback)
     return it != j.end() && it->is_string() ? it->get<std::string>() : fallback;
 }
 
-// The run file of an index entry: its `path` relative to DIR, else DIR/<run>/run.h5.
+// The run file of an index entry: its `path` relative to DIR, else DIR/<run>/run.h5; never a
+// file outside DIR (InputError).
 fs::path run_file(const fs::path& dir, const json& entry) {
-    return dir / text_or(entry, "path", text_or(entry, "run", "") + "/run.h5");
+    return path_inside(dir, text_or(entry, "path", text_or(entry, "run", "") + "/run.h5"),
+                       (dir / "study.json").string(), "runs[].path");
 }
 
 // The colour of a material: Types A, B, C, ... by letter, as the per-run charts; others by

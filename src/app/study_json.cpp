@@ -14,6 +14,7 @@
 #include "app/sandpile_summary.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/path_inside.hpp"
 #include "core/machine_info.hpp"
 #include "core/scene.hpp"
 #include "core/units.hpp"
@@ -393,7 +394,10 @@ json figures_on_disk(const std::string& dir, const json& index) {
     }
     for (const json& r : index.value("runs", json::array())) {
         const std::string name = r.value("run", "");
-        const fs::path folder = fs::path(r.value("path", name + "/run.h5")).parent_path();
+        const std::string rel = r.value("path", name + "/run.h5");
+        const fs::path run_path = path_inside(root, rel, (root / "study.json").string(),
+                                              "runs[].path");
+        const fs::path folder = run_path.lexically_relative(root).parent_path();
         for (const auto& [group, file] : {std::pair{"sections", "section.png"},
                                           {"axisymmetric", "axisymmetric.png"},
                                           {"bed_view", "bed_view.png"}}) {

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
 
@@ -152,10 +153,7 @@ void write_stl(const TriangleMesh& m, const std::string& path, StlFormat format,
             bytes.append(2, '\0');
         }
     }
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) throw RuntimeFailure(fmt::format("cannot write STL file '{}'", path));
+    write_file_atomically(path, bytes);
 }
 
 }  // namespace conepen

@@ -60,8 +60,8 @@ std::string object_path(hid_t loc, const std::string& name) {
 
 // Throws for a failed HDF5 call on `name` under `loc`: corruption (a checksum that does not
 // match) as InputError naming the file and the object, anything else as RuntimeFailure.
-[[noreturn]] void fail(hid_t loc, const std::string& name, const std::string& what) {
-    const std::string causes = stack_causes();
+[[noreturn]] void fail_because(hid_t loc, const std::string& name, const std::string& what,
+                               const std::string& causes) {
     const std::string file = file_of(loc), object = object_path(loc, name);
     if (causes.find("checksum") != std::string::npos)
         throw InputError({file, 0, object}, "",
@@ -70,6 +70,9 @@ std::string object_path(hid_t loc, const std::string& name) {
     throw RuntimeFailure(fmt::format("HDF5: {} {} failed{}{}", what, object,
                                      file.empty() ? "" : " in " + file,
                                      causes.empty() ? "" : " (" + causes + ")"));
+}
+[[noreturn]] void fail(hid_t loc, const std::string& name, const std::string& what) {
+    fail_because(loc, name, what, stack_causes());
 }
 void ok(herr_t status, hid_t loc, const std::string& name, const std::string& what) {
     if (status < 0) fail(loc, name, what);
@@ -415,6 +418,88 @@ std::string read_string(hid_t loc, const std::string& name) {
        "read");
     s.resize(std::strlen(s.c_str()));
     return s;
+}
+
+namespace {
+
+struct VerifyState {
+    hid_t file;
+    std::size_t datasets = 0;
+    std::string failed;  // the first object that did not read back
+    std::string causes;  // and HDF5's causes, read before the next call clears them
+};
+
+// Reads each attribute of `obj` whole (in its own type).
+herr_t verify_attribute(hid_t obj, const char* name, const H5A_info_t*, void* data) {
+    auto* causes = static_cast<std::string*>(data);
+    Handle attr(H5Aopen(obj, name, H5P_DEFAULT));
+    if (!attr.valid()) {
+        *causes = stack_causes();
+        return -1;
+    }
+    Handle type(H5Aget_type(attr.get()));
+    Handle space(H5Aget_space(attr.get()));
+    const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+    if (H5Tis_variable_str(type.get()) > 0) return 0;  // conepen writes none
+    std::vector<unsigned char> buf(static_cast<std::size_t>(std::max<hssize_t>(n, 1)) *
+                                   H5Tget_size(type.get()));
+    if (H5Aread(attr.get(), type.get(), buf.data()) >= 0) return 0;
+    *causes = stack_causes();
+    return -1;
+}
+
+#if H5_VERSION_GE(1, 12, 0)
+using ObjectInfo = H5O_info2_t;
+#else
+using ObjectInfo = H5O_info_t;
+#endif
+
+herr_t verify_object(hid_t loc, const char* name, const ObjectInfo* info, void* data) {
+    auto* st = static_cast<VerifyState*>(data);
+    const std::string where = name;
+    Handle obj(H5Oopen(loc, name, H5P_DEFAULT));
+    if (!obj.valid()) {
+        st->causes = stack_causes();
+        st->failed = where;
+        return -1;
+    }
+    if (H5Aiterate2(obj.get(), H5_INDEX_NAME, H5_ITER_NATIVE, nullptr, verify_attribute,
+                    &st->causes) < 0) {
+        if (st->causes.empty()) st->causes = stack_causes();
+        st->failed = where;
+        return -1;
+    }
+    if (info->type != H5O_TYPE_DATASET) return 0;
+    Handle type(H5Dget_type(obj.get()));
+    Handle space(H5Dget_space(obj.get()));
+    const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+    if (n > 0) {
+        std::vector<unsigned char> buf(static_cast<std::size_t>(n) * H5Tget_size(type.get()));
+        if (H5Dread(obj.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0) {
+            st->causes = stack_causes();
+            st->failed = where;
+            return -1;
+        }
+    }
+    ++st->datasets;
+    return 0;
+}
+
+}  // namespace
+
+std::size_t verify_all(hid_t file) {
+    VerifyState st{file};
+#if H5_VERSION_GE(1, 12, 0)
+    const herr_t r = H5Ovisit3(file, H5_INDEX_NAME, H5_ITER_NATIVE, verify_object, &st,
+                               H5O_INFO_BASIC);
+#else
+    const herr_t r = H5Ovisit(file, H5_INDEX_NAME, H5_ITER_NATIVE, verify_object, &st);
+#endif
+    if (r < 0) {
+        const std::string outer = stack_causes();
+        fail_because(file, st.failed, "read back", st.causes.empty() ? outer : st.causes);
+    }
+    return st.datasets;
 }
 
 std::vector<std::string> list(hid_t group) {

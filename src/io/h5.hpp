@@ -94,6 +94,10 @@ std::vector<double> read_doubles(hid_t loc, const std::string& name, size_t* col
 std::vector<std::int64_t> read_ints(hid_t loc, const std::string& name);
 std::string read_string(hid_t loc, const std::string& name);
 
+// Reads every dataset and attribute of the file, which makes HDF5 check every checksum;
+// returns the number of datasets read. Throws InputError naming the first corrupted object.
+std::size_t verify_all(hid_t file);
+
 // Names of the links in a group, sorted.
 std::vector<std::string> list(hid_t group);
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/time_step.hpp"
 #include "core/units.hpp"
@@ -336,10 +337,7 @@ std::string liggghts_input_script(const Scene& scene, const DeckOptions& o, cons
 namespace {
 
 void write_text(const fs::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) throw RuntimeFailure(fmt::format("cannot write '{}'", path.string()));
+    write_file_atomically(path.string(), text);
 }
 
 std::string run_script(const DeckOptions& o) {
@@ -419,6 +417,7 @@ DeckPlan write_liggghts_deck(const Scene& scene, const std::string& dir, const D
                         fs::perm_options::add);
         write_text(tmp / "scene.toml", scene.resolved_toml);
         write_text(tmp / "conepen_deck.json", manifest(scene, o, plan));
+        sync_path(tmp.string());
         if (fs::exists(target)) {
             const fs::path old = parent / (tmp.filename().string() + ".old");
             fs::rename(target, old);
@@ -427,6 +426,7 @@ DeckPlan write_liggghts_deck(const Scene& scene, const std::string& dir, const D
         } else {
             fs::rename(tmp, target);
         }
+        sync_path(parent.empty() ? "." : parent.string());
     } catch (const fs::filesystem_error& e) {
         std::error_code ec;
         fs::remove_all(tmp, ec);

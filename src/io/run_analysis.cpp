@@ -216,7 +216,12 @@ std::vector<FrameStamp> frame_stamps(const std::string& run_path) {
 }
 
 void write_run_analysis(const std::string& run_path, const RunAnalysis& analysis) {
-    { RunReader complete(run_path); }  // InputError unless a complete conepen run
+    {
+        // InputError unless a complete conepen run, every checksum intact: a corrupted file is
+        // never opened for change (nor its damage copied into the new file).
+        RunReader complete(run_path);
+        complete.verify();
+    }
     // The run's copy in memory gets the new /analysis; the copy then replaces the run file
     // atomically (a full disk leaves the run file as it was).
     h5::MemoryFile f = h5::MemoryFile::copy_of(run_path);

@@ -297,6 +297,8 @@ Frame RunReader::read_frame(const std::string& name) const {
     return read_frame_from(g.get(), path_, "/frames/" + name);
 }
 
+std::size_t RunReader::verify() const { return h5::verify_all(impl_->file.get()); }
+
 Provenance RunReader::provenance() const {
     Provenance p;
     const hid_t f = impl_->file.get();

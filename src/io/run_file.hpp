@@ -126,6 +126,9 @@ public:
     std::vector<std::string> frame_names() const;  // sorted
     Frame read_frame(const std::string& name) const;
     Provenance provenance() const;
+    // Reads every dataset and attribute back (HDF5 checks each checksum on the way); returns
+    // how many datasets it read. InputError naming the object when one is corrupted.
+    std::size_t verify() const;
 
 private:
     struct Impl;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "io/h5.hpp"
 #include "io/run_file.hpp"
@@ -142,18 +143,7 @@ std::string xdmf_path_for(const std::string& run_path) {
 std::string write_run_xdmf(const std::string& run_path) {
     const std::string out = xdmf_path_for(run_path);
     const std::string text = run_xdmf(run_path, fs::path(run_path).filename().string());
-    const std::string tmp = out + ".partial";
-    {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        f << text;
-        f.close();
-        if (!f) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw RuntimeFailure(fmt::format("cannot write '{}'", out));
-        }
-    }
-    fs::rename(tmp, out);
+    write_file_atomically(out, text);
     return out;
 }
 
