@@ -34,8 +34,10 @@ MemoryEstimate estimate_memory(const Scene& sc) {
     double stored = 2 * sizeof(double);  // id and radius
     for (const char* f : {"position", "velocity", "angular_velocity"})
         if (sc.outputs.stores(f)) stored += 3 * sizeof(double);
+    const double checkpoint = 2.0 * kEngineBytesPerGrain;
+    const double run_file = 2.0 * static_cast<double>(e.frames) * stored;
     e.bytes = static_cast<double>(e.grains) *
-              (kEngineBytesPerGrain + 2.0 * static_cast<double>(e.frames) * stored);
+              (kEngineBytesPerGrain + std::max(checkpoint, run_file));
     return e;
 }
 

@@ -4,11 +4,13 @@
 //
 //   grains  = psi A h / v_mean (the bed builder's own count, dem/bed.hpp); a sandpile: the
 //             grains poured plus one layer of base grains, (box width / d)^2
-//   bytes   = grains * (kEngineBytesPerGrain + frames * bytes per stored grain * 2)
-// The engine's bytes per grain are its measured heap (engine_heap_bytes, as `conepen bench`
-// reports it) with headroom for the denser neighbour lists of a compacted bed; the run file is
-// assembled in memory (io/h5.hpp), its image and the copy that is written out: twice the
-// frames' bytes, uncompressed (compression is not counted on).
+//   bytes   = grains * (engine + max(2 engine, 2 frames stored))
+// engine: kEngineBytesPerGrain, the engine's heap per grain (engine_heap_bytes, as `conepen
+// bench` reports it) with headroom; files are built in memory (io/h5.hpp) and copied once to be
+// written, so a checkpoint adds twice the state (which holds the engine's arrays: about its
+// heap) and the run file's assembly twice its frames (`stored` bytes per grain each,
+// uncompressed: compression is not counted on). The two never overlap: the checkpoint's image
+// is freed before the run file is assembled.
 #pragma once
 
 #include <cstdint>
@@ -20,8 +22,9 @@
 namespace conepen::dem {
 
 // Heap bytes per grain that the estimate counts for the engine [bytes]. The measured heap of a
-// settled bed is checked to stay below it (tests/dem/memory_estimate_test.cpp).
-inline constexpr double kEngineBytesPerGrain = 1500.0;
+// settled bed and of a push is checked to stay below it (tests/dem/memory_estimate_test.cpp
+// prints it: about 840 on its 1100-grain bed, one thread).
+inline constexpr double kEngineBytesPerGrain = 1000.0;
 
 struct MemoryEstimate {
     std::int64_t grains = 0;

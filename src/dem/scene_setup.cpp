@@ -211,9 +211,11 @@ PenetrationState begin_penetration(System& s, const Scene& sc, const BedReport& 
     // expected surface) gives z_s = 0/0 or inf: refuse rather than push from a NaN height.
     if (!(std::isfinite(bed.surface_z) && bed.surface_z > 0 && bed.psi_bulk > 0))
         throw RuntimeFailure(fmt::format(
-            "the bed has no measurable free surface ({} grain(s), psi_bulk = {:.3g}, z_s = {:.3g} "
-            "m): too few grains to push a cone into; raise bed.packing_fraction or bed.height",
-            bed.grains, bed.psi_bulk, bed.surface_z));
+            "the bed has no measurable free surface ({} grain(s), psi_bulk = {:.3g}, {}): too "
+            "few grains to push a cone into; raise bed.packing_fraction or bed.height",
+            bed.grains, bed.psi_bulk,
+            std::isfinite(bed.surface_z) ? fmt::format("z_s = {:.3g} m", bed.surface_z)
+                                         : std::string("no z_s")));
     PenetrationState st;
     // Start start_gap above z_s, raised just enough that no grain touches the cone: the
     // lowest such tip height, found by bisection (raising the cone only removes contacts).

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <string>
 
+#include "io/run_file.hpp"
 #include "run_conepen.hpp"
 
 namespace conepen {
@@ -77,10 +78,52 @@ TEST(FailureModes, InstabilityInThePushExitsOneAndKeepsTheCheckpoint) {
     const auto r = run("--quiet simulate " + c.scene.string() + " -o " + c.out.string());
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find("unstable at step"), std::string::npos) << r.output;
+    // The advice names the cause: the cone's speed and how far it moves in a step.
+    EXPECT_NE(r.output.find("lower the cone speed (intruder.speed = 20 m/s moves the cone"),
+              std::string::npos)
+        << r.output;
     EXPECT_NE(r.output.find("the last checkpoint is kept"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(c.out));
     EXPECT_FALSE(fs::exists(c.out.string() + ".partial"));
     EXPECT_TRUE(fs::exists(c.out.string() + ".checkpoint/state.h5"));
+    fs::remove_all(c.dir);
+}
+
+TEST(FailureModes, OneGrainBedSaysItHasNoSurfaceAndThatItsCheckpointIsKept) {
+    const Case c =
+        make_case("one", "grain_scale = 2.5", "grain_scale = 2.5\npacking_fraction = 0.002");
+    const auto r = run("simulate " + c.scene.string() + " -o " + c.out.string());
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("1 grains, psi_bulk"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("z_s unknown (too few grains for a surface)"), std::string::npos)
+        << r.output;
+    EXPECT_EQ(r.output.find("nan"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("the last checkpoint is kept"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(c.out.string() + ".checkpoint/state.h5"));
+    fs::remove_all(c.dir);
+}
+
+TEST(FailureModes, BedFromTheCacheRecordsTheSamePreparationAsTheRunThatMadeIt) {
+    const Case c = make_case("cache", "margin = \"2 mm\"", "margin = \"2 mm\"");
+    const std::string cache = (c.dir / "beds").string();
+    const fs::path second = c.dir / "second.h5";
+    ASSERT_EQ(run("--quiet simulate " + c.scene.string() + " -o " + c.out.string() +
+                  " --bed-cache " + cache)
+                  .status,
+              0);
+    const auto r = run("simulate " + c.scene.string() + " -o " + second.string() +
+                       " --bed-cache " + cache);
+    ASSERT_EQ(r.status, 0) << r.output;
+    ASSERT_NE(r.output.find("loaded from the cache"), std::string::npos) << r.output;
+    const ScalarTable a = RunReader(c.out.string()).scalars("bed");
+    const ScalarTable b = RunReader(second.string()).scalars("bed");
+    for (const char* key : {"preparation_time", "relaxation_time", "kinetic_energy_per_grain",
+                            "grains", "surface_z", "psi_bulk"}) {
+        ASSERT_TRUE(a.count(key) && b.count(key)) << key;
+        EXPECT_EQ(a.at(key).value, b.at(key).value) << key;
+    }
+    EXPECT_GT(a.at("preparation_time").value, 0.0);
+    EXPECT_GT(a.at("relaxation_time").value, 0.0);
     fs::remove_all(c.dir);
 }
 
