@@ -3,8 +3,8 @@
 // Why a sidecar folder and not the run file itself: HDF5 is not crash-safe while a file is
 // open for writing (its metadata lives in a cache; a kill -9 between two flushes can leave the
 // whole file unreadable), so whatever must survive a crash is never in a file that is open.
-// Each piece is written to NAME.tmp, flushed to disk (fsync) and renamed into place, which on
-// POSIX replaces the old version atomically:
+// Each piece is built in memory and written to NAME.partial, flushed to disk (fsync) and renamed
+// into place (core/atomic_file.hpp), which on POSIX replaces the old version atomically:
 //   state.h5           the checkpoint proper: the whole System (state_file), the settling's
 //                      state while the bed settles, the bed report, the penetration loop's
 //                      state, the series so far, how many frames were written, and what it
@@ -13,7 +13,8 @@
 // A frame is in place before any state.h5 that counts it, so the last state.h5 always finds
 // its frames; frames past its count (written after it) are written again on resume, with the
 // same content. The run file RUN.h5 is assembled from the folder when the run finishes
-// (RUN.h5.partial, renamed into place), and then the folder is removed.
+// (in memory, then RUN.h5.partial, fsync, rename, fsync of the folder), and only then is the
+// folder removed.
 #pragma once
 
 #include <chrono>
@@ -63,7 +64,8 @@ struct Checkpoint {
 std::string checkpoint_dir(const std::string& run_path);
 bool has_checkpoint(const std::string& dir);  // dir/state.h5 exists
 
-// Writes dir/state.h5 atomically (tmp, fsync, rename).
+// Writes dir/state.h5 atomically (partial file, fsync, rename); WriteFailure when the disk
+// refuses it, leaving the previous state.h5 as it was.
 void save_checkpoint(const std::string& dir, const Checkpoint& c, const dem::System& s);
 // The checkpoint without the System (to check what it belongs to before loading it).
 // Throws InputError naming the file when it is unreadable or not a conepen checkpoint.

@@ -21,6 +21,8 @@
 #include "app/run_output.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/file_lock.hpp"
+#include "io/run_file.hpp"
 #include "core/scene.hpp"
 #include "core/time_step.hpp"
 #include "io/liggghts_deck.hpp"
@@ -167,6 +169,10 @@ int export_one(const std::string& scene_path, const std::string& dir, const Deck
 }
 
 int import_run(const std::string& dir, const std::string& out) {
+    if (fs::is_directory(out) || (fs::exists(out) && !is_conepen_run_file(out)))
+        throw InputError({out, 0, "-o"}, out, "exists and is not a conepen run file: it would be "
+                         "overwritten", "a new path, or an earlier run file");
+    const FileLock lock(run_lock_path(out), "run file " + out, /*quiet=*/false);
     LiggghtsImportInputs in;
     const DeckManifest m = read_deck_manifest(dir);
     in.scene = load_scene((fs::path(dir) / "scene.toml").string());

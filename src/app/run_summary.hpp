@@ -23,7 +23,7 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
 nlohmann::json virtual_mass_keys(double grain_volume, double psi, double theta, double radius,
                                  double tip_depth);
 
-// Writes JSON to PATH.partial, then renames it into place.
+// Writes JSON atomically (core/atomic_file.hpp: PATH.partial, fsync, rename).
 void write_json_file(const std::string& path, const nlohmann::json& j);
 
 }  // namespace conepen::app

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -152,8 +154,17 @@ MemoryFile::MemoryFile() {
 }
 
 MemoryFile MemoryFile::copy_of(const std::string& path) {
+    // The bytes are read by us and handed to HDF5 as an image: HDF5 opens no file on the disk,
+    // so a reader that holds `path` open (and HDF5's lock on it) does not stand in the way.
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    if (!in.good() && !in.eof()) throw InputError({path, 0, ""}, "", "cannot read the file");
     Handle fapl = memory_access();
-    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get());
+    ok(H5Pset_file_image(fapl.get(), const_cast<char*>(bytes.data()), bytes.size()), -1, "",
+       "hand over the image of " + path);
+    static std::atomic<long> count{0};
+    const std::string name = fmt::format("conepen-memory-copy-{}-{}", ::getpid(), count++);
+    const hid_t f = H5Fopen(name.c_str(), H5F_ACC_RDWR, fapl.get());
     if (f < 0) {
         const std::string causes = stack_causes();
         throw InputError({path, 0, ""}, "",

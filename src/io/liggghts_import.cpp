@@ -315,8 +315,8 @@ LiggghtsImportReport import_liggghts_run(const std::string& deck_dir,
 
     const fs::path out(out_path);
     if (out.has_parent_path()) fs::create_directories(out.parent_path());
-    auto w = std::make_unique<RunWriter>(out_path);
-    try {
+    auto w = std::make_unique<RunWriter>(out_path);  // in memory until finish()
+    {
         w->write_scene(in.scene.resolved_toml, in.scene.resolved_toml, in.scene_scalars);
         w->write_group_scalars("bed", bed_scalars);
         w->write_series(series);
@@ -337,11 +337,6 @@ LiggghtsImportReport import_liggghts_run(const std::string& deck_dir,
         }
         w->write_provenance(in.provenance);
         w->finish();
-    } catch (...) {
-        w.reset();
-        std::error_code ec;
-        fs::remove(out_path + ".partial", ec);
-        throw;
     }
     return rep;
 }

@@ -22,9 +22,9 @@
 //             time = dt step
 //
 // Every inconsistency (wrong manifest, a run that did not finish, a dump of another bed or step)
-// throws InputError naming the file (and the line, for text files). The run file is written as
-// "<out>.partial" and renamed by RunWriter::finish(); on any failure the partial file is removed,
-// so nothing is left behind.
+// throws InputError naming the file (and the line, for text files). The run file is built in
+// memory and written by RunWriter::finish() (a partial file, fsync, rename): on any failure
+// nothing is left behind. The caller holds the run's lock (core/file_lock.hpp).
 #pragma once
 
 #include <cstdint>

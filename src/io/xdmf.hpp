@@ -26,7 +26,7 @@ std::string run_xdmf(const std::string& run_path, const std::string& h5_referenc
 // The sidecar path of a run file: RUN.h5 -> RUN.xdmf (same directory).
 std::string xdmf_path_for(const std::string& run_path);
 
-// Writes xdmf_path_for(run_path) (via a temporary file renamed into place) and returns it.
+// Writes xdmf_path_for(run_path) (atomically: core/atomic_file.hpp) and returns it.
 std::string write_run_xdmf(const std::string& run_path);
 
 }  // namespace conepen
