@@ -103,7 +103,8 @@ void check_memory(const Scene& sc, const GlobalOptions& g) {
     const std::optional<double> avail = available_memory_bytes();
     constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
     if (!g.quiet)
-        fmt::print(stderr, "conepen: scene '{}': about {} grain(s), {} frame(s): about {:.2f} GiB{}\n",
+        fmt::print(stderr,
+                   "conepen: scene '{}': about {} grain(s), {} frame(s): about {:.2f} GiB{}\n",
                    sc.name, e.grains, e.frames, e.bytes / kGiB,
                    avail ? fmt::format(" of the {:.1f} GiB available", *avail / kGiB) : "");
     if (!avail || e.bytes <= *avail || g.ignore_memory_estimate) return;

@@ -57,8 +57,7 @@ void remove_quietly(const std::string& path) {
 void move_into_place(const std::string& partial, const std::string& path) {
     sync_path(partial);
     if (::rename(partial.c_str(), path.c_str()) != 0)
-        throw WriteFailure("cannot move " + partial + " into place: " +
-                             io_error_text(path, errno));
+        throw WriteFailure("cannot move " + partial + " into place: " + io_error_text(path, errno));
     sync_path(folder_of(path));
 }
 
@@ -66,8 +65,7 @@ void move_into_place(const std::string& partial, const std::string& path) {
 
 void write_file_atomically(const std::string& path, std::string_view bytes) {
     StagedFile staged(path);
-    const int fd = ::open(staged.partial().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC,
-                          0644);
+    const int fd = ::open(staged.partial().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0) throw WriteFailure("cannot create " + io_error_text(staged.partial(), errno));
     try {
         write_all(fd, staged.partial(), bytes);
@@ -95,7 +93,8 @@ void StagedFile::commit() {
 }
 
 bool same_file(const std::string& a, const std::string& b) {
-    struct stat sa {}, sb {};
+    struct stat sa {
+    }, sb{};
     if (::stat(a.c_str(), &sa) != 0 || ::stat(b.c_str(), &sb) != 0) return false;
     return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }

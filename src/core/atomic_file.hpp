@@ -24,7 +24,7 @@ void write_file_atomically(const std::string& path, std::string_view bytes);
 // partial(); commit() flushes it and renames it into place. Destroyed uncommitted, it removes
 // the partial file.
 class StagedFile {
-public:
+  public:
     explicit StagedFile(std::string path);
     ~StagedFile();
     StagedFile(const StagedFile&) = delete;
@@ -34,7 +34,7 @@ public:
     const std::string& partial() const { return partial_; }
     void commit();
 
-private:
+  private:
     std::string path_, partial_;
     bool committed_ = false;
 };

@@ -14,7 +14,7 @@
 namespace conepen {
 
 class FileLock {
-public:
+  public:
     // `what` names the output in messages ("run file out/run.h5"); `quiet`: no note on taking
     // over a dead process' lock.
     FileLock(std::string lock_path, std::string what, bool quiet = false);
@@ -24,7 +24,7 @@ public:
 
     const std::string& path() const { return path_; }
 
-private:
+  private:
     std::string path_;
     int fd_ = -1;
 };

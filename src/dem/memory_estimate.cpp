@@ -23,9 +23,9 @@ MemoryEstimate estimate_memory(const Scene& sc) {
         e.grains = sc.sandpile.grains + static_cast<std::int64_t>(std::ceil(per_side * per_side));
         e.frames = 1;
     } else {
-        e.grains = grain_count_for(sc.bed.width * sc.bed.depth, sc.bed.height,
-                                   sc.bed.packing_fraction,
-                                   mean_grain_volume(sc.material, sc.bed.grain_scale));
+        e.grains =
+            grain_count_for(sc.bed.width * sc.bed.depth, sc.bed.height, sc.bed.packing_fraction,
+                            mean_grain_volume(sc.material, sc.bed.grain_scale));
         const OutputSpec& o = sc.outputs;
         e.frames = static_cast<std::int64_t>(o.frame_depths.size() + o.frame_times.size()) +
                    o.frames_per_run + o.window_frames + 1;  // + the end state
@@ -36,8 +36,8 @@ MemoryEstimate estimate_memory(const Scene& sc) {
         if (sc.outputs.stores(f)) stored += 3 * sizeof(double);
     const double checkpoint = 2.0 * kEngineBytesPerGrain;
     const double run_file = 2.0 * static_cast<double>(e.frames) * stored;
-    e.bytes = static_cast<double>(e.grains) *
-              (kEngineBytesPerGrain + std::max(checkpoint, run_file));
+    e.bytes =
+        static_cast<double>(e.grains) * (kEngineBytesPerGrain + std::max(checkpoint, run_file));
     return e;
 }
 
@@ -48,8 +48,8 @@ std::size_t engine_heap_bytes(const System& s) {
                     bytes(p.torque) + bytes(p.floor_history) + bytes(p.cone_history);
     const NeighborList& nl = s.neighbors;
     b += bytes(nl.offset) + bytes(nl.partner) + bytes(nl.partner_id) + bytes(nl.owner_id) +
-         bytes(nl.history) + bytes(nl.reference_position) + bytes(nl.r_eff) +
-         bytes(nl.sqrt_m_eff) + bytes(nl.inv_r_min) + bytes(nl.maybe_active);
+         bytes(nl.history) + bytes(nl.reference_position) + bytes(nl.r_eff) + bytes(nl.sqrt_m_eff) +
+         bytes(nl.inv_r_min) + bytes(nl.maybe_active);
     b += bytes(s.scratch);
     for (const auto& t : s.scratch) b += bytes(t.cross) + bytes(t.touching) + t.lanes.heap_bytes();
     return b;

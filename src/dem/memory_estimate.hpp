@@ -13,8 +13,8 @@
 // is freed before the run file is assembled.
 #pragma once
 
-#include <cstdint>
 #include <cstddef>
+#include <cstdint>
 
 #include "core/scene.hpp"
 #include "dem/system.hpp"

@@ -6,6 +6,8 @@ namespace {
 
 constexpr std::uint32_t rot(std::uint32_t x, int k) { return (x << k) | (x >> (32 - k)); }
 
+// The rounds as Jenkins lays them out, three operations a line.
+// clang-format off
 void mix(std::uint32_t& a, std::uint32_t& b, std::uint32_t& c) {
     a -= c; a ^= rot(c, 4);  c += b;
     b -= a; b ^= rot(a, 6);  a += c;
@@ -24,6 +26,7 @@ void final_mix(std::uint32_t& a, std::uint32_t& b, std::uint32_t& c) {
     b ^= a; b -= rot(a, 14);
     c ^= b; c -= rot(b, 24);
 }
+// clang-format on
 
 // Bytes k[0..n) as a little-endian word (n <= 4).
 std::uint32_t word(const unsigned char* k, std::size_t n) {

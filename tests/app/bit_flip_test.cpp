@@ -47,8 +47,7 @@ Trial make_trial(const std::string& tag) {
     t.scene = t.dir / "scene.toml";
     std::ofstream(t.scene) << text;
     t.pristine = t.dir / "pristine" / "run.h5";
-    EXPECT_EQ(run("--quiet simulate " + t.scene.string() + " -o " + t.pristine.string()).status,
-              0);
+    EXPECT_EQ(run("--quiet simulate " + t.scene.string() + " -o " + t.pristine.string()).status, 0);
     EXPECT_EQ(run("--quiet analyze " + t.pristine.string()).status, 0);
     return t;
 }
@@ -128,9 +127,10 @@ TEST(BitFlip, EveryRandomFlipIsReportedOrChangesNothingPrinted) {
             }
         }
     }
-    std::printf("144 runs on flipped files: %d reported the corruption, %d printed what the "
-                "intact file gives (the flip hit no byte they read)\n",
-                reported, harmless);
+    std::printf(
+        "144 runs on flipped files: %d reported the corruption, %d printed what the "
+        "intact file gives (the flip hit no byte they read)\n",
+        reported, harmless);
     fs::remove_all(t.dir);
 }
 

@@ -47,12 +47,13 @@ struct RunSetup {
 
 RunSetup make_setup(const std::string& tag) {
     RunSetup s;
-    s.work = fs::temp_directory_path() / ("conepen_diskfull_" + tag + "_" + std::to_string(getpid()));
+    s.work =
+        fs::temp_directory_path() / ("conepen_diskfull_" + tag + "_" + std::to_string(getpid()));
     fs::remove_all(s.work);
     s.scene = tiny_scene(s.work);
     s.reference = s.work / "reference.h5";
-    const auto r = run("--quiet --threads 1 simulate " + s.scene.string() + " -o " +
-                       s.reference.string());
+    const auto r =
+        run("--quiet --threads 1 simulate " + s.scene.string() + " -o " + s.reference.string());
     EXPECT_EQ(r.status, 0) << r.output;
     return s;
 }

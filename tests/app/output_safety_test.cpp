@@ -28,8 +28,8 @@ namespace fs = std::filesystem;
 using testing::run;
 
 fs::path temp_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() /
-                       ("conepen_safety_" + name + "_" + std::to_string(getpid()));
+    const fs::path d =
+        fs::temp_directory_path() / ("conepen_safety_" + name + "_" + std::to_string(getpid()));
     fs::remove_all(d);
     fs::create_directories(d);
     return d;
@@ -79,7 +79,8 @@ std::vector<std::string> debris(const fs::path& dir) {
     std::vector<std::string> out;
     for (const auto& e : fs::recursive_directory_iterator(dir)) {
         const std::string name = e.path().filename().string();
-        if (name.find(".partial") != std::string::npos || name.find(".checkpoint") != std::string::npos ||
+        if (name.find(".partial") != std::string::npos ||
+            name.find(".checkpoint") != std::string::npos ||
             name.find(".lock") != std::string::npos)
             out.push_back(e.path().string());
     }
@@ -90,12 +91,12 @@ TEST(OutputSafety, SecondStudyOnOneFolderIsRefusedAtOnceNamingTheFirst) {
     const fs::path d = temp_dir("two_studies");
     write_one_run_study(d / "one.toml");
     const fs::path study = d / "study";
-    const std::string args = "--threads 1 study " + (d / "one.toml").string() + " -o " +
-                             study.string();
+    const std::string args =
+        "--threads 1 study " + (d / "one.toml").string() + " -o " + study.string();
     const pid_t first = fork();
     if (first == 0) {
-        const std::string cmd = std::string(CONEPEN_EXE) + " -q " + args + " > " +
-                                (d / "first.log").string() + " 2>&1";
+        const std::string cmd =
+            std::string(CONEPEN_EXE) + " -q " + args + " > " + (d / "first.log").string() + " 2>&1";
         execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), nullptr);
         _exit(127);
     }
@@ -110,9 +111,9 @@ TEST(OutputSafety, SecondStudyOnOneFolderIsRefusedAtOnceNamingTheFirst) {
     int st = 0;
     waitpid(first, &st, 0);
     EXPECT_EQ(second.status, 1) << second.output;
-    EXPECT_NE(second.output.find("being written by another conepen (process " +
-                                 std::to_string(first)),
-              std::string::npos)
+    EXPECT_NE(
+        second.output.find("being written by another conepen (process " + std::to_string(first)),
+        std::string::npos)
         << second.output;
     EXPECT_LT(waited, 10.0);  // refused at once, not after the first finished
     ASSERT_TRUE(WIFEXITED(st));
@@ -128,8 +129,8 @@ TEST(OutputSafety, StaleLockIsTakenOverAndDebrisOfStoppedRunsIsCleared) {
     const fs::path d = temp_dir("stale");
     write_one_run_study(d / "one.toml");
     const fs::path study = d / "study";
-    const std::string args = "--threads 1 study " + (d / "one.toml").string() + " -o " +
-                             study.string();
+    const std::string args =
+        "--threads 1 study " + (d / "one.toml").string() + " -o " + study.string();
     ASSERT_EQ(run("-q " + args).status, 0);
     // A study killed while it wrote: its lock (of a process long gone), a partial run file, a
     // partial summary and a checkpoint beside the finished run.
@@ -153,14 +154,15 @@ TEST(OutputSafety, RenderFollowsNoRunPathOutOfTheStudyFolder) {
     const fs::path d = temp_dir("escape");
     write_one_run_study(d / "one.toml");
     const fs::path study = d / "study";
-    ASSERT_EQ(run("-q --threads 1 study " + (d / "one.toml").string() + " -o " + study.string())
-                  .status,
-              0);
+    ASSERT_EQ(
+        run("-q --threads 1 study " + (d / "one.toml").string() + " -o " + study.string()).status,
+        0);
     // The run copied outside the study, and the index pointed at it.
     fs::create_directories(d / "escape");
     fs::copy_file(study / "B_cone60" / "run.h5", d / "escape" / "run.h5");
     const std::string index_text = read_text(study / "study.json");
-    for (const std::string& path : {std::string("../escape/run.h5"), (d / "escape" / "run.h5").string()}) {
+    for (const std::string& path :
+         {std::string("../escape/run.h5"), (d / "escape" / "run.h5").string()}) {
         SCOPED_TRACE(path);
         auto index = nlohmann::json::parse(index_text);
         index["runs"][0]["path"] = path;
@@ -184,15 +186,18 @@ TEST(OutputSafety, SimulateRefusesToWriteOverItsSceneOrAnyFileThatIsNotARun) {
     EXPECT_NE(own.output.find("would overwrite the scene"), std::string::npos) << own.output;
     EXPECT_EQ(read_text(scene), before);
     std::ofstream(d / "notes.txt") << "my notes\n";
-    const auto notes = run("--quiet simulate " + scene.string() + " -o " + (d / "notes.txt").string());
+    const auto notes =
+        run("--quiet simulate " + scene.string() + " -o " + (d / "notes.txt").string());
     EXPECT_EQ(notes.status, 2) << notes.output;
     EXPECT_NE(notes.output.find("is not a conepen run file"), std::string::npos) << notes.output;
     EXPECT_EQ(read_text(d / "notes.txt"), "my notes\n");
     const auto folder = run("--quiet simulate " + scene.string() + " -o " + d.string());
     EXPECT_EQ(folder.status, 2) << folder.output;
     // An earlier run file may be replaced.
-    ASSERT_EQ(run("--quiet simulate " + scene.string() + " -o " + (d / "run.h5").string()).status, 0);
-    EXPECT_EQ(run("--quiet simulate " + scene.string() + " -o " + (d / "run.h5").string()).status, 0);
+    ASSERT_EQ(run("--quiet simulate " + scene.string() + " -o " + (d / "run.h5").string()).status,
+              0);
+    EXPECT_EQ(run("--quiet simulate " + scene.string() + " -o " + (d / "run.h5").string()).status,
+              0);
     fs::remove_all(d);
 }
 
@@ -206,7 +211,8 @@ TEST(OutputSafety, SceneTooLargeForTheMachineIsRefusedBeforeItAllocates) {
                                   << src << "/data/cones/cone60.toml\"\n";
     const auto t0 = std::chrono::steady_clock::now();
     const auto r = run("simulate " + (d / "big.toml").string() + " -o " + (d / "run.h5").string());
-    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double took =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_TRUE(std::regex_search(r.output, std::regex("needs about [0-9.]+ GiB \\([0-9]+ grains")))
         << r.output;
@@ -222,20 +228,22 @@ TEST(OutputSafety, StoppedRunNamesACommandThatResumesItFromAShell) {
     const fs::path d = temp_dir("hint") / "my run's folder";
     fs::create_directories(d);
     const fs::path scene = d / "scene.toml", out = d / "run.h5";
-    std::string text = read_text(std::string(CONEPEN_SOURCE_DIR) + "/tests/app/checkpoint_scene.toml");
+    std::string text =
+        read_text(std::string(CONEPEN_SOURCE_DIR) + "/tests/app/checkpoint_scene.toml");
     for (std::size_t k; (k = text.find("../../data/")) != std::string::npos;)
         text.replace(k, 11, std::string(CONEPEN_SOURCE_DIR) + "/data/");
     std::ofstream(scene) << text;
     std::ofstream(d.parent_path() / "stop.sh")
         << "\"$1\" --threads 1 simulate \"$2\" -o \"$3\" & pid=$!\n"
-           "while [ ! -f \"$3.checkpoint/state.h5\" ] && kill -0 $pid 2>/dev/null; do sleep 0.01; done\n"
+           "while [ ! -f \"$3.checkpoint/state.h5\" ] && kill -0 $pid 2>/dev/null; do sleep 0.01; "
+           "done\n"
            "kill -INT $pid; wait $pid\n";
     const auto quote = [](const std::string& s) {
         return "'" + std::regex_replace(s, std::regex("'"), "'\\''") + "'";
     };
-    const auto stopped = run_shell("sh " + quote((d.parent_path() / "stop.sh").string()) + " " +
-                                   quote(CONEPEN_EXE) + " " + quote(scene.string()) + " " +
-                                   quote(out.string()));
+    const auto stopped =
+        run_shell("sh " + quote((d.parent_path() / "stop.sh").string()) + " " + quote(CONEPEN_EXE) +
+                  " " + quote(scene.string()) + " " + quote(out.string()));
     EXPECT_EQ(stopped.status, 130) << stopped.output;
     std::smatch m;
     ASSERT_TRUE(std::regex_search(stopped.output, m, std::regex("resume with: conepen (.*)\n")))
@@ -244,7 +252,8 @@ TEST(OutputSafety, StoppedRunNamesACommandThatResumesItFromAShell) {
     EXPECT_NE(hint.find("--threads 1"), std::string::npos) << hint;
     EXPECT_NE(hint.find("--resume"), std::string::npos) << hint;
     // Pasted into a shell from another folder (with this build's conepen), it finishes the run.
-    const auto again = run_shell("cd / && set -- " + hint + " && " + quote(CONEPEN_EXE) + " \"$@\"");
+    const auto again =
+        run_shell("cd / && set -- " + hint + " && " + quote(CONEPEN_EXE) + " \"$@\"");
     EXPECT_EQ(again.status, 0) << hint << "\n" << again.output;
     EXPECT_GT(RunReader(out.string()).series().size(), 10u);
     fs::remove_all(d.parent_path());
@@ -282,8 +291,8 @@ TEST(OutputSafety, RunStoppedInsideAStudyNamesTheStudysCommand) {
                                   (d / "one.toml").string() + " -o " + study.string()),
               std::string::npos)
         << stopped.output;
-    const auto again = run("-q --threads 1 study " + (d / "one.toml").string() + " -o " +
-                           study.string());
+    const auto again =
+        run("-q --threads 1 study " + (d / "one.toml").string() + " -o " + study.string());
     EXPECT_EQ(again.status, 0) << again.output;
     fs::remove_all(d);
 }

@@ -16,7 +16,7 @@
 namespace conepen::testing {
 
 class SmallDisk {
-public:
+  public:
     SmallDisk(const std::string& name, int kib) {
         dir_ = std::filesystem::temp_directory_path() /
                ("conepen_disk_" + name + "_" + std::to_string(getpid()));
@@ -49,7 +49,7 @@ public:
         return static_cast<long>(std::filesystem::space(dir_).available / 1024);
     }
 
-private:
+  private:
     std::filesystem::path dir_;
     bool mounted_ = false;
 };

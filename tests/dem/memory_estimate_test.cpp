@@ -1,11 +1,12 @@
 // The memory estimate that `simulate` checks before allocating (dem/memory_estimate.hpp): its
 // grain count is the bed builder's, and its bytes per grain cover what the engine really holds
 // on a settled bed and through a push (grains, neighbour list, contact histories, scratch).
+#include "dem/memory_estimate.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
-#include "dem/memory_estimate.hpp"
 #include "dem/scene_setup.hpp"
 #include "small_bed.hpp"
 
@@ -22,9 +23,10 @@ TEST(MemoryEstimate, CountsTheBedsGrainsAndCoversTheEnginesHeapThroughAPush) {
     const double settled = static_cast<double>(engine_heap_bytes(p.system)) / p.bed.grains;
     run_penetration(p.system, p.scene, p.bed, {}, {});
     const double pushed = static_cast<double>(engine_heap_bytes(p.system)) / p.bed.grains;
-    std::printf("engine heap: %.0f bytes/grain settled, %.0f after the push (estimate counts "
-                "%.0f)\n",
-                settled, pushed, kEngineBytesPerGrain);
+    std::printf(
+        "engine heap: %.0f bytes/grain settled, %.0f after the push (estimate counts "
+        "%.0f)\n",
+        settled, pushed, kEngineBytesPerGrain);
     EXPECT_LT(settled, kEngineBytesPerGrain);
     EXPECT_LT(pushed, kEngineBytesPerGrain);
     // One frame of 88 bytes a grain (id, radius, position, velocity, angular velocity) weighs

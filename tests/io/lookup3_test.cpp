@@ -1,5 +1,7 @@
 // lookup3 as HDF5 computes its metadata checksums: Bob Jenkins' own test vectors, and the
 // superblock checksum of a file that HDF5 itself wrote to the disk (format 1.10).
+#include "io/lookup3.hpp"
+
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <unistd.h>
@@ -8,8 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include "io/lookup3.hpp"
 
 namespace conepen {
 namespace {
