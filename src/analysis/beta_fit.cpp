@@ -6,6 +6,7 @@
 #include <random>
 
 #include "analysis/quantile.hpp"
+#include "core/constants.hpp"
 #include "core/error.hpp"
 
 namespace conepen::analysis {
@@ -158,8 +159,8 @@ BetaFit fit_flank_angle(std::span<const double> r, std::span<const double> z,
     // that a few resamples tip towards the axis) can carry it past the range a flank's angle
     // has (atan2 with e_z >= 0: [-pi/2, pi/2]; a Type C run gave an upper end of 194 deg):
     // clipped to it, an end at 90 deg reads "not bounded by the data".
-    fit.ci_lo = std::max(-0.5 * M_PI, 2.0 * fit.beta - quantile(betas, 1.0 - tail));
-    fit.ci_hi = std::min(0.5 * M_PI, 2.0 * fit.beta - quantile(betas, tail));
+    fit.ci_lo = std::max(-0.5 * kPi, 2.0 * fit.beta - quantile(betas, 1.0 - tail));
+    fit.ci_hi = std::min(0.5 * kPi, 2.0 * fit.beta - quantile(betas, tail));
     fit.status = BetaFitStatus::ok;
     return fit;
 }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <numeric>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 
 namespace conepen::analysis {
@@ -46,7 +47,7 @@ double mean_diameter(std::span<const double> radii) {
 }
 
 int sector_of(double azimuth, int sectors) {
-    const int s = static_cast<int>(std::floor((azimuth + M_PI) / (2 * M_PI) * sectors));
+    const int s = static_cast<int>(std::floor((azimuth + kPi) / (2 * kPi) * sectors));
     return std::clamp(s, 0, sectors - 1);
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "analysis/sz_interface.hpp"
+#include "core/constants.hpp"
 #include "core/error.hpp"
 
 namespace conepen::analysis {
@@ -22,7 +23,7 @@ StagnantZone find_stagnant_zone(const Frame& frame, const ConeGeometry& cone,
     if (!sz.found) return sz;
     sz.depth = -*std::min_element(g.z.begin(), g.z.end());
     sz.max_radius = *std::max_element(g.r.begin(), g.r.end());
-    for (double radius : g.radius) sz.grain_volume += 4.0 / 3.0 * M_PI * radius * radius * radius;
+    for (double radius : g.radius) sz.grain_volume += 4.0 / 3.0 * kPi * radius * radius * radius;
 
     // The face from the tip out to the farthest SZ grain that touches it.
     double r_touch = 0.0;  // [m]

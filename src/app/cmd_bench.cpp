@@ -22,6 +22,7 @@
 #include "app/bed_cache.hpp"
 #include "app/commands.hpp"
 #include "app/progress.hpp"
+#include "core/constants.hpp"
 #include "core/scene.hpp"
 #include "dem/integrator.hpp"
 #include "dem/memory_estimate.hpp"
@@ -269,7 +270,7 @@ int bench(const std::string& scene_path, int steps, double skin, const std::stri
     if (steps > 0) sc.intruder.stop_depth = steps * sc.intruder.speed * bed_system.dt;
     fmt::print("conepen bench: {} grains, dt = {:.3g} s, cone {:.0f} deg R = {:.1f} mm at "
                "{:.0f} mm/s, psi_bulk = {:.4f}\n",
-               bed.grains, bed_system.dt, sc.intruder.half_angle * 180 / M_PI,
+               bed.grains, bed_system.dt, sc.intruder.half_angle * 180 / kPi,
                1e3 * sc.intruder.radius, 1e3 * sc.intruder.speed, bed.psi_bulk);
     double rate1 = 0;
     const std::vector<int> counts = g.threads > 0 ? std::vector<int>{g.threads} : std::vector<int>{1, 2};

@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <limits>
 
+#include "core/constants.hpp"
 #include "core/sphere_slab.hpp"
 
 namespace conepen {
@@ -63,7 +64,7 @@ double column_surface_height(const Grains& g, const BedColumn& c, double rc, dou
         const double dy = min_image(g.y(i) - c.axis_y, c.ly, c.periodic_y);
         if (dx * dx + dy * dy < rc * rc) v += sphere_slab_volume(g.z(i), g.radius(i), z_from, top);
     }
-    return z_from + v / (psi * M_PI * rc * rc);
+    return z_from + v / (psi * kPi * rc * rc);
 }
 
 // psi and z_s as defined at the top, for grains of mean diameter d, a target packing
@@ -75,7 +76,7 @@ BedLevels measure_bed_levels(const Grains& g, const BedColumn& c, double d, doub
     double volume = 0;
     for (std::size_t i = 0; i < g.size(); ++i) {
         const double r = g.radius(i);
-        volume += 4.0 / 3.0 * M_PI * r * r * r;
+        volume += 4.0 / 3.0 * kPi * r * r * r;
     }
     const double z_global = volume / (target_psi * area);
     double psi = slab_packing_fraction(g, area, 2 * d, std::max(3 * d, z_global - 2 * d));

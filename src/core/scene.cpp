@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/config.hpp"
+#include "core/constants.hpp"
 #include "core/time_step.hpp"
 
 namespace conepen {
@@ -67,7 +68,6 @@ std::vector<double> window_frame_depths(const Scene& sc, double final_depth) {
 
 namespace {
 
-constexpr double kGravity = 9.81;  // [m/s^2]
 
 }  // namespace
 

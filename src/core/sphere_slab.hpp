@@ -9,13 +9,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/constants.hpp"
+
 namespace conepen {
 
 // [m^3]; 0 where the sphere lies wholly outside [a, b].
 inline double sphere_slab_volume(double z, double r, double a, double b) {
     const double lo = std::max(a, z - r) - z, hi = std::min(b, z + r) - z;
     if (hi <= lo) return 0.0;
-    const auto prim = [r](double u) { return M_PI * (r * r * u - u * u * u / 3.0); };
+    const auto prim = [r](double u) { return kPi * (r * r * u - u * u * u / 3.0); };
     return prim(hi) - prim(lo);
 }
 

@@ -9,6 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/constants.hpp"
+
 namespace conepen {
 
 // Exponents of length, mass, time and plane angle. Angle is tracked separately from
@@ -48,7 +50,6 @@ Quantity parse_quantity(std::string_view text);
 // Parses a unit expression alone ("mm/s") into its SI scale factor and dimension.
 Quantity parse_unit(std::string_view unit);
 
-inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
 inline constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 

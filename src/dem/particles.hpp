@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "dem/contact/contact_history.hpp"
 #include "dem/vec3.hpp"
 
@@ -29,7 +30,7 @@ struct Particles {
     std::size_t size() const { return id.size(); }
     // Mass of a sphere of radius r and density rho, and its 1 / (2/5 m r^2): what add() stores,
     // and what far-field freezing restores on release (bit for bit the same expressions).
-    static double sphere_mass(double r, double rho) { return rho * 4.0 / 3.0 * M_PI * r * r * r; }
+    static double sphere_mass(double r, double rho) { return rho * 4.0 / 3.0 * kPi * r * r * r; }
     static double sphere_inv_inertia(double m, double r) { return 1.0 / (0.4 * m * r * r); }
     // Appends a grain of density rho at rest; returns its index.
     std::size_t add(double r, double rho, const Vec3& x, const Vec3& v = {});

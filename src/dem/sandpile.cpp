@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/time_step.hpp"
 #include "dem/integrator.hpp"
@@ -16,7 +17,6 @@ namespace conepen::dem {
 
 namespace {
 
-constexpr double kGravity = 9.81;  // [m/s^2]
 
 double d_max_of(const SandpileSpec& spec) {
     const auto d = spec.scaled_diameters();
@@ -69,7 +69,7 @@ struct Inlet {
             const double r = 0.5 * diameters[pick(rng)];
             bool ok = false;
             for (int attempt = 0; attempt < 20 && !ok; ++attempt) {
-                const double rho = (radius - r) * std::sqrt(u(rng)), a = 2 * M_PI * u(rng);
+                const double rho = (radius - r) * std::sqrt(u(rng)), a = 2 * kPi * u(rng);
                 Vec3 x{cx + rho * std::cos(a), cy + rho * std::sin(a),
                        z0 + r + (height - 2 * r) * u(rng)};
                 s.box.wrap(x);
@@ -188,7 +188,7 @@ System sandpile_system(const SandpileSpec& spec) {
     // than any pile; grains above z_max are a run error.
     const double volume = static_cast<double>(spec.grains) *
                           conepen::mean_grain_volume(spec.material, spec.grain_scale) / 0.5;
-    s.box.z_max = 4 * std::cbrt(3 * volume * std::pow(std::tan(1.4), 2) / M_PI) + 20 * d_max;
+    s.box.z_max = 4 * std::cbrt(3 * volume * std::pow(std::tan(1.4), 2) / kPi) + 20 * d_max;
     prepare_neighbors(s, spec.skin * spec.mean_diameter());
     return s;
 }

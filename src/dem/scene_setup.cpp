@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/time_step.hpp"
 #include "dem/far_field.hpp"
@@ -33,7 +34,7 @@ System system_for_scene(const Scene& sc, int threads) {
     s.box.floor = true;
     s.materials = materials_for(sc.material, sc.material.friction_grain_grain,
                                 sc.material.rolling_chi);
-    s.gravity = {0, 0, -9.81};
+    s.gravity = {0, 0, -kGravity};
     const auto d = sc.scaled_diameters();
     const double r_min = 0.5 * *std::min_element(d.begin(), d.end());
     s.dt = resolved_dt(sc.numerics, rayleigh_time(sc.material, r_min));
@@ -104,7 +105,7 @@ SettleResult deposit_bed(System& s, const Scene& sc, const BedProgress& progress
         // The grains need about sqrt(2 h_insert / g) to land; never stop settling before that.
         double z_top = 0;
         for (const auto& x : s.particles.position) z_top = std::max(z_top, x.z);
-        min_time = 1.5 * std::sqrt(2 * z_top / 9.81);
+        min_time = 1.5 * std::sqrt(2 * z_top / kGravity);
     }
     const SettleResult none;
     return settle(s, prep.kinetic_energy_per_grain, prep.max_time, min_time,

@@ -7,10 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "dem/box.hpp"
 #include "dem/cone.hpp"
-#include "dem/contact_lanes.hpp"
 #include "dem/contact/pair_material.hpp"
+#include "dem/contact_lanes.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
 
@@ -95,7 +96,7 @@ struct System {
     Cone cone;
     NeighborList neighbors;
     Materials materials;
-    Vec3 gravity{0, 0, -9.81};  // [m/s^2]
+    Vec3 gravity{0, 0, -kGravity};  // [m/s^2]
     double dt = 1e-5;           // [s]
     double time = 0;            // [s]
     std::int64_t step = 0;

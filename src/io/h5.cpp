@@ -499,7 +499,7 @@ herr_t verify_object(hid_t loc, const char* name, const ObjectInfo* info, void* 
 }  // namespace
 
 std::size_t verify_all(hid_t file) {
-    VerifyState st{file};
+    VerifyState st{file, 0, "", ""};
 #if H5_VERSION_GE(1, 12, 0)
     const herr_t r = H5Ovisit3(file, H5_INDEX_NAME, H5_ITER_NATIVE, verify_object, &st,
                                H5O_INFO_BASIC);

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "core/atomic_file.hpp"
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/time_step.hpp"
 #include "core/units.hpp"
@@ -22,7 +23,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kGravity = 9.81;  // [m/s^2], as conepen's engine
 constexpr const char* kModel = "model hertz tangential history rolling_friction epsd3";
 constexpr const char* kDumpColumns = "id type radius x y z vx vy vz omegax omegay omegaz";
 

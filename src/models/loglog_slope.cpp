@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 
 namespace conepen::models {
@@ -94,7 +95,7 @@ SlopeFit loglog_slope_between(std::span<const double> z_p, std::span<const doubl
 }
 
 double grain_scale_origin(double half_angle, double mean_radius) {
-    if (!(half_angle > 0.0 && half_angle <= 0.5 * M_PI) || !(mean_radius > 0.0) ||
+    if (!(half_angle > 0.0 && half_angle <= 0.5 * kPi) || !(mean_radius > 0.0) ||
         !std::isfinite(mean_radius))
         throw InputError(InputLocation{"", 0, "half_angle, mean_radius"},
                          fmt::format("{:g} rad, {:g} m", half_angle, mean_radius),
@@ -104,7 +105,7 @@ double grain_scale_origin(double half_angle, double mean_radius) {
 
 ContinuumWindow continuum_window(double half_angle, double radius, double mean_diameter,
                                  double diameters) {
-    if (!(half_angle > 0.0 && half_angle < 0.5 * M_PI) || !(radius > 0.0) ||
+    if (!(half_angle > 0.0 && half_angle < 0.5 * kPi) || !(radius > 0.0) ||
         !(mean_diameter > 0.0) || !(diameters > 0.0))
         throw InputError(InputLocation{"", 0, "half_angle, radius, mean_diameter, diameters"},
                          fmt::format("{:g} rad, {:g} m, {:g} m, {:g}", half_angle, radius,

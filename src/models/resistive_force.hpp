@@ -8,11 +8,12 @@
 // it is returned as a positive magnitude [N].
 #pragma once
 
+#include "core/constants.hpp"
 #include "models/penetration_volume.hpp"
 
 namespace conepen::models {
 
-inline constexpr double kDefaultGravity = 9.81;  // g [m/s^2], the engine's default
+inline constexpr double kDefaultGravity = kGravity;  // g [m/s^2], the engine's
 
 // The bed's part of the hydrostatic-like pressure.
 struct BedProperties {

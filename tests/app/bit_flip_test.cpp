@@ -93,8 +93,9 @@ TEST(BitFlip, FlippedBitInTheConeForceIsReportedAsCorruptionNamingTheDataset) {
         const auto r = run_on(t, bytes, cmd);
         EXPECT_EQ(r.status, 2) << cmd << ": " << r.output;
         EXPECT_NE(r.output.find("corrupted"), std::string::npos) << cmd << ": " << r.output;
-        if (std::string(cmd) == "info")
+        if (std::string(cmd) == "info") {
             EXPECT_NE(r.output.find("/series/force_z"), std::string::npos) << r.output;
+        }
     }
     fs::remove_all(t.dir);
 }

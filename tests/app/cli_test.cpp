@@ -10,6 +10,7 @@
 #include <fstream>
 #include <regex>
 
+#include "core/constants.hpp"
 #include "io/run_file.hpp"
 #include "run_conepen.hpp"
 
@@ -94,7 +95,7 @@ TEST(Cli, SimulateWritesACompleteRunWithSeriesAndFrames) {
     const Series s = rr.series();
     ASSERT_GT(s.size(), 10u);
     // The cone ends at base burial + margin: z_b = 8 mm / tan 60 deg = 4.62 mm, + 2 mm.
-    EXPECT_NEAR(s.tip_depth.back(), 8e-3 / std::tan(60 * M_PI / 180) + 2e-3, 1e-4);
+    EXPECT_NEAR(s.tip_depth.back(), 8e-3 / std::tan(60 * kPi / 180) + 2e-3, 1e-4);
     EXPECT_GT(s.force_z.back(), 0.0);  // the bed resists the push
     EXPECT_EQ(rr.frame_names().size(), 3u);  // two frame depths + the end state
     EXPECT_GT(rr.scalar("bed", "grains"), 200);

@@ -69,8 +69,11 @@ void expect_nothing_lost(const testing::Result& r, const fs::path& out, const st
     EXPECT_FALSE(fs::exists(out)) << r.output;
     EXPECT_FALSE(fs::exists(out.string() + ".partial"));
     const bool kept = fs::exists(out.string() + ".checkpoint/state.h5");
-    if (kept) EXPECT_NE(r.output.find("nothing of the run is lost"), std::string::npos) << r.output;
-    if (!kept) EXPECT_FALSE(fs::exists(out.string() + ".checkpoint")) << r.output;
+    if (kept) {
+        EXPECT_NE(r.output.find("nothing of the run is lost"), std::string::npos) << r.output;
+    } else {
+        EXPECT_FALSE(fs::exists(out.string() + ".checkpoint")) << r.output;
+    }
     make_room();
     const auto again = run("--quiet --threads 1 simulate " + scene + " -o " + out.string() +
                            (kept ? " --resume" : ""));

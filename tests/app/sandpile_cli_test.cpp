@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "core/constants.hpp"
 #include "io/h5.hpp"
 #include "io/run_file.hpp"
 #include "run_conepen.hpp"
@@ -22,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = kPi / 180.0;
 
 std::string pile_scene(int grains) {
     return "name = \"pile_C\"\nkind = \"sandpile\"\n[material]\nfrom = \"" +

@@ -2,6 +2,7 @@
 // Hertz force of a sphere on a plane (R* = r, Y* of the grain material against itself).
 #include <gtest/gtest.h>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "dem/forces.hpp"
 #include "dem_test_util.hpp"
@@ -21,7 +22,7 @@ Probe press(const Vec3& centre, double r) {
     System s = testing::make_system(m, 0.2, 0.2);
     s.box.floor = false;
     s.cone.active = true;
-    s.cone.half_angle = 30.0 * M_PI / 180.0;
+    s.cone.half_angle = 30.0 * kPi / 180.0;
     s.cone.radius = 0.02;
     s.cone.axis_x = 0.1;
     s.cone.axis_y = 0.1;
@@ -51,7 +52,7 @@ void expect_hertz_along(const Probe& p, const Vec3& n, double r, double delta) {
     EXPECT_NEAR(norm(p.force + p.cone_force), 0.0, 1e-12 * f);  // action = reaction
 }
 
-const double kTheta = 30.0 * M_PI / 180.0, kR = 0.02, kH = kR / std::tan(kTheta);
+const double kTheta = 30.0 * kPi / 180.0, kR = 0.02, kH = kR / std::tan(kTheta);
 
 TEST(ConeContact, FacePushesAlongFaceNormalWithPlaneHertzForce) {
     const double r = 1e-3, delta = 2e-6, phi = 0.7;
@@ -66,7 +67,7 @@ TEST(ConeContact, ApexPushesAlongTheLineFromTheApex) {
     const Probe below = press(centre_for(0, 0, 0, -1, r, delta, 0), r);
     expect_hertz_along(below, {0, 0, -1}, r, delta);
     // Oblique, inside the apex's normal cone (within 90 - Theta = 60 deg of straight down).
-    const double a = 40.0 * M_PI / 180.0, phi = 2.0;
+    const double a = 40.0 * kPi / 180.0, phi = 2.0;
     const Probe oblique = press(centre_for(0, 0, std::sin(a), -std::cos(a), r, delta, phi), r);
     expect_hertz_along(oblique, {std::sin(a) * std::cos(phi), std::sin(a) * std::sin(phi),
                                  -std::cos(a)},

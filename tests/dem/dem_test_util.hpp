@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "core/constants.hpp"
 #include "dem/integrator.hpp"
 #include "dem/system.hpp"
 
@@ -33,7 +34,7 @@ inline double wall_youngs(const TestMaterial& m) { return effective_youngs(m); }
 
 inline double rayleigh(const TestMaterial& m, double r) {
     const double G = m.E / (2 * (1 + m.nu));
-    return M_PI * r * std::sqrt(m.rho / G) / (0.1631 * m.nu + 0.8766);
+    return kPi * r * std::sqrt(m.rho / G) / (0.1631 * m.nu + 0.8766);
 }
 
 // Total mechanical energy: kinetic + gravitational + the Hertz elastic energy of every contact,

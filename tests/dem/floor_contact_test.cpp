@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "core/constants.hpp"
 #include "dem_test_util.hpp"
 
 namespace conepen::dem {
@@ -63,7 +64,7 @@ TEST(FloorContact, SlidingSphereRollsAtFiveSeventhsOfLaunchSpeed) {
     TestMaterial m;
     m.mu = 0.3;
     const double r = 1e-3, v0 = 0.2;
-    const double mass = m.rho * 4.0 / 3.0 * M_PI * r * r * r;
+    const double mass = m.rho * 4.0 / 3.0 * kPi * r * r * r;
     System s = one_sphere(m, r, {0.01, 0.01, r - static_overlap(m, r, mass)}, {v0, 0, 0});
     // Sliding ends after t = 2 v0 / (7 mu g) = 19 ms; run 40 ms.
     const auto steps = static_cast<std::int64_t>(0.04 / s.dt);
@@ -82,7 +83,7 @@ TEST(FloorContact, RollingSphereDeceleratesAsJiangRollingCapPredicts) {
     m.mu = 0.8;
     m.chi = 0.6;
     const double r = 1e-3, v0 = 0.1;
-    const double mass = m.rho * 4.0 / 3.0 * M_PI * r * r * r;
+    const double mass = m.rho * 4.0 / 3.0 * kPi * r * r * r;
     System s = one_sphere(m, r, {0.01, 0.01, r - static_overlap(m, r, mass)}, {v0, 0, 0},
                           {0, v0 / r, 0});
     advance(s, static_cast<std::int64_t>(0.002 / s.dt));  // let the rolling spring reach the cap
@@ -103,7 +104,7 @@ TEST(FloorContact, SpinningSphereStopsAsJiangTwistingCapPredicts) {
     m.mu = 0.5;
     m.chi = 0.6;
     const double r = 1e-3, w0 = 100.0;  // stops after w0 / (1.625 mu chi g / r) = 21 ms
-    const double mass = m.rho * 4.0 / 3.0 * M_PI * r * r * r;
+    const double mass = m.rho * 4.0 / 3.0 * kPi * r * r * r;
     System s = one_sphere(m, r, {0.01, 0.01, r - static_overlap(m, r, mass)}, {}, {0, 0, w0});
     advance(s, static_cast<std::int64_t>(0.001 / s.dt));
     const double t0 = s.time, w_start = s.particles.omega[0].z;
@@ -121,7 +122,7 @@ TEST(FloorContact, WithoutRollingResistanceARollingSphereKeepsItsSpeed) {
     TestMaterial m;
     m.chi = 0.0;
     const double r = 1e-3, v0 = 0.1;
-    const double mass = m.rho * 4.0 / 3.0 * M_PI * r * r * r;
+    const double mass = m.rho * 4.0 / 3.0 * kPi * r * r * r;
     System s = one_sphere(m, r, {0.01, 0.01, r - static_overlap(m, r, mass)}, {v0, 0, 0},
                           {0, v0 / r, 0});
     advance(s, static_cast<std::int64_t>(0.02 / s.dt));

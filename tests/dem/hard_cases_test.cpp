@@ -10,6 +10,7 @@
 #include <regex>
 #include <string>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "dem/bed.hpp"
 #include "dem/scene_setup.hpp"
@@ -83,13 +84,13 @@ TEST(HardCases, EightyFiveDegreeConeRunsIntoASmallBed) {
     SmallBed b;
     b.intruder_extra = "half_angle = \"85 deg\"";  // H = 0.7 mm: almost a flat punch
     const Outcome o = push(b);
-    expect_healthy(o, 8e-3 / std::tan(85 * M_PI / 180) + 2e-3);
+    expect_healthy(o, 8e-3 / std::tan(85 * kPi / 180) + 2e-3);
 }
 
 TEST(HardCases, FrictionlessGrainsWithoutRollingResistance) {
     SmallBed b;
     b.material_extra = "friction_grain_grain = 0.0\nfriction_object_grain = 0.0\nrolling_chi = 0.0";
-    expect_healthy(push(b), 8e-3 / std::tan(M_PI / 3) + 2e-3);
+    expect_healthy(push(b), 8e-3 / std::tan(kPi / 3) + 2e-3);
 }
 
 // Type D (mu_gg = 1, chi = 1) jams this coarse bed (R / d = 1.6, four grain layers): measured
@@ -109,7 +110,7 @@ TEST(HardCases, TypeDFrictionRunsOrStopsAtTheOverlapLimitAndEachHalfRuns) {
     SmallBed sliding = d, rolling = d;
     sliding.material_extra = "rolling_chi = 0.0";
     rolling.material_extra = "friction_grain_grain = 0.2";
-    const double final_depth = 8e-3 / std::tan(M_PI / 3) + 2e-3;
+    const double final_depth = 8e-3 / std::tan(kPi / 3) + 2e-3;
     expect_healthy(push(sliding), final_depth);
     expect_healthy(push(rolling), final_depth);
 }
@@ -120,7 +121,7 @@ TEST(HardCases, TypeDFrictionRunsOrStopsAtTheOverlapLimitAndEachHalfRuns) {
 TEST(HardCases, SampledPeakOverlapIsTheGuardsMeasure) {
     SmallBed b;
     const Outcome free_run = push(b);
-    expect_healthy(free_run, 8e-3 / std::tan(M_PI / 3) + 2e-3);
+    expect_healthy(free_run, 8e-3 / std::tan(kPi / 3) + 2e-3);
     EXPECT_GT(free_run.peak_overlap, 0.0);
     EXPECT_LE(free_run.peak_overlap, 0.05);
 
@@ -160,7 +161,7 @@ TEST(HardCases, SampledPeakOverlapIsTheGuardsMeasure) {
         EXPECT_LT(above_floor, 22.0);
         EXPECT_GE(off_axis, 0.0);
         EXPECT_LE(off_axis, 20.0 * std::sqrt(2.0));
-        EXPECT_GT(above_floor + below_tip, 20.0 - 8.0 / std::tan(M_PI / 3) - 2.0 - 1.0);
+        EXPECT_GT(above_floor + below_tip, 20.0 - 8.0 / std::tan(kPi / 3) - 2.0 - 1.0);
         EXPECT_LT(above_floor + below_tip, 22.0);
     }
     // Before it stopped, no sample exceeded the guard.
@@ -207,7 +208,7 @@ TEST(HardCases, EmptyBedIsRefused) {
 TEST(HardCases, FastPushesRunOrStopWithAClearMessage) {
     SmallBed fast;
     fast.intruder_extra = "speed = \"0.5 m/s\"";
-    expect_healthy(push(fast), 8e-3 / std::tan(M_PI / 3) + 2e-3);
+    expect_healthy(push(fast), 8e-3 / std::tan(kPi / 3) + 2e-3);
     SmallBed faster;
     faster.intruder_extra = "speed = \"20 m/s\"";
     const Outcome o = push(faster);
@@ -222,7 +223,7 @@ TEST(HardCases, FastPushesRunOrStopWithAClearMessage) {
 TEST(HardCases, LargestAcceptedDtOnTheDenseBed) {
     SmallBed b;
     b.dt_rayleigh = 0.9;
-    expect_healthy(push(b), 8e-3 / std::tan(M_PI / 3) + 2e-3);
+    expect_healthy(push(b), 8e-3 / std::tan(kPi / 3) + 2e-3);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 
+#include "core/constants.hpp"
 #include "dem_test_util.hpp"
 
 namespace conepen::dem {
@@ -52,7 +53,7 @@ TEST(HertzCollision, ElasticContactDurationAndPeakOverlapMatchHertzTheory) {
     TestMaterial m;
     m.e = 1.0;  // beta = 0: no damping
     const double r = 1e-3, v = 0.5;
-    const double mass = m.rho * 4.0 / 3.0 * M_PI * r * r * r;
+    const double mass = m.rho * 4.0 / 3.0 * kPi * r * r * r;
     const double m_eff = mass / 2, r_eff = r / 2, Y = testing::effective_youngs(m);
     const double t_c = 2.868 * std::pow(m_eff * m_eff / (r_eff * Y * Y * v), 0.2);
     const double d_max = std::pow(15 * m_eff * v * v / (16 * Y * std::sqrt(r_eff)), 0.4);

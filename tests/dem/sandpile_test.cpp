@@ -8,6 +8,7 @@
 //   tan(phi_cone) = sqrt(pi H^3 / (3 V)),   V = sum(grain volumes) / psi,  psi = 0.6,
 // with H the highest grain top above the base within 2 d of the axis. It underestimates the
 // flank angle of a small pile (rounded apex, long toe), so the bounds below are what it gave.
+#include "core/constants.hpp"
 #include "dem/sandpile.hpp"
 
 #include <gtest/gtest.h>
@@ -24,7 +25,7 @@
 namespace conepen::dem {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = kPi / 180.0;
 
 MaterialSpec material(const std::string& type) {
     return material_from_table(ConfigTable::load_file(std::string(CONEPEN_SOURCE_DIR) +
@@ -61,13 +62,13 @@ PileOutcome pour(const std::string& type) {
                 std::max(out.max_base_shift, norm(p.position[i] - base_home[p.id[i]]));
             continue;
         }
-        volume += 4.0 / 3.0 * M_PI * std::pow(p.radius[i], 3);
+        volume += 4.0 / 3.0 * kPi * std::pow(p.radius[i], 3);
         const Vec3 d = s.box.delta(p.position[i], axis);
         if (std::hypot(d.x, d.y) < 2 * out.mean_diameter)
             out.height = std::max(out.height, p.position[i].z + p.radius[i] - out.report.base_z);
     }
     const double bulk = volume / 0.6;
-    out.phi_cone = std::atan(std::sqrt(M_PI * std::pow(out.height, 3) / (3 * bulk)));
+    out.phi_cone = std::atan(std::sqrt(kPi * std::pow(out.height, 3) / (3 * bulk)));
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf(
@@ -168,10 +169,10 @@ TEST(Sandpile, SpecDerivesGeometryAndRejectsBadValues) {
     const double d = spec.mean_diameter();  // 2.0 mm x 2.5 (1:2:1 mix of 1.7, 2.0, 2.3 mm)
     EXPECT_NEAR(d, 0.005, 1e-12);
     // Toe of a 15 deg cone holding 3000 grains at psi 0.6, times 1.5, both sides.
-    const double grain = M_PI / 6 *
+    const double grain = kPi / 6 *
                          (std::pow(4.25e-3, 3) + 2 * std::pow(5e-3, 3) + std::pow(5.75e-3, 3)) /
                          4;  // [m^3]
-    const double toe = std::cbrt(3 * 3000 * grain / 0.6 / (M_PI * std::tan(0.26)));
+    const double toe = std::cbrt(3 * 3000 * grain / 0.6 / (kPi * std::tan(0.26)));
     EXPECT_NEAR(spec.box_width, 3 * toe, 1e-12);
     EXPECT_NEAR(spec.pour_rate, 8 / std::sqrt(d / 9.81), 1e-9);
     SandpileSpec bad = spec;

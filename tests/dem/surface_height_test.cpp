@@ -12,6 +12,7 @@
 
 #include <cstdio>
 
+#include "core/constants.hpp"
 #include "dem/bed.hpp"
 #include "dem_test_util.hpp"
 #include "small_bed.hpp"
@@ -34,8 +35,8 @@ System lattice_bed(double lift) {
     return s;
 }
 
-const double kPsi = 4.0 / 3.0 * M_PI * std::pow(kRadius / kSpacing, 3);
-const double kRc = kSpacing * std::sqrt(68.0 / M_PI);
+const double kPsi = 4.0 / 3.0 * kPi * std::pow(kRadius / kSpacing, 3);
+const double kRc = kSpacing * std::sqrt(68.0 / kPi);
 const double kAxis = 0.5 * kColumns * kSpacing;
 
 TEST(SurfaceHeight, LatticeBedHasItsSurfaceAtTheTopOfItsLastLayer) {

@@ -1,6 +1,7 @@
 // The /analysis group of a run file: every record round-trips with a `units` attribute on each
 // dataset, a newer analysis replaces an older one completely, and an update that fails midway
 // or meets an incomplete run leaves the original file byte for byte as it was.
+#include "core/constants.hpp"
 #include "io/h5.hpp"
 #include "io/run_analysis.hpp"
 
@@ -124,8 +125,8 @@ RunAnalysis analysis_record(double beta, std::vector<double> eps_list, int nu, i
     a.tip_travel = 0.002;
     a.tip_z = 0.030;
     a.tip_depth = 1e-3;
-    a.phi_paper = 25.0 * M_PI / 180.0;
-    a.beta_pred_paper = M_PI / 4 - *a.phi_paper / 2;
+    a.phi_paper = 25.0 * kPi / 180.0;
+    a.beta_pred_paper = kPi / 4 - *a.phi_paper / 2;
     a.sz = sz_record(eps_list.front(), beta);
     for (double e : eps_list) a.by_eps.push_back(sz_record(e, beta));
     a.slab = grid_record("slab", nu, nz, 1e-3);

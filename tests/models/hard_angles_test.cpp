@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "core/constants.hpp"
 #include "core/units.hpp"
 #include "models/penetration_volume.hpp"
 #include "models/tip_shape_factor.hpp"
@@ -36,7 +37,7 @@ TEST(HardAngles, PenetrationVolumeOfTheSharpestAndBluntestCones) {
         const double zb = base_burial_depth(c);
         EXPECT_NEAR(zb, 8e-3 / std::tan(deg_to_rad(deg)), 1e-15);
         // At burial V_p is the cone's volume pi R^2 z_b / 3; halfway, (1/2)^3 of it.
-        const double v_cone = M_PI * 64e-6 * zb / 3;
+        const double v_cone = kPi * 64e-6 * zb / 3;
         EXPECT_NEAR(penetration_volume(zb, c), v_cone, 1e-12 * v_cone);
         EXPECT_NEAR(penetration_volume(0.5 * zb, c), v_cone / 8, 1e-12 * v_cone);
         EXPECT_EQ(penetration_volume(2 * zb, c), penetration_volume(zb, c));  // bare cone

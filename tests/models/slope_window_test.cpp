@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "models/fit_window.hpp"
 #include "models/loglog_slope.hpp"
@@ -52,23 +53,23 @@ TEST(SlopeWindow, FitsAgainstTheDepthBelowAnOrigin) {
 // flat punch.
 TEST(SlopeWindow, GrainScaleOriginOfACone) {
     const double r = 0.001;
-    EXPECT_NEAR(grain_scale_origin(M_PI / 6, r), r, 1e-15);
-    EXPECT_NEAR(grain_scale_origin(M_PI / 4, r), (std::sqrt(2.0) - 1.0) * r, 1e-15);
-    EXPECT_EQ(grain_scale_origin(M_PI / 2, r), 0.0);
+    EXPECT_NEAR(grain_scale_origin(kPi / 6, r), r, 1e-15);
+    EXPECT_NEAR(grain_scale_origin(kPi / 4, r), (std::sqrt(2.0) - 1.0) * r, 1e-15);
+    EXPECT_EQ(grain_scale_origin(kPi / 2, r), 0.0);
     EXPECT_THROW(grain_scale_origin(0.0, r), InputError);
-    EXPECT_THROW(grain_scale_origin(M_PI / 4, 0.0), InputError);
+    EXPECT_THROW(grain_scale_origin(kPi / 4, 0.0), InputError);
     EXPECT_THROW(grain_scale_origin(2.0, r), InputError);
 }
 
 // From the depth where 2 grains span the surface cross-section to the burial of the base.
 TEST(SlopeWindow, ContinuumWindowOfACone) {
-    const double theta = M_PI / 4, R = 0.008, d = 0.002;
+    const double theta = kPi / 4, R = 0.008, d = 0.002;
     const ContinuumWindow w = continuum_window(theta, R, d);
     EXPECT_NEAR(w.z_from, 0.004, 1e-15);  // 2 d / tan 45
     EXPECT_NEAR(w.z_to, 0.008, 1e-15);    // R / tan 45
     EXPECT_TRUE(w.usable);
     EXPECT_FALSE(continuum_window(theta, 0.003, d).usable);  // R < 2 d
-    EXPECT_THROW(continuum_window(M_PI / 2, R, d), InputError);
+    EXPECT_THROW(continuum_window(kPi / 2, R, d), InputError);
     EXPECT_THROW(continuum_window(theta, R, 0.0), InputError);
 }
 

@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "core/constants.hpp"
+
 namespace conepen::dem {
 
 struct PairMaterial {
@@ -25,7 +27,7 @@ inline PairMaterial make_pair_material(double E1, double nu1, double E2, double 
     m.effective_youngs = 1.0 / ((1 - nu1 * nu1) / E1 + (1 - nu2 * nu2) / E2);
     m.effective_shear = 1.0 / (2 * (2 - nu1) * (1 + nu1) / E1 + 2 * (2 - nu2) * (1 + nu2) / E2);
     const double ln_e = std::log(restitution);
-    m.damping_beta = ln_e / std::sqrt(ln_e * ln_e + M_PI * M_PI);
+    m.damping_beta = ln_e / std::sqrt(ln_e * ln_e + kPi * kPi);
     m.friction = friction;
     m.rolling_chi = chi;
     constexpr double k2Sqrt56 = 1.8257418583505538;  // 2 sqrt(5/6)
