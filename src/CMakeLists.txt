@@ -24,7 +24,8 @@ target_link_libraries(conepen_dem PUBLIC conepen_core OpenMP::OpenMP_CXX)
 set_source_files_properties(dem/contact_lanes.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
 conepen_module(conepen_io io)
-target_link_libraries(conepen_io PUBLIC conepen_core HDF5::HDF5 nlohmann_json::nlohmann_json)
+target_link_libraries(conepen_io PUBLIC conepen_core conepen_dem HDF5::HDF5
+                                        nlohmann_json::nlohmann_json)
 
 conepen_module(conepen_models models)
 target_link_libraries(conepen_models PUBLIC conepen_core)

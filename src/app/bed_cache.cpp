@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "app/progress.hpp"
-#include "app/state_file.hpp"
+#include "io/engine_state.hpp"
 #include "core/version.hpp"
 
 namespace conepen::app {

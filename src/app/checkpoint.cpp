@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <functional>
 
-#include "app/state_file.hpp"
+#include "io/engine_state.hpp"
 #include "core/shell_quote.hpp"
 #include "core/version.hpp"
 #include "core/error.hpp"

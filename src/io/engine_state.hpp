@@ -5,6 +5,11 @@
 // (same thread count): any field that the engine carries from one step to the next must be
 // saved here. Used for the bed cache (a settled bed reused by every cone of a study) and for
 // checkpoints (app/checkpoint.hpp).
+//
+// Complete by test: tests/io/engine_state_test.cpp round-trips a System whose every field
+// holds a value of its own, compares them all, and counts the fields of Particles,
+// NeighborList and System, so that a field added to the engine and not written here fails
+// a test rather than a resume.
 #pragma once
 
 #include <hdf5.h>
@@ -15,7 +20,7 @@
 #include "dem/bed.hpp"
 #include "dem/system.hpp"
 
-namespace conepen::app {
+namespace conepen {
 
 // `compress`: chunked + deflate (a third of the size; the bed cache); without, about 4x faster
 // to write (the checkpoints of a running run).
@@ -43,4 +48,4 @@ bool load_state_file(const std::string& path, dem::System& s, const std::string&
 std::optional<dem::SettleResult> read_state_file_settling(const std::string& path,
                                                           const std::string& key);
 
-}  // namespace conepen::app
+}  // namespace conepen

@@ -1,4 +1,4 @@
-#include "app/state_file.hpp"
+#include "io/engine_state.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -7,7 +7,7 @@
 #include "core/error.hpp"
 #include "io/h5.hpp"
 
-namespace conepen::app {
+namespace conepen {
 
 namespace {
 
@@ -211,4 +211,4 @@ bool load_state_file(const std::string& path, dem::System& s, const std::string&
     return true;
 }
 
-}  // namespace conepen::app
+}  // namespace conepen
