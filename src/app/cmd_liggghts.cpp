@@ -170,7 +170,7 @@ int export_one(const std::string& scene_path, const std::string& dir, const Deck
 
 int import_run(const std::string& dir, const std::string& out) {
     if (fs::is_directory(out) || (fs::exists(out) && !is_conepen_run_file(out)))
-        throw InputError({out, 0, "-o"}, out, "exists and is not a conepen run file: it would be "
+        throw InputError({"", 0, "-o"}, out, "exists and is not a conepen run file: it would be "
                          "overwritten", "a new path, or an earlier run file");
     const FileLock lock(run_lock_path(out), "run file " + out, /*quiet=*/false);
     LiggghtsImportInputs in;

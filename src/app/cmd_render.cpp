@@ -231,7 +231,7 @@ void register_render(CLI::App& cli, const GlobalOptions& g, CommandAction& actio
     auto* sub = cli.add_subcommand("render", "off-screen PNG renders of a run or a study");
     sub->add_option("input", a->input, "run file (HDF5) or study folder of <run>/run.h5")
         ->required();
-    sub->add_option("-o,--out", a->out_dir,
+    sub->add_option("-o,--output", a->out_dir,
                     "output folder (default: beside each run file; a study: DIR/<run>/)");
     sub->callback([a, &g, &action] { action = [a, &g] { return render(*a, g); }; });
 }

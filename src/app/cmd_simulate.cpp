@@ -85,7 +85,7 @@ namespace {
 
 // The run file may replace an earlier run file, never the scene or any other file.
 void check_output_path(const Scene& sc, const std::string& out_path) {
-    const InputLocation where{out_path, 0, "-o"};
+    const InputLocation where{"", 0, "-o"};
     if (!sc.source_path.empty() && same_file(sc.source_path, out_path))
         throw InputError(where, out_path, "the run file would overwrite the scene it simulates",
                          "a new path, or an earlier run file");

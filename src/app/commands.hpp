@@ -73,6 +73,10 @@ void register_import_liggghts(CLI::App& cli, const GlobalOptions& g, CommandActi
 void register_export_xdmf(CLI::App& cli, const GlobalOptions& g, CommandAction& action);
 void register_report(CLI::App& cli, const GlobalOptions& g, CommandAction& action);
 
+// "unknown subcommand 'simulat'; did you mean 'simulate'?" when the first word of the command
+// line that is not a global option names no subcommand of `cli`; "" otherwise.
+std::string unknown_subcommand(const CLI::App& cli, int argc, char** argv);
+
 // Where conepen finds its data/ folder (materials, cones, scenes, studies).
 std::string data_path(const std::string& relative);
 

@@ -54,7 +54,8 @@ int main(int argc, char** argv) {
         execv("/proc/self/exe", argv);  // returns only on failure: then run as we are
     }
     CLI::App cli{"conepen: DEM studies of cone penetration into dry granular beds"};
-    cli.set_version_flag("--version", std::string(kVersion) + " (" + kGitCommit + ")");
+    cli.set_version_flag("--version",
+                         std::string("conepen ") + kVersion + " (" + kGitCommit + ")");
     cli.require_subcommand(1);
     app::GlobalOptions g;
     cli.add_option("--threads", g.threads, "worker threads (default: the scene's, else all cores)")
@@ -70,6 +71,12 @@ int main(int argc, char** argv) {
     app::CommandAction action;
     for (auto reg : app::kCommands) reg(cli, g, action);
 
+    // A first word that is no subcommand is named, with the closest one (CLI11 alone says
+    // only that a subcommand is required).
+    if (const std::string unknown = app::unknown_subcommand(cli, argc, argv); !unknown.empty()) {
+        std::fprintf(stderr, "conepen: error: %s\n", unknown.c_str());
+        return 2;
+    }
     try {
         cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -12,9 +12,11 @@ std::string format_input_error(const InputLocation& w, const std::string& value,
     if (w.line > 0) s += std::to_string(w.line) + ":";
     if (!s.empty()) s += " ";
     if (!w.key.empty()) s += fmt::format("key '{}'", w.key);
-    // A value without a key (a path, a folder) stands on its own.
-    if (!value.empty()) s += w.key.empty() ? value : fmt::format(" = {}", value);
-    if (!w.key.empty() || !value.empty()) s += ": ";
+    // A value without a key (a path, a folder) stands on its own, and is not said twice when
+    // it is the file already named.
+    const bool said = w.key.empty() && value == w.file;
+    if (!value.empty() && !said) s += w.key.empty() ? value : fmt::format(" = {}", value);
+    if (!w.key.empty() || (!value.empty() && !said)) s += ": ";
     s += problem;
     if (!allowed.empty()) s += fmt::format(" (allowed: {})", allowed);
     return s;

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "run_conepen.hpp"
+#include "tiny_inputs.hpp"
 
 namespace conepen {
 namespace {
@@ -39,11 +40,7 @@ Trial make_trial(const std::string& tag) {
     t.dir = fs::temp_directory_path() / ("conepen_flip_" + tag + "_" + std::to_string(getpid()));
     fs::remove_all(t.dir);
     fs::create_directories(t.dir / "copy");
-    const std::string src = CONEPEN_SOURCE_DIR;
-    std::ifstream in(src + "/tests/app/tiny_scene.toml");
-    std::string text((std::istreambuf_iterator<char>(in)), {});
-    for (std::size_t k; (k = text.find("../../data/")) != std::string::npos;)
-        text.replace(k, 11, src + "/data/");
+    const std::string text = testing::scene_with_absolute_includes();
     t.scene = t.dir / "scene.toml";
     std::ofstream(t.scene) << text;
     t.pristine = t.dir / "pristine" / "run.h5";

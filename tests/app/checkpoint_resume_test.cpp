@@ -22,12 +22,14 @@
 #include "io/run_file.hpp"
 #include "run_compare.hpp"
 #include "run_conepen.hpp"
+#include "tiny_inputs.hpp"
 
 namespace conepen {
 namespace {
 
 namespace fs = std::filesystem;
 using testing::run;
+using testing::write_one_run_study;
 
 const std::string kScene = std::string(CONEPEN_SOURCE_DIR) + "/tests/app/checkpoint_scene.toml";
 
@@ -369,21 +371,6 @@ void plant_old_checkpoint(const fs::path& dir, std::int64_t version = 1) {
 
 // A study of one small run (Type B, 60 deg), for the tests of what a study does with a
 // checkpoint it cannot use.
-void write_one_run_study(const fs::path& path) {
-    std::ofstream(path) << R"(name = "one"
-materials = ["B"]
-cones = ["cone60"]
-[fidelity]
-grain_scale = 2.5
-cone_scale = 0.19
-width = "40 mm"
-height = "20 mm"
-youngs_modulus = "0.1 GPa"
-speed = "0.1 m/s"
-dt_rayleigh = 0.4
-frames_per_run = 1
-)";
-}
 
 TEST(Checkpoint, CheckpointOfAnotherFormatIsRefusedByResumeAndReplacedByAStudy) {
     const fs::path d = temp_dir("format");

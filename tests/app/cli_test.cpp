@@ -39,6 +39,27 @@ TEST(Cli, HelpAndVersionExitZero) {
     EXPECT_NE(v.output.find("0.1.0"), std::string::npos);
 }
 
+TEST(Cli, VersionNamesTheProgramAndAMistypedSubcommandItsClosestMatch) {
+    const Result v = run("--version");
+    EXPECT_EQ(v.output.rfind("conepen 0.1.0 (", 0), 0u) << v.output;
+    const Result typo = run("--threads 1 simulat x.toml -o x.h5");
+    EXPECT_EQ(typo.status, 2);
+    EXPECT_NE(typo.output.find("unknown subcommand 'simulat'; did you mean 'simulate'?"),
+              std::string::npos)
+        << typo.output;
+    const Result far = run("frobnicate");
+    EXPECT_NE(far.output.find("unknown subcommand 'frobnicate'"), std::string::npos);
+    EXPECT_EQ(far.output.find("did you mean"), std::string::npos) << far.output;
+    // A missing file is named once.
+    const Result missing = run("simulate nope.toml -o nope.h5");
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_EQ(missing.output.find("nope.toml: nope.toml"), std::string::npos) << missing.output;
+    EXPECT_NE(missing.output.find("nope.toml: file not found"), std::string::npos)
+        << missing.output;
+    // One spelling of the output option across the subcommands.
+    EXPECT_NE(run("render --help").output.find("-o,--output"), std::string::npos);
+}
+
 TEST(Cli, UsageErrorsExitTwo) {
     EXPECT_EQ(run("").status, 2);               // no subcommand
     EXPECT_EQ(run("frobnicate").status, 2);     // unknown subcommand

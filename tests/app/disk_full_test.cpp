@@ -15,6 +15,7 @@
 
 #include "run_compare.hpp"
 #include "run_conepen.hpp"
+#include "tiny_inputs.hpp"
 #include "small_disk.hpp"
 
 namespace conepen {
@@ -26,11 +27,7 @@ using testing::SmallDisk;
 
 // The tiny CLI scene with its includes made absolute, written outside the small disk.
 fs::path tiny_scene(const fs::path& dir) {
-    const std::string src = CONEPEN_SOURCE_DIR;
-    std::ifstream in(src + "/tests/app/tiny_scene.toml");
-    std::string text((std::istreambuf_iterator<char>(in)), {});
-    for (std::size_t k; (k = text.find("../../data/")) != std::string::npos;)
-        text.replace(k, 11, src + "/data/");
+    const std::string text = testing::scene_with_absolute_includes();
     fs::create_directories(dir);
     std::ofstream(dir / "scene.toml") << text;
     return dir / "scene.toml";

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "run_conepen.hpp"
+#include "tiny_inputs.hpp"
 
 namespace conepen {
 namespace {
@@ -23,11 +24,7 @@ TEST(Durability, RunFileIsOnTheDiskBeforeItsCheckpointIsRemoved) {
     const fs::path d = fs::temp_directory_path() / ("conepen_durable_" + std::to_string(getpid()));
     fs::remove_all(d);
     fs::create_directories(d / "out");
-    const std::string src = CONEPEN_SOURCE_DIR;
-    std::ifstream in(src + "/tests/app/tiny_scene.toml");
-    std::string text((std::istreambuf_iterator<char>(in)), {});
-    for (std::size_t k; (k = text.find("../../data/")) != std::string::npos;)
-        text.replace(k, 11, src + "/data/");
+    const std::string text = testing::scene_with_absolute_includes();
     std::ofstream(d / "scene.toml") << text;
     const fs::path log = d / "strace.log", out = d / "out" / "run.h5";
     const std::string cmd = "strace -f -y -e trace=fsync,rename,unlinkat,rmdir -o " + log.string() +

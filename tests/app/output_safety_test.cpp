@@ -20,6 +20,7 @@
 
 #include "run_compare.hpp"
 #include "run_conepen.hpp"
+#include "tiny_inputs.hpp"
 
 namespace conepen {
 namespace {
@@ -50,28 +51,12 @@ std::string read_text(const fs::path& p) {
 }
 
 // The tiny CLI scene with absolute includes, at `path`.
-void write_tiny_scene(const fs::path& path, const std::string& extra = "") {
-    const std::string src = CONEPEN_SOURCE_DIR;
-    std::string text = read_text(src + "/tests/app/tiny_scene.toml");
-    for (std::size_t k; (k = text.find("../../data/")) != std::string::npos;)
-        text.replace(k, 11, src + "/data/");
-    std::ofstream(path) << text << extra;
+void write_tiny_scene(const fs::path& path) {
+    std::ofstream(path) << testing::scene_with_absolute_includes();
 }
 
 void write_one_run_study(const fs::path& path) {
-    std::ofstream(path) << R"(name = "one"
-materials = ["B"]
-cones = ["cone60"]
-[fidelity]
-grain_scale = 2.5
-cone_scale = 0.19
-width = "40 mm"
-height = "20 mm"
-youngs_modulus = "0.1 GPa"
-speed = "0.05 m/s"
-dt_rayleigh = 0.4
-frames_per_run = 1
-)";
+    testing::write_one_run_study(path, "0.05 m/s");
 }
 
 // Every file under `dir` whose name says it is left over from a write.
@@ -228,11 +213,7 @@ TEST(OutputSafety, StoppedRunNamesACommandThatResumesItFromAShell) {
     const fs::path d = temp_dir("hint") / "my run's folder";
     fs::create_directories(d);
     const fs::path scene = d / "scene.toml", out = d / "run.h5";
-    std::string text =
-        read_text(std::string(CONEPEN_SOURCE_DIR) + "/tests/app/checkpoint_scene.toml");
-    for (std::size_t k; (k = text.find("../../data/")) != std::string::npos;)
-        text.replace(k, 11, std::string(CONEPEN_SOURCE_DIR) + "/data/");
-    std::ofstream(scene) << text;
+    std::ofstream(scene) << testing::scene_with_absolute_includes("checkpoint_scene.toml");
     std::ofstream(d.parent_path() / "stop.sh")
         << "\"$1\" --threads 1 simulate \"$2\" -o \"$3\" & pid=$!\n"
            "while [ ! -f \"$3.checkpoint/state.h5\" ] && kill -0 $pid 2>/dev/null; do sleep 0.01; "
