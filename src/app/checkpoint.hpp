@@ -5,7 +5,7 @@
 // whole file unreadable), so whatever must survive a crash is never in a file that is open.
 // Each piece is built in memory and written to NAME.partial, flushed to disk (fsync) and renamed
 // into place (core/atomic_file.hpp), which on POSIX replaces the old version atomically:
-//   state.h5           the checkpoint proper: the whole System (state_file), the settling's
+//   state.h5           the checkpoint proper: the whole System (io/engine_state), the settling's
 //                      state while the bed settles, the bed report, the penetration loop's
 //                      state, the series so far, how many frames were written, and what it
 //                      belongs to (resolved scene, threads, version)
@@ -34,7 +34,7 @@ namespace conepen::app {
 
 // 2: the push state keeps the running peak overlap and the count of frozen grains.
 // 3: and the count of released grains (required since far-field release); the state keeps
-//    the threads' blocks of the last list build (state_file.cpp).
+//    the threads' blocks of the last list build (io/engine_state.cpp).
 // 4: checkpoints while the bed settles: the phases "deposition" and "relaxation" and the
 //    group /preparation (the settling's state); of sandpile runs: the phase "sandpile" and
 //    the group /sandpile (the pour's state).
