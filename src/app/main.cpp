@@ -45,9 +45,9 @@ int main(int argc, char** argv) {
     // 10x slower than 1 while other work ran); sleeping at once costs a wake-up of tens of
     // microseconds at every barrier. A spin of 2000 rounds (about 30 us, a tenth of a step of
     // the bench scene) catches most waits: +7.7 % on two threads alone on 2 cores, -12 % with
-    // two such runs at once (README, "Measured figures"). The runtime reads these variables
-    // when it loads, before main, so set them and start again; a user's own setting of either
-    // is kept (OMP_WAIT_POLICY=PASSIVE alone: no spinning).
+    // two such runs at once (data/reference/README.md, "Measured figures"). The runtime
+    // reads these variables when it loads, before main, so set them and start again; a
+    // user's own setting of either is kept (OMP_WAIT_POLICY=PASSIVE alone: no spinning).
     if (!std::getenv("OMP_WAIT_POLICY") && !std::getenv("GOMP_SPINCOUNT")) {
         setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
         setenv("GOMP_SPINCOUNT", "2000", 1);

@@ -123,7 +123,8 @@ StudySpec load_study(const std::string& path) {
             const ConfigTable cone = ConfigTable::load_file(cfile);
             const double radius = cone_scale * cone.quantity("radius", dim::length, Range::positive());
             // The box may grow with the cone, box >= min_box_over_2R x 2R (data/reference/box/
-            // and README, "The quick study": what a wider box changes under the blunt cones).
+            // and data/reference/README.md, "The quick study": what a wider box changes
+            // under the blunt cones).
             const double box = std::max(width, min_box_over_2r * 2 * radius);
             StudyRun run;
             run.material = fs::path(mfile).stem().string();

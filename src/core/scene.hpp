@@ -1,6 +1,6 @@
 // A scene: what one run simulates, read from a TOML file and validated once, in SI.
 //
-// Layout of a scene file (every key is documented in README.md, "Scene files"):
+// Layout of a scene file (every key is documented in data/README.md, "Scene files"):
 //   name, kind                      kind = "penetration" | "bed" (a bed alone) | "sandpile"
 //   [material]  from = "../materials/B.toml" + overrides   (Table 1 of the paper)
 //   [bed]       width, depth, height (settled bed), packing_fraction, grain_scale, ...

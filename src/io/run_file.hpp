@@ -1,5 +1,5 @@
 // The HDF5 run file: one run = one .h5 file, the contract between simulate, analyze, render
-// and report. Layout (also in README.md, "Run files"):
+// and report. Layout (also in src/io/README.md, "Run files"):
 //
 //   /                      attrs: format = "conepen-run", format_version, status
 //                          ("incomplete" until finish(), then "complete"), created (UTC)

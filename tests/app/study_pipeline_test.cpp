@@ -149,7 +149,7 @@ void expect_study_json_follows_the_contract(const fs::path& dir) {
     ASSERT_EQ(m["diameters_m"].size(), 3u);
     EXPECT_NEAR(m["diameters_m"][1].get<double>(), 2.5 * 2.0e-3, 1e-15);
     // phi = 25.0 deg; beta = 45 - 25/2 deg to rounding; the K_phi calibration reproduces the
-    // paper's 20.0 within 0.34 % (README), so 0.5 % holds it.
+    // paper's 20.0 within 0.34 % (src/models/README.md), so 0.5 % holds it.
     EXPECT_NEAR(m["phi_paper_deg"].get<double>(), 25.0, 1e-9);
     EXPECT_NEAR(m["beta_pred_deg"].get<double>(), 32.5, 1e-9);
     EXPECT_NEAR(m["K_phi"].get<double>(), 20.0, 0.1);

@@ -21,7 +21,7 @@
 // four beds each of data/reference/slope/C0_cone*_R8d_s*, 0.04 m/s, 8 minutes a push) gives
 // n = 2.78 +- 0.04 on z_p at 30 deg and 2.60 +- 0.08 at 45 deg, where delta is too small an
 // origin (2.73 +- 0.09 on z_p + delta). So this test holds delta to the cone it describes, the
-// 30 deg one; README ("Models") has the rest.
+// 30 deg one; src/models/README.md has the rest.
 //
 // Measured (python3 data/reference/make_slope.py, the cone on the box's centre line): n on
 // z_p + delta 2.88 +- 0.19 (SD) over five beds at 30 deg (2.64-3.16), 2.61 +- 0.25 over four
