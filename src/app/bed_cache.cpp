@@ -64,13 +64,14 @@ dem::BedReport prepare_or_load_bed(dem::System& s, const Scene& sc, const std::s
     namespace fs = std::filesystem;
     const std::string key = bed_cache_key(sc, s.dt);
     const std::string bed_path = (fs::path(cache_dir) / ("bed_" + key + ".h5")).string();
+    // The deposited bed is shared by the materials that differ only in friction and chi.
+    const std::string dkey = bed_deposit_key(sc, s.dt);
+    const std::string deposit_path = (fs::path(cache_dir) / ("deposit_" + dkey + ".h5")).string();
     if (!resume) {
         // The cached bed reports the deposition and relaxation that made it, as it did when
         // it was prepared: /bed does not depend on the cache.
         dem::SettleResult relaxation, deposition;
-        const std::string dpath =
-            (fs::path(cache_dir) / ("deposit_" + bed_deposit_key(sc, s.dt) + ".h5")).string();
-        const auto deposited = read_state_file_settling(dpath, bed_deposit_key(sc, s.dt));
+        const auto deposited = read_state_file_settling(deposit_path, dkey);
         if (deposited && load_state_file(bed_path, s, key, &relaxation)) {
             deposition = *deposited;
             if (from_cache) *from_cache = true;
@@ -81,9 +82,6 @@ dem::BedReport prepare_or_load_bed(dem::System& s, const Scene& sc, const std::s
             return b;
         }
     }
-    // The deposited bed is shared by the materials that differ only in friction and chi.
-    const std::string dkey = bed_deposit_key(sc, s.dt);
-    const std::string deposit_path = (fs::path(cache_dir) / ("deposit_" + dkey + ".h5")).string();
     const bool relaxing = resume && resume->stage == dem::BedStage::relaxation;
     dem::SettleResult deposition;
     if (relaxing) {

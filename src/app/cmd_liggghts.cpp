@@ -169,9 +169,7 @@ int export_one(const std::string& scene_path, const std::string& dir, const Deck
 }
 
 int import_run(const std::string& dir, const std::string& out) {
-    if (fs::is_directory(out) || (fs::exists(out) && !is_conepen_run_file(out)))
-        throw InputError({"", 0, "-o"}, out, "exists and is not a conepen run file: it would be "
-                         "overwritten", "a new path, or an earlier run file");
+    check_run_output_path(out);
     const FileLock lock(run_lock_path(out), "run file " + out, /*quiet=*/false);
     LiggghtsImportInputs in;
     const DeckManifest m = read_deck_manifest(dir);

@@ -89,12 +89,7 @@ void check_output_path(const Scene& sc, const std::string& out_path) {
     if (!sc.source_path.empty() && same_file(sc.source_path, out_path))
         throw InputError(where, out_path, "the run file would overwrite the scene it simulates",
                          "a new path, or an earlier run file");
-    if (std::filesystem::is_directory(out_path))
-        throw InputError(where, out_path, "is a folder", "a run file path, e.g. out/run.h5");
-    if (std::filesystem::exists(out_path) && !is_conepen_run_file(out_path))
-        throw InputError(where, out_path,
-                         "exists and is not a conepen run file: it would be overwritten",
-                         "a new path, or an earlier run file");
+    check_run_output_path(out_path);
 }
 
 // Refuses a scene whose estimated memory exceeds what the machine has, before allocating it.

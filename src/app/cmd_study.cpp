@@ -98,6 +98,10 @@ std::string fidelity_notes(const StudySpec& st) {
 // checkpoint of a run that has not finished is kept: the run resumes from it.
 void remove_debris(const fs::path& out_dir, const std::vector<StudyRun>& runs, bool quiet) {
     std::vector<fs::path> removed;
+    auto partial = [](const fs::path& p) {
+        const std::string name = p.filename().string();
+        return name.size() > 8 && name.rfind(".partial") == name.size() - 8;
+    };
     auto remove = [&](const fs::path& p) {
         std::error_code ec;
         if (fs::remove_all(p, ec) > 0 && !ec) removed.push_back(p);
@@ -105,19 +109,15 @@ void remove_debris(const fs::path& out_dir, const std::vector<StudyRun>& runs, b
     for (const StudyRun& run : runs) {
         const fs::path dir = out_dir / run.name;
         if (!fs::is_directory(dir)) continue;
-        for (const auto& entry : fs::directory_iterator(dir)) {
-            const std::string name = entry.path().filename().string();
-            const bool partial = name.size() > 8 && name.rfind(".partial") == name.size() - 8;
-            if (partial || name == "run.h5.sandpile") remove(entry.path());
-        }
+        for (const auto& entry : fs::directory_iterator(dir))
+            if (partial(entry.path()) || entry.path().filename() == "run.h5.sandpile")
+                remove(entry.path());
         if (finished_with_same_inputs(dir, run.scene_toml)) remove(dir / "run.h5.checkpoint");
     }
     const fs::path beds = out_dir / "beds";
     if (fs::is_directory(beds))
-        for (const auto& entry : fs::directory_iterator(beds)) {
-            const std::string name = entry.path().filename().string();
-            if (name.size() > 8 && name.rfind(".partial") == name.size() - 8) remove(entry.path());
-        }
+        for (const auto& entry : fs::directory_iterator(beds))
+            if (partial(entry.path())) remove(entry.path());
     if (!quiet)
         for (const auto& p : removed)
             fmt::print(stderr, "conepen study: removed the leftover {} of a stopped run\n",

@@ -84,6 +84,13 @@ hid_t ok_id(hid_t id, hid_t loc, const std::string& name, const std::string& wha
     return id;
 }
 
+// The core driver keys open files by name: one name per in-memory file of this process (file_of
+// knows the prefix and names no file for it).
+std::string memory_name() {
+    static std::atomic<long> count{0};
+    return fmt::format("conepen-memory-{}-{}", ::getpid(), count++);
+}
+
 // In-memory files grow by this much at a time [bytes].
 constexpr std::size_t kCoreIncrement = 16u << 20;
 
@@ -138,16 +145,9 @@ void Handle::reset() {
     id_ = -1;
 }
 
-QuietErrors::QuietErrors() {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-}
-QuietErrors::~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
 
 MemoryFile::MemoryFile() {
-    // The core driver keys open files by name: one name per in-memory file of this process.
-    static std::atomic<long> count{0};
-    const std::string name = fmt::format("conepen-memory-{}-{}", ::getpid(), count++);
+    const std::string name = memory_name();
     Handle fapl = memory_access();
     file_ = Handle(ok_id(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), -1, "",
                          "create in-memory file"));
@@ -162,8 +162,7 @@ MemoryFile MemoryFile::copy_of(const std::string& path) {
     Handle fapl = memory_access();
     ok(H5Pset_file_image(fapl.get(), const_cast<char*>(bytes.data()), bytes.size()), -1, "",
        "hand over the image of " + path);
-    static std::atomic<long> count{0};
-    const std::string name = fmt::format("conepen-memory-copy-{}-{}", ::getpid(), count++);
+    const std::string name = memory_name();
     const hid_t f = H5Fopen(name.c_str(), H5F_ACC_RDWR, fapl.get());
     if (f < 0) {
         const std::string causes = stack_causes();

@@ -39,17 +39,6 @@ private:
     hid_t id_ = -1;
 };
 
-// Silences HDF5's own error printing for the lifetime of the object.
-class QuietErrors {
-public:
-    QuietErrors();
-    ~QuietErrors();
-
-private:
-    H5E_auto2_t func_ = nullptr;
-    void* data_ = nullptr;
-};
-
 // An HDF5 file held in memory until commit_to() writes it atomically.
 class MemoryFile {
 public:

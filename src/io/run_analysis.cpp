@@ -84,7 +84,6 @@ void write_grid(hid_t loc, const std::string& path, const AnalysisGridRecord& gr
 
 void write_analysis_group(hid_t file, const RunAnalysis& a, const std::string& path) {
     {
-        h5::QuietErrors quiet;
         if (h5::exists(file, "analysis") && H5Ldelete(file, "analysis", H5P_DEFAULT) < 0)
             throw RuntimeFailure("cannot remove the old /analysis of " + path);
     }

@@ -114,6 +114,16 @@ bool is_conepen_run_file(const std::string& path) {
     }
 }
 
+void check_run_output_path(const std::string& path) {
+    const InputLocation where{"", 0, "-o"};
+    if (fs::is_directory(path))
+        throw InputError(where, path, "is a folder", "a run file path, e.g. out/run.h5");
+    if (fs::exists(path) && !is_conepen_run_file(path))
+        throw InputError(where, path,
+                         "exists and is not a conepen run file: it would be overwritten",
+                         "a new path, or an earlier run file");
+}
+
 // ----------------------------------------------------------------------------------- writer
 struct RunWriter::Impl {
     h5::MemoryFile file;

@@ -76,6 +76,9 @@ Frame read_frame_from(hid_t group, const std::string& file, const std::string& k
 
 // True when `path` is an HDF5 file whose root says format = "conepen-run" (complete or not).
 bool is_conepen_run_file(const std::string& path);
+// A run file may replace an earlier run file, never a folder or any other file: InputError
+// (key "-o") when `path` is one of those.
+void check_run_output_path(const std::string& path);
 
 class RunWriter {
 public:

@@ -51,7 +51,6 @@ struct DatasetShape {
 };
 
 DatasetShape shape_of(hid_t file, const std::string& path, const std::string& run_path) {
-    h5::QuietErrors quiet;
     h5::Handle d(H5Dopen2(file, path.c_str(), H5P_DEFAULT));
     if (!d.valid()) throw InputError({run_path, 0, path}, "", "dataset missing from the run file");
     h5::Handle space(H5Dget_space(d.get()));
@@ -84,7 +83,6 @@ std::string run_xdmf(const std::string& run_path, const std::string& h5_referenc
     const RunReader run(run_path);  // refuses files that are not complete conepen runs
     const auto frames = run.frame_names();
     if (frames.empty()) throw InputError({run_path, 0, "/frames"}, "", "the run has no frames");
-    h5::QuietErrors quiet;
     h5::Handle file(H5Fopen(run_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
     if (!file.valid()) throw InputError({run_path, 0, ""}, "", "cannot open the run file");
 

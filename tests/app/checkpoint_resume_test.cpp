@@ -61,7 +61,6 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
 std::int64_t checkpointed_push_steps(const fs::path& dir) {
     const fs::path state = dir / "state.h5";
     if (!fs::exists(state)) return -1;
-    h5::QuietErrors quiet;
     h5::Handle f(H5Fopen(state.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
     if (!f.valid() || h5::read_attr_string(f.get(), "phase") != "penetration") return -1;
     h5::Handle g = h5::open_group(f.get(), "penetration");
@@ -73,7 +72,6 @@ std::int64_t checkpointed_push_steps(const fs::path& dir) {
 std::pair<std::string, std::int64_t> checkpointed_settling(const fs::path& dir) {
     const fs::path state = dir / "state.h5";
     if (!fs::exists(state)) return {"", -1};
-    h5::QuietErrors quiet;
     h5::Handle f(H5Fopen(state.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
     if (!f.valid()) return {"", -1};
     const std::string phase = h5::read_attr_string(f.get(), "phase");
@@ -240,7 +238,6 @@ TEST(Checkpoint, SigtermWhileTheBedSettlesSavesItAndResumesToTheSameRun) {
 std::int64_t checkpointed_pour(const fs::path& dir) {
     const fs::path state = dir / "state.h5";
     if (!fs::exists(state)) return -1;
-    h5::QuietErrors quiet;
     h5::Handle f(H5Fopen(state.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
     if (!f.valid() || h5::read_attr_string(f.get(), "phase") != "sandpile") return -1;
     h5::Handle g = h5::open_group(f.get(), "state");
