@@ -278,6 +278,39 @@ OutputSpec outputs_from_table(const ConfigTable& t) {
 
 }  // namespace
 
+const char* rolling_name(ContactSpec::Rolling r) {
+    switch (r) {
+        case ContactSpec::Rolling::jiang:
+            return "jiang";
+        case ContactSpec::Rolling::epsd3:
+            return "epsd3";
+        case ContactSpec::Rolling::none:
+            return "none";
+    }
+    return "?";
+}
+
+const char* tangential_name(ContactSpec::Tangential t) {
+    return t == ContactSpec::Tangential::history ? "history" : "liggghts";
+}
+
+namespace {
+
+ContactSpec contact_from_table(const ConfigTable& t) {
+    ContactSpec c;
+    const std::string r = t.choice_or("rolling", {"jiang", "epsd3", "none"}, "jiang");
+    c.rolling = r == "jiang"   ? ContactSpec::Rolling::jiang
+                : r == "epsd3" ? ContactSpec::Rolling::epsd3
+                               : ContactSpec::Rolling::none;
+    const std::string tg = t.choice_or("tangential", {"history", "liggghts"}, "history");
+    c.tangential =
+        tg == "history" ? ContactSpec::Tangential::history : ContactSpec::Tangential::liggghts;
+    t.reject_unknown();
+    return c;
+}
+
+}  // namespace
+
 Scene scene_from_table(const ConfigTable& t) {
     Scene s;
     s.name = t.string_or("name", "scene");
@@ -304,6 +337,7 @@ Scene scene_from_table(const ConfigTable& t) {
                       fmt::format("contradictory settings: kind = \"{}\" has no intruder", s.kind),
                       "remove [intruder] or set kind = \"penetration\"");
     }
+    if (auto c = t.optional_table("contact")) s.contact = contact_from_table(*c);
     if (auto n = t.optional_table("numerics")) s.numerics = numerics_from_table(*n);
     if (sandpile && t.has("outputs"))
         throw t.error("outputs", "kind = \"sandpile\" stores the final pile only",

@@ -11,6 +11,7 @@
 //   [sandpile]  kind = "sandpile" only (dem/sandpile.hpp): grains, pour_rate (grains per
 //               sqrt(d/g), a bare number), drop_height, inlet_radius, box_width (or phi_min to
 //               derive it), kinetic_energy_per_grain, max_settle_time
+//   [contact]   rolling = "jiang" | "epsd3" | "none", tangential = "history" | "liggghts"
 //   [numerics]  dt | dt_rayleigh, threads, seed, force_every, skin
 //   [outputs]   frame_depths, frame_interval (not for kind = "sandpile": it stores the final
 //               pile)
@@ -108,6 +109,21 @@ struct SandpileSceneSpec {
 SandpileSceneSpec sandpile_defaults(const MaterialSpec& material, double grain_scale,
                                     std::int64_t grains, double phi_min = 0.26);
 
+// Which contact laws the engine runs (dem/contact/pair_material.hpp). The defaults are the
+// paper's Eq. (4) and conepen's tangential spring; "epsd3" and "liggghts" are LIGGGHTS 3.8's
+// own integration of its `rolling_friction epsd3 torsionTorque on` and `tangential history`,
+// so that a scene can be run by both engines under the same law.
+struct ContactSpec {
+    enum class Rolling { jiang, epsd3, none };
+    enum class Tangential { history, liggghts };
+    Rolling rolling = Rolling::jiang;
+    Tangential tangential = Tangential::history;
+};
+
+// The scene-file names of the choices above.
+const char* rolling_name(ContactSpec::Rolling r);
+const char* tangential_name(ContactSpec::Tangential t);
+
 struct NumericsSpec {
     std::optional<double> dt;           // [s]
     std::optional<double> dt_rayleigh;  // dt as a fraction of the Rayleigh time [-]
@@ -160,6 +176,7 @@ struct Scene {
     BedSpec bed;
     IntruderSpec intruder;
     SandpileSceneSpec sandpile;  // kind = "sandpile" only
+    ContactSpec contact;
     NumericsSpec numerics;
     OutputSpec outputs;
 

@@ -6,7 +6,7 @@ namespace conepen::dem {
 
 namespace {
 
-template <bool kRolling>
+template <RollingLaw kLaw>
 [[gnu::always_inline]] inline void lanes_impl(ContactLanes& L, std::size_t n, const PairMaterial& m,
                                               double dt) {
     using F = ContactLanes;
@@ -18,6 +18,7 @@ template <bool kRolling>
     const double* __restrict rj = L[F::r_j];
     const double* __restrict reff = L[F::r_eff];
     const double* __restrict sqm = L[F::sqrt_m_eff];
+    const double* __restrict inertia = L[F::rolling_inertia];
     const double* __restrict vix = L[F::v_ix];
     const double* __restrict viy = L[F::v_iy];
     const double* __restrict viz = L[F::v_iz];
@@ -59,6 +60,7 @@ template <bool kRolling>
         g.r_j = rj[c];
         g.r_eff = reff[c];
         g.sqrt_m_eff = sqm[c];
+        g.rolling_inertia = kLaw == RollingLaw::epsd3 ? inertia[c] : 0.0;
         const ContactMotion mo{{vix[c], viy[c], viz[c]},
                                {vjx[c], vjy[c], vjz[c]},
                                {wix[c], wiy[c], wiz[c]},
@@ -67,7 +69,7 @@ template <bool kRolling>
         h.shear = {sx[c], sy[c], sz[c]};
         h.roll = {rx[c], ry[c], rz[c]};
         h.twist = tw[c];
-        const ContactResult r = evaluate_contact<kRolling>(g, mo, m, h, dt);
+        const ContactResult r = evaluate_contact<kLaw>(g, mo, m, h, dt);
         sx[c] = h.shear.x, sy[c] = h.shear.y, sz[c] = h.shear.z;
         rx[c] = h.roll.x, ry[c] = h.roll.y, rz[c] = h.roll.z;
         tw[c] = h.twist;
@@ -78,27 +80,39 @@ template <bool kRolling>
     }
 }
 
-// One body per variant, each compiled three times; the loader picks the widest the CPU runs.
-// Two functions rather than both loops under one `if` on m: there GCC 12 left the rolling
-// loop scalar ("control flow in loop").
-[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void lanes_rolling(
+// One body per rolling law, each compiled three times; the loader picks the widest the CPU
+// runs. Separate functions rather than the loops under one `if` on m: there GCC 12 left the
+// rolling loop scalar ("control flow in loop").
+[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void lanes_jiang(
     ContactLanes& lanes, std::size_t n, const PairMaterial& m, double dt) {
-    lanes_impl<true>(lanes, n, m, dt);
+    lanes_impl<RollingLaw::jiang>(lanes, n, m, dt);
+}
+
+[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void lanes_epsd3(
+    ContactLanes& lanes, std::size_t n, const PairMaterial& m, double dt) {
+    lanes_impl<RollingLaw::epsd3>(lanes, n, m, dt);
 }
 
 [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void lanes_plain(
     ContactLanes& lanes, std::size_t n, const PairMaterial& m, double dt) {
-    lanes_impl<false>(lanes, n, m, dt);
+    lanes_impl<RollingLaw::none>(lanes, n, m, dt);
 }
 
 }  // namespace
 
-// The row's chi chooses the loop once: with chi = 0 the loop holds no rolling code at all.
+// The row's law chooses the loop once: with none (chi = 0) the loop holds no rolling code.
 void evaluate_contact_lanes(ContactLanes& lanes, std::size_t n, const PairMaterial& m, double dt) {
-    if (m.rolling.resists())
-        lanes_rolling(lanes, n, m, dt);
-    else
-        lanes_plain(lanes, n, m, dt);
+    switch (m.rolling_law) {
+        case RollingLaw::jiang:
+            lanes_jiang(lanes, n, m, dt);
+            return;
+        case RollingLaw::epsd3:
+            lanes_epsd3(lanes, n, m, dt);
+            return;
+        case RollingLaw::none:
+            lanes_plain(lanes, n, m, dt);
+            return;
+    }
 }
 
 }  // namespace conepen::dem

@@ -18,13 +18,14 @@ namespace conepen::dem {
 
 class ContactLanes {
   public:
-    // Inputs: x_i - x_j and its square, radii, R*, sqrt(m*), velocities, angular velocities,
-    // and the history; outputs: force and torques; `overlap` is written by the kernel.
+    // Inputs: x_i - x_j and its square, radii, R*, sqrt(m*), the rolling inertia I_r (filled
+    // for an epsd3 row only), velocities, angular velocities, and the history; outputs: force
+    // and torques; `overlap` is written by the kernel.
     // The history fields are updated in place.
     // The fields in rows by kind of quantity (clang-format would put one on each line).
     // clang-format off
     enum Field {
-        dx, dy, dz, d2, r_i, r_j, r_eff, sqrt_m_eff,
+        dx, dy, dz, d2, r_i, r_j, r_eff, sqrt_m_eff, rolling_inertia,
         v_ix, v_iy, v_iz, v_jx, v_jy, v_jz,
         w_ix, w_iy, w_iz, w_jx, w_jy, w_jz,
         shear_x, shear_y, shear_z, roll_x, roll_y, roll_z, twist,
@@ -47,8 +48,8 @@ class ContactLanes {
     std::size_t capacity_ = 0;
 };
 
-// Applies the grain-grain law of `m` to contacts [0, n) of `lanes`, with the rolling law only
-// if m's chi is above zero. Compiled for several instruction sets and chosen when the program
+// Applies the grain-grain law of `m` to contacts [0, n) of `lanes`, with the row's rolling
+// law (none for chi = 0). Compiled for several instruction sets and chosen when the program
 // starts (AVX-512, AVX2, or the portable build).
 void evaluate_contact_lanes(ContactLanes& lanes, std::size_t n, const PairMaterial& m, double dt);
 

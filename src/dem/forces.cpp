@@ -74,6 +74,15 @@ void gather_lanes(const System& s, const TouchingPair* tp, std::size_t n, Contac
         L[F::roll_x][c] = h.roll.x, L[F::roll_y][c] = h.roll.y, L[F::roll_z][c] = h.roll.z;
         L[F::twist][c] = h.twist;
     }
+    // epsd3's dashpot needs the pair's rolling inertia.
+    if (s.materials.grain.rolling_law != RollingLaw::epsd3) return;
+    for (std::size_t c = 0; c < n; ++c) {
+        const auto i = static_cast<std::size_t>(tp[c].i);
+        const auto j = static_cast<std::size_t>(tp[c].j);
+        const double a = p.radius[i] * p.radius[i] / p.inv_mass[i];
+        const double b = p.radius[j] * p.radius[j] / p.inv_mass[j];
+        L[F::rolling_inertia][c] = epsd3_pair_inertia(a, b);
+    }
 }
 
 // The pairs listed under the grains [lo, hi), a screened chunk at a time: gathered into SIMD
@@ -123,6 +132,11 @@ void pair_forces(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me) {
     me.tally.worst = worst;
 }
 
+// epsd3's rolling inertia of grain i on a wall [kg m^2].
+double wall_inertia(const Particles& p, std::size_t i) {
+    return epsd3_wall_inertia(p.radius[i] * p.radius[i] / p.inv_mass[i]);
+}
+
 // Floor and cone: one wall contact of each kind per grain, no write conflicts. Each kind runs
 // the rolling law only if its own row of the material table has chi > 0.
 void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally) {
@@ -144,8 +158,9 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally) {
         if (s.box.floor) {
             ContactHistory& h = p.floor_history[i];
             if (x.z < r) {
-                const ContactGeometry g{{0, 0, 1}, r - x.z, r,
-                                        0.0,       r,       std::sqrt(1.0 / p.inv_mass[i])};
+                const ContactGeometry g{
+                    {0, 0, 1},         r - x.z, r, 0.0, r, std::sqrt(1.0 / p.inv_mass[i]),
+                    wall_inertia(p, i)};
                 const ContactMotion mo{p.velocity[i], zero, p.omega[i], zero};
                 const ContactResult c = evaluate_contact(g, mo, s.materials.floor, h, s.dt);
                 force[i] += c.force_i;
@@ -163,8 +178,9 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally) {
             if (cc.inside) {
                 tally.inside_id = p.id[i];
             } else if (cc.touching) {
-                const ContactGeometry g{cc.normal, cc.overlap, r,
-                                        0.0,       r,          std::sqrt(1.0 / p.inv_mass[i])};
+                const ContactGeometry g{
+                    cc.normal,         cc.overlap, r, 0.0, r, std::sqrt(1.0 / p.inv_mass[i]),
+                    wall_inertia(p, i)};
                 const ContactMotion mo{p.velocity[i], s.cone.velocity, p.omega[i], zero};
                 const ContactResult c = evaluate_contact(g, mo, s.materials.cone, h, s.dt);
                 force[i] += c.force_i;

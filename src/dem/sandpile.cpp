@@ -114,6 +114,7 @@ SandpileSpec sandpile_spec_for_scene(const Scene& sc, int threads) {
     CONEPEN_CHECK(sc.kind == "sandpile", "not a sandpile scene");
     SandpileSpec spec;
     spec.material = sc.material;
+    spec.contact = sc.contact;
     spec.grain_scale = sc.bed.grain_scale;
     const SandpileSceneSpec& p = sc.sandpile;
     spec.grains = p.grains;
@@ -166,7 +167,7 @@ System sandpile_system(const SandpileSpec& spec) {
     s.box.lx = s.box.ly = spec.box_width;
     s.box.periodic_x = s.box.periodic_y = true;
     s.box.floor = true;
-    s.materials = materials_for(m, m.friction_grain_grain, m.rolling_chi);
+    s.materials = materials_for(m, m.friction_grain_grain, m.rolling_chi, spec.contact);
     s.gravity = {0, 0, -kGravity};
     const auto d = spec.scaled_diameters();
     const double r_min = 0.5 * *std::min_element(d.begin(), d.end());

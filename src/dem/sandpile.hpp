@@ -33,6 +33,7 @@ namespace conepen::dem {
 
 struct SandpileSpec {
     MaterialSpec material;                   // Table 1 values as they are; diameters before scaling
+    ContactSpec contact;                     // the contact laws (core/scene.hpp)
     double grain_scale = 1.0;                // diameters multiplied by this [-]
     std::int64_t grains = 3000;              // grains poured [-]
     double box_width = 0.2;                  // periodic box, x and y [m]

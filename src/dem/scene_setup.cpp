@@ -14,13 +14,21 @@
 
 namespace conepen::dem {
 
-Materials materials_for(const MaterialSpec& m, double friction_gg, double chi) {
+Materials materials_for(const MaterialSpec& m, double friction_gg, double chi,
+                        const ContactSpec& laws) {
+    LawChoice choice;
+    choice.rolling = laws.rolling == ContactSpec::Rolling::jiang   ? RollingLaw::jiang
+                     : laws.rolling == ContactSpec::Rolling::epsd3 ? RollingLaw::epsd3
+                                                                   : RollingLaw::none;
+    choice.liggghts_tangential = laws.tangential == ContactSpec::Tangential::liggghts;
     Materials out;
     const double E = m.youngs_modulus, nu = m.poisson_ratio, e = m.restitution;
-    out.grain = make_pair_material(E, nu, E, nu, e, friction_gg, chi);
-    out.floor = out.grain;  // the paper: floor "set to the same parameters as the particles"
+    out.grain = make_pair_material(E, nu, E, nu, e, friction_gg, chi, choice);
+    // The paper: floor "set to the same parameters as the particles" (a wall all the same).
+    out.floor = make_pair_material(E, nu, E, nu, e, friction_gg, chi, choice, ContactKind::floor);
     // The cone: mu_og, and (no object stiffness in the paper) the grains' E and nu.
-    out.cone = make_pair_material(E, nu, E, nu, e, m.friction_object_grain, chi);
+    out.cone = make_pair_material(E, nu, E, nu, e, m.friction_object_grain, chi, choice,
+                                  ContactKind::cone);
     out.density = m.density;
     return out;
 }
@@ -32,8 +40,8 @@ System system_for_scene(const Scene& sc, int threads) {
     s.box.periodic_x = sc.bed.periodic_x;
     s.box.periodic_y = sc.bed.periodic_y;
     s.box.floor = true;
-    s.materials =
-        materials_for(sc.material, sc.material.friction_grain_grain, sc.material.rolling_chi);
+    s.materials = materials_for(sc.material, sc.material.friction_grain_grain,
+                                sc.material.rolling_chi, sc.contact);
     s.gravity = {0, 0, -kGravity};
     s.dt = resolved_dt(sc.numerics, scene_rayleigh_time(sc));
     s.threads = threads;
@@ -87,7 +95,7 @@ SettleResult deposit_bed(System& s, const Scene& sc, const BedProgress& progress
                          const BedPreparationState* resume) {
     const PreparationSpec& prep = sc.bed.preparation;
     const SettleState* from = resumed_stage(resume, BedStage::deposition);
-    s.materials = materials_for(sc.material, prep.friction, prep.rolling_chi);
+    s.materials = materials_for(sc.material, prep.friction, prep.rolling_chi, sc.contact);
     double min_time = 0;
     if (!from) {
         const auto d = sc.scaled_diameters();
@@ -112,8 +120,8 @@ BedReport relax_bed(System& s, const Scene& sc, const SettleResult& deposition,
                     const BedProgress& progress, const BedPreparationState* resume) {
     const PreparationSpec& prep = sc.bed.preparation;
     const SettleState* from = resumed_stage(resume, BedStage::relaxation);
-    s.materials =
-        materials_for(sc.material, sc.material.friction_grain_grain, sc.material.rolling_chi);
+    s.materials = materials_for(sc.material, sc.material.friction_grain_grain,
+                                sc.material.rolling_chi, sc.contact);
     const SettleResult relaxation =
         settle(s, prep.kinetic_energy_per_grain, prep.max_time, 0.02,
                stage_hook(progress, BedStage::relaxation, deposition), from);

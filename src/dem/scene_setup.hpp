@@ -25,7 +25,10 @@
 
 namespace conepen::dem {
 
-Materials materials_for(const MaterialSpec& m, double friction_gg, double chi);
+// The material table of a scene's laws, with grain-grain friction mu_gg and width ratio chi
+// (bed preparation passes its own lower values; the cone keeps mu_og throughout).
+Materials materials_for(const MaterialSpec& m, double friction_gg, double chi,
+                        const ContactSpec& laws);
 
 // Box, materials, gravity, dt and skin for a scene; no grains yet, cone inactive.
 System system_for_scene(const Scene& sc, int threads);

@@ -23,7 +23,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kModel = "model hertz tangential history rolling_friction epsd3";
+// The contact model of every pair style and wall: [contact] rolling = "none" leaves LIGGGHTS's
+// rolling resistance out; "epsd3" and "jiang" (which LIGGGHTS-PUBLIC lacks) take epsd3.
+std::string model(const Scene& scene) {
+    return scene.contact.rolling == ContactSpec::Rolling::none
+               ? "model hertz tangential history"
+               : "model hertz tangential history rolling_friction epsd3";
+}
+
+bool rolls(const Scene& scene) { return scene.contact.rolling != ContactSpec::Rolling::none; }
 constexpr const char* kDumpColumns = "id type radius x y z vx vy vz omegax omegay omegaz";
 
 void check_options(const DeckOptions& o) {
@@ -126,7 +134,7 @@ std::string pair_matrix(double gg, double go) {
     return fmt::format("peratomtypepair 2 {} {} {} {}", g(gg), g(go), g(go), g(go));
 }
 
-std::string material_fixes(const LiggghtsMaterial& mat, bool friction_only) {
+std::string material_fixes(const LiggghtsMaterial& mat, bool friction_only, bool rolling) {
     std::string s;
     if (!friction_only) {
         s += fmt::format("fix mat_E all property/global youngsModulus peratomtype {0} {0}\n",
@@ -135,11 +143,13 @@ std::string material_fixes(const LiggghtsMaterial& mat, bool friction_only) {
                          g(mat.poisson_ratio));
         s += fmt::format("fix mat_e all property/global coefficientRestitution {}\n",
                          pair_matrix(mat.restitution, mat.restitution));
-        s += fmt::format("fix mat_c all property/global rollingStiffness scalar {}\n",
-                         g(mat.rolling_stiffness));
+        if (rolling)
+            s += fmt::format("fix mat_c all property/global rollingStiffness scalar {}\n",
+                             g(mat.rolling_stiffness));
     }
     s += fmt::format("fix mat_mu all property/global coefficientFriction {}\n",
                      pair_matrix(mat.grain_grain.friction, mat.grain_object.friction));
+    if (!rolling) return s;
     s += fmt::format(
         "fix mat_rmu all property/global coefficientRollingFriction {}\n",
         pair_matrix(mat.grain_grain.rolling_friction, mat.grain_object.rolling_friction));
@@ -192,6 +202,9 @@ std::string header(const Scene& scene, const DeckPlan& p, const LiggghtsMaterial
         "#     it); Jiang's twisting cap is 0.65 mu chi r*|Fn| and his twisting stiffness\n"
         "#     0.5 (chi r*)^2 k_t, about 2.3x that spring. Keep this in mind wherever results\n"
         "#     are compared.\n"
+        "#   The scene's [contact]: rolling = \"{}\" (\"none\": no rolling_friction below),\n"
+        "#     tangential = \"{}\"; LIGGGHTS runs its own integration of the tangential spring,\n"
+        "#     which conepen runs for tangential = \"liggghts\".\n"
         "#   Preparation: mu_gg = {}, chi = {} while the bed settles, then the values above.\n"
         "#\n"
         "# Bed: {} grains; diameters by number:",
@@ -199,6 +212,7 @@ std::string header(const Scene& scene, const DeckPlan& p, const LiggghtsMaterial
         g(m.friction_grain_grain), g(m.friction_object_grain), g(m.rolling_chi),
         g(fin.grain_grain.rolling_friction), g(fin.rolling_stiffness),
         g(fin.grain_grain.rolling_damping), g(fin.grain_object.rolling_damping),
+        rolling_name(scene.contact.rolling), tangential_name(scene.contact.tangential),
         g(scene.bed.preparation.friction), g(scene.bed.preparation.rolling_chi), p.grains);
     const auto d = scene.scaled_diameters();
     for (std::size_t i = 0; i < d.size(); ++i)
@@ -239,21 +253,22 @@ std::string liggghts_input_script(const Scene& scene, const DeckOptions& o, cons
                      g(b.width), g(b.depth), g(p.box_height));
     s += fmt::format("neighbor {} bin\nneigh_modify delay 0\n\n", g(p.skin));
     s += "# Materials for the preparation (lower friction); restored below.\n";
-    s += material_fixes(prep, false);
-    s += "\npair_style gran model hertz tangential history rolling_friction epsd3 "
-         "torsionTorque on\npair_coeff * *\n";
+    s += material_fixes(prep, false, rolls(scene));
+    s += fmt::format("\npair_style gran {}{}\npair_coeff * *\n", model(scene),
+                     rolls(scene) ? " torsionTorque on" : "");
     s += fmt::format("timestep {}\n\n", g(p.dt));
-    s += fmt::format("fix floor all wall/gran {} primitive type 1 zplane 0.0\n", kModel);
+    const std::string wall_model = model(scene);
+    s += fmt::format("fix floor all wall/gran {} primitive type 1 zplane 0.0\n", wall_model);
     if (!b.periodic_x)
         s += fmt::format(
             "fix wall_x0 all wall/gran {0} primitive type 1 xplane 0.0\n"
             "fix wall_x1 all wall/gran {0} primitive type 1 xplane {1}\n",
-            kModel, g(b.width));
+            wall_model, g(b.width));
     if (!b.periodic_y)
         s += fmt::format(
             "fix wall_y0 all wall/gran {0} primitive type 1 yplane 0.0\n"
             "fix wall_y1 all wall/gran {0} primitive type 1 yplane {1}\n",
-            kModel, g(b.depth));
+            wall_model, g(b.depth));
 
     const auto d = scene.scaled_diameters();
     s += "\n# Size mix by number.\n";
@@ -288,7 +303,7 @@ std::string liggghts_input_script(const Scene& scene, const DeckOptions& o, cons
     const double ke = b.preparation.kinetic_energy_per_grain;
     s += settle_loop("settle", p.check_steps, p.max_settle_checks, ke);
     s += "\n# The scene's own friction and rolling resistance from here on.\n";
-    s += material_fixes(fin, true);
+    s += material_fixes(fin, true, rolls(scene));
     s += fmt::format("run {}\n", p.relax_steps);
     s += settle_loop("relax", p.check_steps, p.max_settle_checks, ke);
     s += "variable zs_now equal 2.0*xcm(all,z)\nvariable zs equal ${zs_now}\n"
@@ -306,7 +321,7 @@ std::string liggghts_input_script(const Scene& scene, const DeckOptions& o, cons
         "fix cone all mesh/surface/stress file cone.stl type 2 move {0} {1} ${{tip0}} "
         "reference_point {0} {1} ${{tip0}}\n",
         g(cx), g(cy));
-    s += fmt::format("fix cone_wall all wall/gran {} mesh n_meshes 1 meshes cone\n", kModel);
+    s += fmt::format("fix cone_wall all wall/gran {} mesh n_meshes 1 meshes cone\n", wall_model);
     s += fmt::format("fix cone_move all move/mesh mesh cone linear 0.0 0.0 {}\n", g(-c.speed));
     s += fmt::format("variable time equal {}*step\n", g(p.dt));
     s += fmt::format("variable tip_z equal ${{tip0}}-{}*step\n", g(per_step));

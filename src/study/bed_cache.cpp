@@ -22,7 +22,8 @@ std::uint64_t fnv1a(const std::string& s) {
 namespace {
 
 // What the deposition depends on: the grains, their E, nu, e and density, the box, the
-// preparation protocol, dt, seed and skin (not mu_gg, mu_og or chi: dem::deposit_bed).
+// preparation protocol, dt, seed, skin and contact laws (not mu_gg, mu_og or chi:
+// dem::deposit_bed).
 std::string deposit_key_text(const Scene& sc, double dt) {
     const MaterialSpec& m = sc.material;
     const BedSpec& b = sc.bed;
@@ -36,7 +37,9 @@ std::string deposit_key_text(const Scene& sc, double dt) {
     k += fmt::format("{:.17g}|{:.17g}|{:.17g}|{:.17g}|", b.preparation.friction,
                      b.preparation.rolling_chi, b.preparation.kinetic_energy_per_grain,
                      b.preparation.max_time);
-    k += fmt::format("{:.17g}|{}|{:.17g}", dt, sc.numerics.seed, sc.numerics.skin);
+    k += fmt::format("{:.17g}|{}|{:.17g}|", dt, sc.numerics.seed, sc.numerics.skin);
+    k += fmt::format("{}|{}", rolling_name(sc.contact.rolling),
+                     tangential_name(sc.contact.tangential));
     return k;
 }
 

@@ -1,6 +1,6 @@
 // contact_kernel.hpp: the laws of a PairMaterial row put together. The force on grain i is
-// F_n n + F_t and the lever arms give the torques -r n x F_t; a pair with chi = 0 does no
-// rolling work at all (the rolling and twisting torques are exactly zero, its rolling history
+// F_n n + F_t and the lever arms give the torques -(r - delta/2) n x F_t; a pair with chi = 0 does
+// no rolling work at all (the rolling and twisting torques are exactly zero, its rolling history
 // stays zero, and nothing on the way is a NaN or a division by zero), while the same contact
 // with chi > 0 gets Jiang's moment on top of the same force.
 #include "dem/contact/contact_kernel.hpp"
@@ -59,10 +59,11 @@ TEST(ContactKernel, ForceIsNormalPlusTangentialAndTorquesAreLeverArmsTimesIt) {
         const double scale = norm(r.force_i);
         EXPECT_NEAR(dot(ft, k.g.normal), 0.0, 1e-14 * scale);
         EXPECT_LE(norm(ft), m.tangential.friction * std::abs(r.normal_force) * (1 + 1e-12));
-        const Vec3 lever = -k.g.r_i * cross(k.g.normal, ft);
+        // The lever arms reach the middle of the overlap: r - delta_n / 2.
+        const double c_i = k.g.r_i - 0.5 * k.g.overlap, c_j = k.g.r_j - 0.5 * k.g.overlap;
+        const Vec3 lever = -c_i * cross(k.g.normal, ft);
         EXPECT_NEAR(norm(r.torque_i - lever), 0.0, 1e-14 * k.g.r_i * scale);
-        EXPECT_NEAR(norm(r.torque_j - (k.g.r_j / k.g.r_i) * r.torque_i), 0.0,
-                    1e-14 * k.g.r_i * scale);
+        EXPECT_NEAR(norm(r.torque_j - (c_j / c_i) * r.torque_i), 0.0, 1e-14 * k.g.r_i * scale);
     }
 }
 
@@ -82,7 +83,8 @@ TEST(ContactKernel, ChiZeroContactDoesNoRollingWorkAndRaisesNoNaN) {
         const ContactResult r = evaluate_out_of_line(k, none, h, 1e-6);
         ASSERT_FALSE(std::fetestexcept(FE_INVALID | FE_DIVBYZERO))
             << "a NaN or a division by zero in a chi = 0 contact";
-        const ContactResult plain = evaluate_contact<false>(k.g, k.mo, none, h_plain, 1e-6);
+        const ContactResult plain =
+            evaluate_contact<RollingLaw::none>(k.g, k.mo, none, h_plain, 1e-6);
         ASSERT_TRUE(same_bits(r.torque_i, plain.torque_i));
         ASSERT_TRUE(same_bits(r.torque_j, plain.torque_j));
         ASSERT_TRUE(same_bits(r.force_i, plain.force_i));

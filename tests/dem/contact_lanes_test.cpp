@@ -46,6 +46,7 @@ std::vector<Case> random_cases(std::size_t n, unsigned seed) {
         k.g.r_eff = ri * rj / (ri + rj);
         const double mi = 2500 * 4.18879 * ri * ri * ri, mj = 2500 * 4.18879 * rj * rj * rj;
         k.g.sqrt_m_eff = std::sqrt(mi * mj / (mi + mj));
+        k.g.rolling_inertia = epsd3_pair_inertia(mi * ri * ri, mj * rj * rj);
         k.mo = {vec(0.5), vec(0.5), vec(300.0), vec(300.0)};
         const int kind = static_cast<int>(c % 3);
         if (kind == 1) k.h = {vec(1e-6), vec(1e-4), 1e-4 * u(rng)};
@@ -61,19 +62,23 @@ void fill_lanes(ContactLanes& L, const std::vector<Case>& cases) {
     L.reserve(n);
     for (std::size_t c = 0; c < n; ++c) {
         const Case& k = cases[c];
-        const double in[] = {k.d.x,          k.d.y,          k.d.z,          norm2(k.d),
-                             k.g.r_i,        k.g.r_j,        k.g.r_eff,      k.g.sqrt_m_eff,
-                             k.mo.v_i.x,     k.mo.v_i.y,     k.mo.v_i.z,     k.mo.v_j.x,
-                             k.mo.v_j.y,     k.mo.v_j.z,     k.mo.omega_i.x, k.mo.omega_i.y,
-                             k.mo.omega_i.z, k.mo.omega_j.x, k.mo.omega_j.y, k.mo.omega_j.z,
-                             k.h.shear.x,    k.h.shear.y,    k.h.shear.z,    k.h.roll.x,
-                             k.h.roll.y,     k.h.roll.z,     k.h.twist};
+        const double in[] = {
+            k.d.x,          k.d.y,          k.d.z,          norm2(k.d),          k.g.r_i,
+            k.g.r_j,        k.g.r_eff,      k.g.sqrt_m_eff, k.g.rolling_inertia, k.mo.v_i.x,
+            k.mo.v_i.y,     k.mo.v_i.z,     k.mo.v_j.x,     k.mo.v_j.y,          k.mo.v_j.z,
+            k.mo.omega_i.x, k.mo.omega_i.y, k.mo.omega_i.z, k.mo.omega_j.x,      k.mo.omega_j.y,
+            k.mo.omega_j.z, k.h.shear.x,    k.h.shear.y,    k.h.shear.z,         k.h.roll.x,
+            k.h.roll.y,     k.h.roll.z,     k.h.twist};
         for (int f = 0; f <= F::twist; ++f) L[static_cast<F::Field>(f)][c] = in[f];
     }
 }
 
-void check_lanes_match_scalar(bool rolling) {
-    const PairMaterial m = make_pair_material(1e9, 0.25, 1e9, 0.25, 0.9, 0.8, rolling ? 0.6 : 0);
+void check_lanes_match_scalar(RollingLaw law, bool liggghts_tangential = false) {
+    const bool rolling = law != RollingLaw::none;
+    const LawChoice laws{rolling ? law : RollingLaw::jiang, liggghts_tangential};
+    const PairMaterial m =
+        make_pair_material(1e9, 0.25, 1e9, 0.25, 0.9, 0.8, rolling ? 0.6 : 0, laws);
+    ASSERT_EQ(m.rolling_law, law);
     const double dt = 1e-5;
     const std::size_t n = 301;  // not a multiple of any vector width
     const std::vector<Case> cases = random_cases(n, rolling ? 7 : 8);
@@ -108,8 +113,18 @@ void check_lanes_match_scalar(bool rolling) {
     EXPECT_GE(sliding, 50);
 }
 
-TEST(ContactLanes, GiveTheBitsOfTheScalarLawWithRolling) { check_lanes_match_scalar(true); }
-TEST(ContactLanes, GiveTheBitsOfTheScalarLawWithoutRolling) { check_lanes_match_scalar(false); }
+TEST(ContactLanes, GiveTheBitsOfTheScalarLawWithJiangRolling) {
+    check_lanes_match_scalar(RollingLaw::jiang);
+}
+TEST(ContactLanes, GiveTheBitsOfTheScalarLawWithEpsd3Rolling) {
+    check_lanes_match_scalar(RollingLaw::epsd3);
+}
+TEST(ContactLanes, GiveTheBitsOfTheScalarLawWithoutRolling) {
+    check_lanes_match_scalar(RollingLaw::none);
+}
+TEST(ContactLanes, GiveTheBitsOfTheScalarLawWithLiggghtsTangentialIntegration) {
+    check_lanes_match_scalar(RollingLaw::epsd3, true);
+}
 
 // A chi = 0 row in lanes: no rolling code runs, so the rolling and twisting histories stay
 // exactly zero and the floating-point flags show no NaN made and no division by zero, even

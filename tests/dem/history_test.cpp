@@ -23,7 +23,7 @@ System settled_bed(int n, double width, int threads = 1) {
     m.chi = 0.3;
     System s = testing::make_system(m, width, width);
     s.materials.floor.tangential.friction = 0.0;
-    s.materials.floor.rolling.chi = 0.0;
+    s.materials.floor.rolling_law = RollingLaw::none;
     s.gravity = {0, 0, -9.81};
     s.threads = threads;
     insert_lattice(s, {1.7e-3, 2.0e-3, 2.3e-3}, {0.25, 0.5, 0.25}, n, 5);

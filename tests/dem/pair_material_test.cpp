@@ -18,9 +18,10 @@ TEST(PairMaterial, RowComposesTheParametersOfEachLaw) {
     EXPECT_EQ(m.tangential.effective_shear, t.effective_shear);
     EXPECT_EQ(m.tangential.damping, t.damping);
     EXPECT_EQ(m.tangential.friction, 0.3);
-    EXPECT_EQ(m.rolling.chi, 0.6);
-    EXPECT_TRUE(m.rolling.resists());
-    EXPECT_FALSE(make_pair_material(1e9, 0.25, 1e9, 0.25, 0.9, 0.3, 0.0).rolling.resists());
+    EXPECT_EQ(m.jiang.chi, 0.6);
+    EXPECT_EQ(m.rolling_law, RollingLaw::jiang);
+    EXPECT_EQ(make_pair_material(1e9, 0.25, 1e9, 0.25, 0.9, 0.3, 0.0).rolling_law,
+              RollingLaw::none);
 }
 
 }  // namespace

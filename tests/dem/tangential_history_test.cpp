@@ -111,5 +111,50 @@ TEST(TangentialHistory, SpringStaysInTheTangentPlaneWhenTheNormalRotates) {
     EXPECT_EQ(norm2(zero), 0.0);
 }
 
+TEST(TangentialHistory, LiggghtsProjectsWithoutRestoringTheLength) {
+    TangentialHistoryParams p = make_tangential_history_params(kE, kNu, kE, kNu, 0.9, 1e3);
+    p.liggghts = true;
+    const Vec3 n{std::sin(0.3), 0, std::cos(0.3)};
+    const Vec3 old_spring{2e-7, 1e-7, 0};
+    Vec3 shear = old_spring;
+    tangential_force(p, patch(), shear, n, {}, 1.0, kDt);
+    const Vec3 projected = old_spring - dot(old_spring, n) * n;
+    EXPECT_NEAR(norm(shear - projected), 0.0, kRel * norm(old_spring));
+    ASSERT_LT(norm(projected), 0.99 * norm(old_spring)) << "the rotation must shorten it";
+}
+
+TEST(TangentialHistory, LiggghtsCapsTheSpringAloneAndDropsTheDashpotWhileSliding) {
+    TangentialHistoryParams p = make_tangential_history_params(kE, kNu, kE, kNu, 0.9, 0.5);
+    p.liggghts = true;
+    const ContactPatch pa = patch();
+    const double kt = 8.0 * p.effective_shear * pa.radius;
+    const double gamma_t = p.damping * pa.damping_scale;
+    const double fn = 1e-2, cap = 0.5 * fn;
+    const Vec3 v_t{0.1, 0, 0};
+    // Sticking: the spring alone is below the cap, spring plus dashpot above it. LIGGGHTS
+    // keeps both (the force exceeds mu |F_n|); conepen's own integration caps the sum.
+    const double spring_len = 0.9 * cap / kt;
+    ASSERT_GT(kt * spring_len + gamma_t * norm(v_t), cap) << "the dashpot must cross the cap";
+    Vec3 shear{spring_len - kDt * v_t.x, 0, 0};  // spring and dashpot both along -x
+    Vec3 want_shear = shear + kDt * v_t;
+    TangentialContact c = tangential_force(p, pa, shear, kN, v_t, fn, kDt);
+    const Vec3 want = -kt * want_shear - gamma_t * v_t;
+    EXPECT_NEAR(norm(c.force - want), 0.0, kRel * norm(want));
+    EXPECT_GT(norm(c.force), cap);
+    EXPECT_NEAR(norm(shear - want_shear), 0.0, kRel * norm(want_shear));
+    TangentialHistoryParams own = p;
+    own.liggghts = false;
+    Vec3 own_shear{spring_len - kDt * v_t.x, 0, 0};
+    EXPECT_NEAR(norm(tangential_force(own, pa, own_shear, kN, v_t, fn, kDt).force), cap,
+                kRel * cap);
+    // Sliding: the spring beyond the cap is set back to it and the force is the spring's.
+    Vec3 far{3.0 * cap / kt, -1.0 * cap / kt, 0};
+    const Vec3 trial = -kt * (far + kDt * v_t);
+    c = tangential_force(p, pa, far, kN, v_t, fn, kDt);
+    EXPECT_NEAR(norm(c.force), cap, kRel * cap);
+    EXPECT_NEAR(norm(c.force - (cap / norm(trial)) * trial), 0.0, kRel * cap);
+    EXPECT_NEAR(norm(far + (1.0 / kt) * c.force), 0.0, kRel * norm(far));
+}
+
 }  // namespace
 }  // namespace conepen::dem

@@ -1,8 +1,13 @@
 // One contact, all laws of its PairMaterial row together: the normal law (Hertz), the
-// tangential spring with its Coulomb cap and, for a row with chi > 0, Jiang's rolling and
-// twisting resistance. Pure function: geometry, velocities and material in; force, torques and
-// the updated history out. Used for grain-grain, grain-floor and grain-cone contacts alike
-// (a wall is a body of infinite radius and mass moving at a prescribed velocity).
+// tangential spring with its Coulomb cap and the row's rolling law (Jiang's rolling and
+// twisting resistance, or LIGGGHTS's epsd3, or none). Pure function: geometry, velocities and
+// material in; force, torques and the updated history out. Used for grain-grain, grain-floor
+// and grain-cone contacts alike (a wall is a body of infinite radius and mass moving at a
+// prescribed velocity).
+//
+// The contact point lies in the middle of the overlap, at r - delta_n / 2 from a grain's
+// centre (as in LIGGGHTS 3.8, src/surface_model_default.h, for pairs and walls alike): that is
+// the lever arm of the tangential force and of the rotation in the contact point's velocity.
 #pragma once
 
 #include "dem/contact/contact_history.hpp"
@@ -13,12 +18,13 @@
 namespace conepen::dem {
 
 struct ContactGeometry {
-    Vec3 normal;        // unit normal from body j to grain i
-    double overlap;     // delta_n > 0 [m]
-    double r_i;         // lever arm of grain i (its radius) [m]
-    double r_j;         // lever arm of body j (0 for a wall) [m]
-    double r_eff;       // R* [m]
-    double sqrt_m_eff;  // sqrt(m*) [kg^1/2]
+    Vec3 normal;                 // unit normal from body j to grain i
+    double overlap;              // delta_n > 0 [m]
+    double r_i;                  // radius of grain i [m]
+    double r_j;                  // radius of body j (0 for a wall: no lever arm) [m]
+    double r_eff;                // R* [m]
+    double sqrt_m_eff;           // sqrt(m*) [kg^1/2]
+    double rolling_inertia = 0;  // I_r of epsd3_rolling.hpp [kg m^2]; read by epsd3 only
 };
 
 struct ContactMotion {
@@ -33,17 +39,20 @@ struct ContactResult {
     double normal_force;  // F_n along the normal [N]
 };
 
-// kRolling: whether the rolling law runs; true only for m.rolling.resists() (the overload
-// below chooses). A loop over many contacts of one row takes the template, so that the choice
-// is made once, outside the loop (contact_lanes.cpp).
-template <bool kRolling>
+// kLaw: the row's rolling law, m.rolling_law (the overload below chooses). A loop over many
+// contacts of one row takes the template, so that the choice is made once, outside the loop
+// (contact_lanes.cpp).
+template <RollingLaw kLaw>
 [[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactGeometry& g,
                                                              const ContactMotion& v,
                                                              const PairMaterial& m,
                                                              ContactHistory& hist, double dt) {
     const Vec3& n = g.normal;
-    // Velocity of i's contact point relative to j's: v_i - v_j - (r_i w_i + r_j w_j) x n.
-    const Vec3 w_lever = g.r_i * v.omega_i + g.r_j * v.omega_j;
+    // Velocity of i's contact point relative to j's: v_i - v_j - (c_i w_i + c_j w_j) x n, with
+    // the lever arms c = r - delta_n / 2 (none on a wall's side).
+    const double c_i = g.r_i - 0.5 * g.overlap;
+    const double c_j = g.r_j > 0.0 ? g.r_j - 0.5 * g.overlap : 0.0;
+    const Vec3 w_lever = c_i * v.omega_i + c_j * v.omega_j;
     const Vec3 v_rel = v.v_i - v.v_j - cross(w_lever, n);
     const double v_n = dot(v_rel, n);
     const Vec3 v_t = v_rel - v_n * n;
@@ -57,28 +66,43 @@ template <bool kRolling>
     r.normal_force = nc.force;
     r.force_i = nc.force * n + tc.force;
     const Vec3 nxft = cross(n, tc.force);
-    r.torque_i = -g.r_i * nxft;
-    r.torque_j = -g.r_j * nxft;
-    if constexpr (kRolling) {
+    r.torque_i = -c_i * nxft;
+    r.torque_j = -c_j * nxft;
+    if constexpr (kLaw == RollingLaw::jiang) {
         const RollingLoad load{fn_abs,     m.tangential.friction, nc.stiffness,
                                nc.damping, tc.stiffness,          tc.damping};
         const Vec3 mr =
-            rolling_twisting_moment(m.rolling, g.r_eff, hist, n, v.omega_i - v.omega_j, load, dt);
+            rolling_twisting_moment(m.jiang, g.r_eff, hist, n, v.omega_i - v.omega_j, load, dt);
+        r.torque_i += mr;
+        r.torque_j -= mr;
+    } else if constexpr (kLaw == RollingLaw::epsd3) {
+        const Epsd3Load load{fn_abs, nc.stiffness, g.rolling_inertia};
+        // On a wall LIGGGHTS hands epsd3 the rotation c_i omega_i / |x_i - contact point|,
+        // c_i = r_i - delta_n / 2 against a distance r_i - delta_n (epsd3_rolling.hpp).
+        const double wall_rate = g.r_j > 0.0 ? 1.0 : c_i / (g.r_i - g.overlap);
+        const Vec3 w_rel = wall_rate * (v.omega_i - v.omega_j);
+        const Vec3 mr = epsd3_moment(m.epsd3, g.r_eff, hist, n, w_rel, load, dt);
         r.torque_i += mr;
         r.torque_j -= mr;
     }
     return r;
 }
 
-// One contact: the rolling law runs only where the row's chi is above zero, so a chi = 0
-// contact computes no rolling terms (none to throw away) and its rolling and twisting
-// histories stay zero.
+// One contact: the rolling law runs only where the row has one, so a chi = 0 contact computes
+// no rolling terms (none to throw away) and its rolling and twisting histories stay zero.
 [[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactGeometry& g,
                                                              const ContactMotion& v,
                                                              const PairMaterial& m,
                                                              ContactHistory& hist, double dt) {
-    return m.rolling.resists() ? evaluate_contact<true>(g, v, m, hist, dt)
-                               : evaluate_contact<false>(g, v, m, hist, dt);
+    switch (m.rolling_law) {
+        case RollingLaw::jiang:
+            return evaluate_contact<RollingLaw::jiang>(g, v, m, hist, dt);
+        case RollingLaw::epsd3:
+            return evaluate_contact<RollingLaw::epsd3>(g, v, m, hist, dt);
+        case RollingLaw::none:
+            break;
+    }
+    return evaluate_contact<RollingLaw::none>(g, v, m, hist, dt);
 }
 
 }  // namespace conepen::dem

@@ -7,8 +7,11 @@
 //   delta_t <- delta_t rotated into the current tangent plane (length kept), += v_t dt [m];
 //   F_t = -k_t delta_t - gamma_t v_t [N];  if |F_t| > mu |F_n|: F_t <- mu |F_n| F_t / |F_t|
 //   and the spring is rescaled so that -k_t delta_t - gamma_t v_t equals the capped force.
-// LIGGGHTS 3.8 itself (tangential_model_history.h) projects without restoring the length and
-// caps the spring alone, adding the dashpot only while the contact sticks.
+// LIGGGHTS 3.8 itself (src/tangential_model_history.h) integrates the same law in another way,
+// which TangentialHistoryParams::liggghts selects (scene key [contact] tangential = "liggghts"):
+//   delta_t <- its tangential part (length not restored), += v_t dt;
+//   F_s = -k_t delta_t;  if |F_s| > mu |F_n|: F_t = mu |F_n| F_s / |F_s|, delta_t = -F_t / k_t
+//   (no dashpot while sliding); else F_t = F_s - gamma_t v_t (which may exceed mu |F_n|).
 #pragma once
 
 #include <cmath>
@@ -22,6 +25,7 @@ struct TangentialHistoryParams {
     double effective_shear = 0;  // G* [Pa]
     double damping = 0;          // -2 sqrt(5/6) beta sqrt(8 G*), so gamma_t = damping s [Pa^1/2]
     double friction = 0;         // mu, the Coulomb cap |F_t| <= mu |F_n| [-]
+    bool liggghts = false;       // LIGGGHTS 3.8's integration (see the top of this file)
 };
 
 // Young's moduli E1, E2 [Pa], Poisson ratios nu1, nu2 [-], restitution e [-], friction mu [-].
@@ -42,14 +46,15 @@ inline TangentialHistoryParams make_tangential_history_params(double E1, double 
 // normal h is left as it is (eps = 0 or 1: factor 1). Branch-free (selects, no jumps), so that
 // a loop over contacts runs in SIMD lanes (contact_lanes.hpp); every lane computes both forms
 // and keeps one, which gives the same bits as choosing first.
-inline void rotate_into_tangent_plane(Vec3& h, const Vec3& n) {
+inline void rotate_into_tangent_plane(Vec3& h, const Vec3& n, bool keep_length = true) {
     const double before = norm2(h);
     const double hn = dot(h, n);
     h -= hn * n;
     const double eps = before > 0.0 ? hn * hn / before : 0.0;
     const double series = 1.0 + eps * (0.5 + 0.375 * eps);
     const double exact = 1.0 / std::sqrt(1.0 - eps);
-    h *= eps < 1e-4 ? series : (eps < 1.0 ? exact : 1.0);
+    const double scale = eps < 1e-4 ? series : (eps < 1.0 ? exact : 1.0);
+    h *= keep_length ? scale : 1.0;
 }
 
 // What the tangential law gives a contact: the force and the two coefficients that the
@@ -60,21 +65,26 @@ struct TangentialContact {
     double damping;    // gamma_t [kg/s]
 };
 
-// shear: the spring delta_t [m], updated; n: unit normal; v_t: tangential relative velocity of
-// i's contact point [m/s]; fn_abs: |F_n| [N]; dt [s]. Branch-free like rotate_into_tangent_plane.
+// shear: the spring delta_t [m], updated (the part of it in the plane of n: both integrations
+// add v_t, which lies in that plane, after the projection); n: unit normal; v_t: tangential
+// relative velocity of i's contact point [m/s]; fn_abs: |F_n| [N]; dt [s]. Branch-free like
+// rotate_into_tangent_plane.
 inline TangentialContact tangential_force(const TangentialHistoryParams& p,
                                           const ContactPatch& patch, Vec3& shear, const Vec3& n,
                                           const Vec3& v_t, double fn_abs, double dt) {
     const double kt = 8.0 * p.effective_shear * patch.radius;
     const double gamma_t = p.damping * patch.damping_scale;
-    rotate_into_tangent_plane(shear, n);
+    rotate_into_tangent_plane(shear, n, !p.liggghts);
     shear += dt * v_t;
-    Vec3 ft = -kt * shear - gamma_t * v_t;
+    // The capped part: spring and dashpot (conepen), or the spring alone (LIGGGHTS).
+    const double gamma_capped = p.liggghts ? 0.0 : gamma_t;
+    const Vec3 capped = -kt * shear - gamma_capped * v_t;
     const double cap = p.friction * fn_abs;
-    const double ft2 = norm2(ft);
-    const bool sliding = ft2 > cap * cap;  // implies ft2 > 0
-    ft *= sliding ? cap / std::sqrt(ft2) : 1.0;
-    const Vec3 at_cap = (-1.0 / kt) * (ft + gamma_t * v_t);
+    const double c2 = norm2(capped);
+    const bool sliding = c2 > cap * cap;  // implies c2 > 0
+    const Vec3 sticking = -kt * shear - gamma_t * v_t;
+    const Vec3 ft = select(sliding, (sliding ? cap / std::sqrt(c2) : 1.0) * capped, sticking);
+    const Vec3 at_cap = (-1.0 / kt) * (ft + gamma_capped * v_t);
     shear = select(sliding, at_cap, shear);
     return {ft, kt, gamma_t};
 }
