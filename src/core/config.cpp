@@ -334,6 +334,17 @@ std::vector<std::string> ConfigTable::string_array(std::string_view key, size_t 
     return out;
 }
 
+std::string ConfigTable::path_or_empty(std::string_view key) const {
+    const std::string rel = string_or(key, "");
+    if (rel.empty()) {
+        if (has(key)) throw error(key, "empty path", "a file name");
+        return rel;
+    }
+    if (fs::path(rel).is_absolute()) return fs::path(rel).lexically_normal().string();
+    const toml::node* n = table_->get(key);
+    return (fs::path(node_file(*n, file_)).parent_path() / rel).lexically_normal().string();
+}
+
 std::string ConfigTable::choice_or(std::string_view key, const std::vector<std::string>& choices,
                                    std::string fallback) const {
     std::string v = string_or(key, fallback);

@@ -88,6 +88,10 @@ class ConfigTable {
     std::vector<std::string> string_array(std::string_view key, size_t min_len,
                                           size_t max_len) const;
     std::string string_or(std::string_view key, std::string fallback) const;
+    // A string naming a file, resolved as `from` is (core/config.cpp, included_path): an
+    // absolute path as it is, a relative one against the folder of the file that writes the
+    // key. Empty when the key is absent.
+    std::string path_or_empty(std::string_view key) const;
     // A string that must be one of `choices`.
     std::string choice_or(std::string_view key, const std::vector<std::string>& choices,
                           std::string fallback) const;

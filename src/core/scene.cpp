@@ -54,6 +54,10 @@ std::vector<double> Scene::scaled_diameters() const {
 
 double Scene::mean_diameter() const { return conepen::mean_diameter(material, bed.grain_scale); }
 
+std::array<double, 2> Scene::cone_axis() const {
+    return intruder.axis.value_or(std::array<double, 2>{0.5 * bed.width, 0.5 * bed.depth});
+}
+
 std::vector<double> window_frame_depths(const Scene& sc, double final_depth) {
     const int n = sc.outputs.window_frames;
     const double travel = sc.outputs.window_travel > 0
@@ -135,6 +139,10 @@ IntruderSpec intruder_from_table(const ConfigTable& t) {
     c.start_gap = t.quantity_or("start_gap", dim::length, Range::non_negative(), 0.0);
     c.margin = t.quantity_or("margin", dim::length, Range::non_negative(), 0.0);
     c.stop_depth = t.optional_quantity("stop_depth", dim::length, Range::positive());
+    if (t.has("axis")) {
+        const auto a = t.quantity_array("axis", dim::length, Range::non_negative(), 2, 2);
+        c.axis = std::array<double, 2>{a[0], a[1]};
+    }
     if (c.stop_depth && t.has("margin"))
         throw t.error("margin", "contradictory settings: both stop_depth and margin are given",
                       "either stop_depth or margin");
@@ -157,6 +165,7 @@ BedSpec bed_from_table(const ConfigTable& t) {
         if (t.has(key) && !t.boolean_or(key, true))
             throw t.error(key, "the engine has no side walls: the box is periodic in x and y",
                           "true");
+    b.grains = t.path_or_empty("grains");
     if (auto p = t.optional_table("preparation")) {
         b.preparation.friction =
             p->quantity_or("friction", dim::none, Range::non_negative(), b.preparation.friction);
@@ -335,6 +344,12 @@ Scene scene_from_table(const ConfigTable& t) {
                                          "{:g} m x {:g} m",
                                          span, s.bed.width, s.bed.depth),
                              fmt::format("R < {:g} m", 0.5 * std::min(s.bed.width, s.bed.depth)));
+        if (const auto& a = s.intruder.axis;
+            a && ((*a)[0] >= s.bed.width || (*a)[1] >= s.bed.depth))
+            throw cone.error(
+                "axis",
+                fmt::format("the cone's axis ({:g}, {:g}) m is outside the box", (*a)[0], (*a)[1]),
+                fmt::format("[0, {:g}) m x [0, {:g}) m", s.bed.width, s.bed.depth));
         if (s.intruder.final_depth() >= s.bed.height)
             throw cone.error(s.intruder.stop_depth ? "stop_depth" : "radius",
                              fmt::format("final tip depth {:g} m reaches the floor (bed height "

@@ -4,10 +4,11 @@
 //   name, kind                      kind = "penetration" | "bed" (a bed alone) | "sandpile"
 //   [material]  from = "../materials/B.toml" + overrides   (Table 1 of the paper)
 //   [bed]       width, depth, height (settled bed), packing_fraction, grain_scale, ...
-//               (periodic_x/y may only be true: the engine has no side walls);
+//               (periodic_x/y may only be true: the engine has no side walls); grains = a
+//               LIGGGHTS dump or conepen run file to start from instead of preparing a bed;
 //               kind = "sandpile": grain_scale only (the box is sized by [sandpile])
 //   [bed.preparation]  friction, rolling_chi, kinetic_energy_per_grain, max_time
-//   [intruder]  from = "../cones/cone45.toml" + speed, start_gap, margin, shaft_height
+//   [intruder]  from = "../cones/cone45.toml" + speed, start_gap, margin, shaft_height, axis
 //   [sandpile]  kind = "sandpile" only (dem/sandpile.hpp): grains, pour_rate (grains per
 //               sqrt(d/g), a bare number), drop_height, inlet_radius, box_width (or phi_min to
 //               derive it), kinetic_energy_per_grain, max_settle_time
@@ -20,6 +21,7 @@
 // friction (the paper sets the floor "to the same parameters as the particles").
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -76,6 +78,9 @@ struct BedSpec {
     double grain_scale = 1.0;         // coarse graining: diameters multiplied by this [-]
     bool periodic_x = true, periodic_y = true;
     PreparationSpec preparation;
+    // A given bed (study/given_bed.hpp): a LIGGGHTS text dump or a conepen run file, resolved
+    // against the scene file's folder; empty: the bed is prepared (dem/scene_setup.hpp).
+    std::string grains;
 };
 
 struct IntruderSpec {
@@ -85,7 +90,9 @@ struct IntruderSpec {
     double start_gap = 0.0;            // tip starts this far above the surface [m]
     double margin = 0.0;               // push on past base burial by this depth [m]
     std::optional<double> stop_depth;  // explicit final z_p [m], replaces burial+margin
-    double final_depth() const;        // stop_depth, else z_b + margin [m]
+    // The cone's vertical axis (x, y) in the box [m]; absent: the box centre (Scene::cone_axis).
+    std::optional<std::array<double, 2>> axis;
+    double final_depth() const;  // stop_depth, else z_b + margin [m]
 };
 
 // A poured sandpile (kind = "sandpile"), resolved: every derived default filled in.
@@ -167,6 +174,8 @@ struct Scene {
     std::vector<double> scaled_diameters() const;
     // Their number mean [m].
     double mean_diameter() const;
+    // The cone's axis (x, y) [m]: intruder.axis, else the centre of the box.
+    std::array<double, 2> cone_axis() const;
 };
 
 // The depths z_p of the window frames of a push that ends at final_depth [m]: window_frames of

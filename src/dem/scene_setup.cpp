@@ -39,8 +39,8 @@ System system_for_scene(const Scene& sc, int threads) {
     s.threads = threads;
     s.max_overlap_ratio = sc.numerics.max_overlap;
     s.cone.shape = sc.intruder.shape;
-    s.cone.axis_x = 0.5 * s.box.lx;
-    s.cone.axis_y = 0.5 * s.box.ly;
+    s.cone.axis_x = sc.cone_axis()[0];
+    s.cone.axis_y = sc.cone_axis()[1];
     s.cone.velocity = {0, 0, -sc.intruder.speed};
     s.cone.active = false;
     return s;

@@ -8,16 +8,19 @@
 // Lower preparation friction gives a denser bed; the measured bulk packing fraction (between
 // 2 d_mean above the floor and 2 d_mean below the surface) is reported, not assumed.
 //
-// Penetration protocol: the cone axis stands at the centre of the box; the tip starts
-// start_gap above the free surface z_s, and at least above the highest grain under the cone,
-// and moves down at the scene's speed until z_p = z_s - z_tip reaches the final depth.
+// Penetration protocol: the cone axis stands at the scene's intruder.axis (by default the
+// centre of the box); the tip starts start_gap above the free surface z_s there, and at least
+// above the highest grain under the cone, and moves down at the scene's speed until
+// z_p = z_s - z_tip reaches the final depth.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
+#include "core/grains_source.hpp"
 #include "core/scene.hpp"
 #include "dem/bed.hpp"
 #include "dem/energy_watch.hpp"
@@ -37,6 +40,7 @@ struct BedReport {
     double psi_bulk = 0;       // bulk packing fraction [-]
     double axis_x = 0, axis_y = 0;
     SettleResult preparation, relaxation;
+    std::optional<GrainsSource> source;  // a given bed's file (scene key bed.grains)
 };
 
 // Where a bed preparation stands after one of its settling checks: with the System of that

@@ -42,6 +42,15 @@ void write_bed(hid_t g, const dem::BedReport& b) {
     h5::write_attr(g, "axis_y", b.axis_y);
     write_settle(g, "preparation", b.preparation);
     write_settle(g, "relaxation", b.relaxation);
+    if (const auto& src = b.source) {  // a given bed: where it came from
+        h5::write_attr(g, "source_file", src->file);
+        h5::write_attr(g, "source_format", src->format);
+        h5::write_attr(g, "source_bytes", src->bytes);
+        h5::write_attr(g, "source_checksum", src->checksum);
+        h5::write_attr(g, "source_step", src->step);
+        h5::write_attr(g, "source_velocity", std::int64_t{src->velocity});
+        h5::write_attr(g, "source_angular_velocity", std::int64_t{src->angular_velocity});
+    }
 }
 dem::BedReport read_bed(hid_t g) {
     dem::BedReport b;
@@ -53,6 +62,17 @@ dem::BedReport read_bed(hid_t g) {
     b.axis_y = h5::read_attr_double(g, "axis_y");
     b.preparation = read_settle(g, "preparation");
     b.relaxation = read_settle(g, "relaxation");
+    if (h5::has_attr(g, "source_file")) {
+        GrainsSource src;
+        src.file = h5::read_attr_string(g, "source_file");
+        src.format = h5::read_attr_string(g, "source_format");
+        src.bytes = h5::read_attr_int(g, "source_bytes");
+        src.checksum = h5::read_attr_string(g, "source_checksum");
+        src.step = h5::read_attr_int(g, "source_step");
+        src.velocity = h5::read_attr_int(g, "source_velocity") != 0;
+        src.angular_velocity = h5::read_attr_int(g, "source_angular_velocity") != 0;
+        b.source = src;
+    }
     return b;
 }
 

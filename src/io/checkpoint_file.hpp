@@ -36,7 +36,8 @@ namespace conepen {
 //    group /preparation (the settling's state); of sandpile runs: the phase "sandpile" and
 //    the group /sandpile (the pour's state).
 // 5: the bed group keeps steps_loaded (settling steps that came from the bed cache).
-inline constexpr int kCheckpointFormatVersion = 5;
+// 6: the bed group keeps the source_* of a given bed (scene key bed.grains).
+inline constexpr int kCheckpointFormatVersion = 6;
 
 // Everything of a run in progress but the System (which travels beside it).
 struct Checkpoint {

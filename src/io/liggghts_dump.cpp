@@ -22,11 +22,12 @@ struct Columns {
     int id = -1, type = -1, radius = -1;
     bool diameter = false;
     std::array<int, 3> pos{-1, -1, -1}, vel{-1, -1, -1}, omega{-1, -1, -1};
-    bool scaled = false;
+    bool scaled = false, has_vel = true, has_omega = true;
     std::size_t count = 0;
 };
 
-Columns resolve_columns(const std::vector<std::string_view>& names, const TextLines& lines) {
+Columns resolve_columns(const std::vector<std::string_view>& names, const TextLines& lines,
+                        bool require_motion) {
     std::map<std::string_view, int> at;
     for (std::size_t i = 0; i < names.size(); ++i) {
         if (!at.emplace(names[i], static_cast<int>(i)).second)
@@ -55,9 +56,24 @@ Columns resolve_columns(const std::vector<std::string_view>& names, const TextLi
     for (int k = 0; k < 3; ++k) {
         const std::string x(1, axes[k]);
         scaled += need(c.pos[k], {x, x + "u", x + "s"}) == 2;
-        need(c.vel[k], {"v" + x});
-        need(c.omega[k], {"omega" + x});
+        if (require_motion) {
+            need(c.vel[k], {"v" + x});
+            need(c.omega[k], {"omega" + x});
+        } else {
+            c.vel[k] = find("v" + x);
+            c.omega[k] = find("omega" + x);
+        }
     }
+    // Without require_motion a set of three is there whole or not at all.
+    const auto whole = [&](const std::array<int, 3>& set, const char* names, bool& has) {
+        const int present = (set[0] >= 0) + (set[1] >= 0) + (set[2] >= 0);
+        if (present != 0 && present != 3)
+            throw lines.error("", fmt::format("ITEM: ATOMS has only part of {}", names),
+                              fmt::format("all of {} or none", names));
+        has = present == 3;
+    };
+    whole(c.vel, "vx vy vz", c.has_vel);
+    whole(c.omega, "omegax omegay omegaz", c.has_omega);
     if (scaled != 0 && scaled != 3)
         throw lines.error("", "mixed scaled and unscaled position columns in ITEM: ATOMS",
                           "x y z, xu yu zu or xs ys zs");
@@ -71,7 +87,8 @@ Columns resolve_columns(const std::vector<std::string_view>& names, const TextLi
     return c;
 }
 
-void read_box(TextLines& lines, std::string_view item, DumpBox& box) {
+void read_box(TextLines& lines, std::string_view item, DumpBox& box,
+              std::array<double, 3>& resolution) {
     const auto words = split_whitespace(item.substr(std::string_view("ITEM: BOX BOUNDS").size()));
     std::size_t w = 0;
     if (words.size() >= 3 && words[0] == "xy" && words[1] == "xz" && words[2] == "yz") {
@@ -92,6 +109,9 @@ void read_box(TextLines& lines, std::string_view item, DumpBox& box) {
                 fmt::format("{} numbers (lo hi{})", want, box.triclinic ? " tilt" : ""));
         box.lo[k] = parse_finite(t[0], lines, "box bound");
         box.hi[k] = parse_finite(t[1], lines, "box bound");
+        resolution[k] =
+            print_resolution(std::max(std::abs(box.lo[k]), std::abs(box.hi[k])),
+                             std::max(significant_digits(t[0]), significant_digits(t[1])));
         if (box.triclinic) tilt[k] = parse_finite(t[2], lines, "tilt factor");
         if (!(box.hi[k] > box.lo[k]))
             throw lines.error(line, "box upper bound is not above the lower bound");
@@ -166,7 +186,7 @@ std::vector<DumpSnapshot> parse_liggghts_dump(std::istream& in, const std::strin
                 n_atoms = parse_integer(value_line("atom count"), lines, "atom count");
                 if (*n_atoms < 0) throw lines.error(line, "negative atom count");
             } else if (starts_with(item, "ITEM: BOX BOUNDS")) {
-                read_box(lines, item, snap.box);
+                read_box(lines, item, snap.box, snap.box_resolution);
                 have_box = true;
             } else if (starts_with(item, "ITEM: ATOMS")) {
                 break;
@@ -179,7 +199,9 @@ std::vector<DumpSnapshot> parse_liggghts_dump(std::istream& in, const std::strin
         if (!have_box) throw lines.error(line, "ITEM: ATOMS before ITEM: BOX BOUNDS");
         const int atoms_line = lines.line();
         const auto names = split_whitespace(std::string_view(line).substr(11));
-        const Columns c = resolve_columns(names, lines);
+        const Columns c = resolve_columns(names, lines, options.require_motion);
+        snap.has_velocity = c.has_vel;
+        snap.has_angular_velocity = c.has_omega;
 
         const auto n = static_cast<std::size_t>(*n_atoms);
         // Reserve no more than a million atoms up front: the count is the file's claim, and a
@@ -191,6 +213,8 @@ std::vector<DumpSnapshot> parse_liggghts_dump(std::istream& in, const std::strin
         f.velocity.reserve(3 * n_reserve);
         f.angular_velocity.reserve(3 * n_reserve);
         std::unordered_set<std::int64_t> seen;
+        int digits = 0;  // the most significant digits of a position or radius token
+        double position_max = 0, radius_max = 0;  // as written (scaled: in box units) [m]
         for (std::size_t a = 0; a < n; ++a) {
             bool got = false;
             while ((got = lines.next(line)) && is_blank(line)) {
@@ -208,6 +232,7 @@ std::vector<DumpSnapshot> parse_liggghts_dump(std::istream& in, const std::strin
             if (!seen.insert(id).second)
                 throw lines.error(std::string(t[c.id]), "duplicate atom id");
             f.id.push_back(id);
+            snap.line.push_back(lines.line());
             snap.type.push_back(
                 c.type >= 0 ? static_cast<int>(parse_integer(t[c.type], lines, "type")) : 1);
             const double r = parse_finite(t[c.radius], lines, c.diameter ? "diameter" : "radius");
@@ -215,11 +240,15 @@ std::vector<DumpSnapshot> parse_liggghts_dump(std::istream& in, const std::strin
             if (!(radius > 0.0))
                 throw lines.error(std::string(t[c.radius]), "grain size must be > 0");
             f.radius.push_back(radius);
+            digits = std::max(digits, significant_digits(t[c.radius]));
+            radius_max = std::max(radius_max, r);  // as written: a diameter's error is halved
             std::array<double, 3> p{}, v{}, w{};
             for (int k = 0; k < 3; ++k) {
                 p[k] = parse_finite(t[c.pos[k]], lines, "position");
-                v[k] = parse_finite(t[c.vel[k]], lines, "velocity");
-                w[k] = parse_finite(t[c.omega[k]], lines, "angular velocity");
+                if (c.has_vel) v[k] = parse_finite(t[c.vel[k]], lines, "velocity");
+                if (c.has_omega) w[k] = parse_finite(t[c.omega[k]], lines, "angular velocity");
+                digits = std::max(digits, significant_digits(t[c.pos[k]]));
+                position_max = std::max(position_max, std::abs(p[k]));
             }
             if (c.scaled) {
                 p = unscale(snap.box, p);
@@ -231,9 +260,15 @@ std::vector<DumpSnapshot> parse_liggghts_dump(std::istream& in, const std::strin
                                           "scaled coordinates whose position is finite");
             }
             f.position.insert(f.position.end(), p.begin(), p.end());
-            f.velocity.insert(f.velocity.end(), v.begin(), v.end());
-            f.angular_velocity.insert(f.angular_velocity.end(), w.begin(), w.end());
+            if (c.has_vel) f.velocity.insert(f.velocity.end(), v.begin(), v.end());
+            if (c.has_omega)
+                f.angular_velocity.insert(f.angular_velocity.end(), w.begin(), w.end());
         }
+        double span = 1.0;  // a scaled coordinate's error grows with the box
+        if (c.scaled)
+            for (int k = 0; k < 3; ++k) span = std::max(span, snap.box.hi[k] - snap.box.lo[k]);
+        snap.position_resolution = span * print_resolution(position_max, digits);
+        snap.radius_resolution = (c.diameter ? 0.5 : 1.0) * print_resolution(radius_max, digits);
         // The next non-blank line must start a new timestep: anything else is a surplus atom.
         std::string after;
         if (next_nonblank(after)) {

@@ -58,4 +58,22 @@ std::int64_t parse_integer(std::string_view t, const TextLines& lines, std::stri
     return v;
 }
 
+int significant_digits(std::string_view t) {
+    const std::string_view mantissa = t.substr(0, t.find_first_of("eE"));
+    int digits = 0;
+    bool leading = true;
+    for (const char c : mantissa) {
+        if (c < '0' || c > '9') continue;
+        if (leading && c == '0') continue;
+        leading = false;
+        ++digits;
+    }
+    return digits;
+}
+
+double print_resolution(double max_abs, int digits) {
+    if (!(max_abs > 0) || digits < 1) return 0.0;
+    return 0.5 * std::pow(10.0, std::floor(std::log10(max_abs)) - digits + 1);
+}
+
 }  // namespace conepen

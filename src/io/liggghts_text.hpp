@@ -35,5 +35,12 @@ bool is_blank(std::string_view line);
 // Parse a whole token as a finite double / an integer; throw lines.error(...) otherwise.
 double parse_finite(std::string_view token, const TextLines& lines, std::string_view what);
 std::int64_t parse_integer(std::string_view token, const TextLines& lines, std::string_view what);
+// Significant digits a number was written with: "0.0123457" 6, "1.5e-03" 2, "0.010" 2, "0" 0.
+// %g drops trailing zeros, so one token understates its format's precision; the most digits
+// of a file's tokens give it ("%g": 6).
+int significant_digits(std::string_view token);
+// Half a unit in the last of `digits` significant digits of a value of magnitude `max_abs`:
+// the largest rounding error of values up to max_abs printed with that many digits.
+double print_resolution(double max_abs, int digits);
 
 }  // namespace conepen

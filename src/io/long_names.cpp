@@ -66,6 +66,16 @@ const std::pair<const char*, const char*> kLongNames[] = {
     {"bed/relaxation_time", "simulated time of relaxation after preparation"},
     {"bed/kinetic_energy_per_grain", "kinetic energy per grain at the end of relaxation"},
     {"bed/*", "measured bed or pile property"},
+    // /bed_source: the file a given bed (scene key bed.grains) or an imported bed came from
+    {"bed_source/file", "file the bed's grains were read from"},
+    {"bed_source/format", "its format: liggghts-dump or conepen-run"},
+    {"bed_source/bytes", "its size in bytes"},
+    {"bed_source/checksum", "lookup3 checksum of its bytes"},
+    {"bed_source/step", "timestep of the grains taken from it"},
+    {"bed_source/missing", "per-grain columns it lacked (space-separated; empty: none)"},
+    {"bed_source/velocity", "1 when it gave the grains' velocities, 0 when they were zero"},
+    {"bed_source/angular_velocity",
+     "1 when it gave the grains' angular velocities, 0 when it did not (zero, or not stored)"},
     // /series: one sample per force_every steps
     {"series/step", "time step of the sample"},
     {"series/time", "t, simulated time"},

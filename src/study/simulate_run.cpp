@@ -1,5 +1,6 @@
 // One run of a scene into RUN.h5, as `conepen simulate` and each run of a study make it:
-// prepare the bed, push the cone, store the run. While it runs, everything needed to continue
+// prepare the bed (or take the one bed.grains names, study/given_bed.hpp), push the cone, store
+// the run. While it runs, everything needed to continue
 // lives in RUN.h5.checkpoint/ (io/checkpoint_file.hpp): a checkpoint every checkpoint_every_s
 // of wall time while the bed settles and while the cone moves, one at the end of bed
 // preparation, and one on SIGINT/SIGTERM; RUN.h5 is assembled from it at the end and the folder
@@ -28,9 +29,12 @@
 #include "dem/integrator.hpp"
 #include "dem/memory_estimate.hpp"
 #include "dem/scene_setup.hpp"
+#include "io/bed_file.hpp"
 #include "io/checkpoint_file.hpp"
+#include "io/grains_source_record.hpp"
 #include "study/bed_cache.hpp"
 #include "study/checkpoint_policy.hpp"
+#include "study/given_bed.hpp"
 #include "study/run_output.hpp"
 #include "study/simulate_sandpile.hpp"
 #include "study/stop_signal.hpp"
@@ -53,6 +57,11 @@ void write_run_file(const std::string& out_path, const std::string& dir, const S
     RunWriter w(out_path);
     w.write_scene(sc.source_text, sc.resolved_toml, scene_scalars(sc, s.dt, t_r));
     ScalarTable bed = bed_scalars(ck.bed);
+    if (ck.bed.source) {  // a given bed: no preparation; its KE per grain as given
+        bed.erase("preparation_time");
+        bed.erase("relaxation_time");
+        write_grains_source(w.file(), *ck.bed.source);
+    }
     bed["frozen_grains"] = {static_cast<double>(ck.penetration.frozen_grains), "1"};
     bed["released_grains"] = {static_cast<double>(ck.penetration.released_grains), "1"};
     w.write_group_scalars("bed", bed);
@@ -185,7 +194,18 @@ SimulateResult simulate_penetration(const Scene& sc, const std::string& out_path
         ck.git_commit = kGitCommit;
         ck.phase = "deposition";
     }
-    if (ck.phase == "deposition" || ck.phase == "relaxation") {
+    if (!resumed && !sc.bed.grains.empty()) {
+        // A given bed (bed.grains): read, checked and placed, in place of the preparation.
+        ck.bed = place_bed_file(s, read_bed_file(sc.bed.grains), sc);
+        ck.bed.relaxation.kinetic_energy_per_grain =
+            dem::kinetic_energy(s) /
+            static_cast<double>(std::max<std::size_t>(1, s.particles.size()));
+        if (!g.quiet)
+            fmt::print(stderr, "conepen: bed from {}: {}\n", sc.bed.grains,
+                       bed_done_note(ck.bed, false));
+    }
+    const bool preparing = ck.phase == "deposition" || ck.phase == "relaxation";
+    if (preparing && sc.bed.grains.empty()) {
         // The settling's checks (every 0.002 s of simulated time) are where it can stop: a
         // signal there saves the state and ends the run, to be resumed from that check.
         const std::optional<dem::BedPreparationState> from =
@@ -212,6 +232,8 @@ SimulateResult simulate_penetration(const Scene& sc, const std::string& out_path
             throw failure_keeping_checkpoint(e, dir, " (of the settling bed)");
         }
         pr->done(bed_done_note(ck.bed, cached));
+    }
+    if (preparing) {
         ck.phase = "bed";
         try {
             save();

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -158,6 +159,28 @@ TEST(Scene, GrainMixMustSumToAPositiveNumber) {
 TEST(Scene, ConeWiderThanTheBoxIsRefused) {
     const std::string s = replace(base_scene(), "radius = \"15 mm\"", "radius = \"60 mm\"");
     expect_contains(error_of(s), {"intruder.radius", "cone wider than the box"});
+}
+
+TEST(Scene, GivenBedIsResolvedBesideTheSceneFileAndTheAxisDefaultsToTheBoxCentre) {
+    const Scene s = load(replace(base_scene(), "height = \"50 mm\"",
+                                 "height = \"50 mm\"\ngrains = \"../beds/settled.txt\""));
+    EXPECT_EQ(s.bed.grains,
+              std::filesystem::path(kScenes + "../beds/settled.txt").lexically_normal().string());
+    EXPECT_EQ(s.cone_axis(), (std::array<double, 2>{0.05, 0.05}));
+    EXPECT_TRUE(load(base_scene()).bed.grains.empty());
+    const Scene a = load(replace(base_scene(), "radius = \"15 mm\"",
+                                 "radius = \"15 mm\"\naxis = [\"30 mm\", 0.07]"));
+    EXPECT_EQ(a.cone_axis(), (std::array<double, 2>{0.03, 0.07}));
+}
+
+TEST(Scene, ConeAxisOutsideTheBoxIsRefused) {
+    const std::string s = replace(base_scene(), "radius = \"15 mm\"",
+                                  "radius = \"15 mm\"\naxis = [\"30 mm\", \"100 mm\"]");
+    expect_contains(error_of(s),
+                    {"test.toml", "intruder.axis", "outside the box", "[0, 0.1) m x [0, 0.1) m"});
+    const std::string neg = replace(base_scene(), "radius = \"15 mm\"",
+                                    "radius = \"15 mm\"\naxis = [\"-1 mm\", \"10 mm\"]");
+    expect_contains(error_of(neg), {"intruder.axis"});
 }
 
 TEST(Scene, TimeStepBeyondTheStabilityLimitIsRefused) {

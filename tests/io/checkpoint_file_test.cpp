@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,7 @@ struct BedReportFields {
     std::int64_t grains;
     double mean_diameter, surface_z, psi_bulk, axis_x, axis_y;
     SettleResult preparation, relaxation;
+    std::optional<GrainsSource> source;
 };
 struct BedPreparationStateFields {
     dem::BedStage stage;
@@ -122,7 +124,9 @@ Checkpoint distinctive_checkpoint() {
     sp.inlet_rng = "5489 1 2 3";
     sp.report = {count(), count(), count(), count(), next(), next(), next(),
                  next(),  true,    next(),  next(),  next(), next()};
-    c.bed = {count(), next(), next(), next(), next(), next(), settle(), settle()};
+    c.bed = {count(), next(), next(), next(), next(), next(), settle(), settle(), std::nullopt};
+    c.bed.source = GrainsSource{"beds/given.txt", "liggghts-dump", count(), "lookup3:0badf00d",
+                                count(),          false,           true};
     c.bed_steps_loaded = count();
     c.penetration = {next(),  next(),  next(), count(), count(),
                      count(), count(), next(), count(), count()};
@@ -188,6 +192,17 @@ TEST(CheckpointFile, EveryFieldOfTheCheckpointRoundTrips) {
     EXPECT_EQ(a.bed.axis_y, b.bed.axis_y);
     expect_same(a.bed.preparation, b.bed.preparation, "bed.preparation");
     expect_same(a.bed.relaxation, b.bed.relaxation, "bed.relaxation");
+    ASSERT_EQ(a.bed.source.has_value(), b.bed.source.has_value());
+    if (a.bed.source) {
+        const GrainsSource &x = *a.bed.source, &y = *b.bed.source;
+        EXPECT_EQ(x.file, y.file);
+        EXPECT_EQ(x.format, y.format);
+        EXPECT_EQ(x.bytes, y.bytes);
+        EXPECT_EQ(x.checksum, y.checksum);
+        EXPECT_EQ(x.step, y.step);
+        EXPECT_EQ(x.velocity, y.velocity);
+        EXPECT_EQ(x.angular_velocity, y.angular_velocity);
+    }
     EXPECT_EQ(a.bed_steps_loaded, b.bed_steps_loaded);
     const dem::PenetrationState &u = a.penetration, &v = b.penetration;
     EXPECT_EQ(u.start_tip_z, v.start_tip_z);

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "io/grains_source_record.hpp"
 #include "io/h5.hpp"
 
 namespace conepen {
@@ -112,6 +113,8 @@ TEST(RunFile, EveryDatasetCarriesUnitsAndALongName) {
         w.write_scene("", "", {{"bed/width", {0.1, "m"}}});
         w.write_series(Series{});
         w.write_frame(sample_frame(4));
+        write_grains_source(
+            w.file(), GrainsSource{"bed.txt", "liggghts-dump", 12, "lookup3:0", 40, true, false});
         w.finish();
     }
     const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
