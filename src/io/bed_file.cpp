@@ -39,13 +39,9 @@ void sort_by_id(Frame& f, std::vector<int>& line) {
     line = std::move(l);
 }
 
-BedFile read_dump_bed(const std::string& path) {
-    auto snaps = read_liggghts_dump(path, {.require_motion = false});
-    if (snaps.size() != 1)
-        throw InputError({path, 0, ""}, fmt::format("{} timesteps", snaps.size()),
-                         "the dump holds more than one timestep: which is the bed is not clear",
-                         "a dump of one timestep (dump_modify ... first, or one file per step)");
-    DumpSnapshot& d = snaps.front();
+}  // namespace
+
+BedFile bed_file_of(DumpSnapshot d, const std::string& path) {
     if (d.box.triclinic)
         throw InputError({path, 0, ""}, "xy xz yz", "the dump's box is triclinic",
                          "an orthogonal box, periodic in x and y");
@@ -71,7 +67,20 @@ BedFile read_dump_bed(const std::string& path) {
     b.position_resolution = d.position_resolution;
     b.radius_resolution = d.radius_resolution;
     sort_by_id(b.grains, b.line);
+    b.source.file = path;
+    describe_file(path, b.source);
     return b;
+}
+
+namespace {
+
+BedFile read_dump_bed(const std::string& path) {
+    auto snaps = read_liggghts_dump(path, {.require_motion = false});
+    if (snaps.size() != 1)
+        throw InputError({path, 0, ""}, fmt::format("{} timesteps", snaps.size()),
+                         "the dump holds more than one timestep: which is the bed is not clear",
+                         "a dump of one timestep (dump_modify ... first, or one file per step)");
+    return bed_file_of(std::move(snaps.front()), path);
 }
 
 BedFile read_run_bed(const std::string& path) {
@@ -105,7 +114,8 @@ BedFile read_run_bed(const std::string& path) {
 }  // namespace
 
 BedFile read_bed_file(const std::string& path) {
-    BedFile b = is_conepen_run_file(path) ? read_run_bed(path) : read_dump_bed(path);
+    if (!is_conepen_run_file(path)) return read_dump_bed(path);
+    BedFile b = read_run_bed(path);
     b.source.file = path;
     describe_file(path, b.source);
     return b;

@@ -30,6 +30,10 @@ struct BedFile {
     bool is_dump() const { return source.format == "liggghts-dump"; }
 };
 
+// One timestep of a dump read from `path`, as a bed file (grains sorted by id).
+struct DumpSnapshot;
+BedFile bed_file_of(DumpSnapshot snapshot, const std::string& path);
+
 // Reads `path`: a conepen run file when it is one, else a LIGGGHTS dump. InputError naming the
 // file (and the line) on a malformed file, a dump of several timesteps, a run file without a
 // frame of the bed before the cone entered it.

@@ -240,7 +240,7 @@ ScalarTable imported_bed_scalars(const Frame& bed, const Scene& scene, double su
     const double w = scene.bed.width, dd = scene.bed.depth;
     double d = 0.0;  // number-mean diameter of the dump's grains [m]
     for (const double r : bed.radius) d += 2.0 * r / static_cast<double>(bed.size());
-    const double ax = 0.5 * w, ay = 0.5 * dd;
+    const double ax = scene.cone_axis()[0], ay = scene.cone_axis()[1];
     const BedColumn column{w, dd, ax, ay, scene.bed.periodic_x, scene.bed.periodic_y};
     const BedLevels levels = measure_bed_levels(
         GrainsOf{bed}, column, d, scene.bed.packing_fraction, scene.intruder.shape.radius);

@@ -150,6 +150,15 @@ void check_bed_file(const BedFile& b, const Scene& sc) {
     check_overlaps(b, checked_positions(b, sc), sc);
 }
 
+std::vector<double> positions_in_box(const BedFile& b, const Scene& sc) {
+    check_box(b, sc);
+    const Placed p = checked_positions(b, sc);
+    std::vector<double> out;
+    out.reserve(3 * p.x.size());
+    for (const dem::Vec3& x : p.x) out.insert(out.end(), {x.x, x.y, x.z});
+    return out;
+}
+
 dem::BedReport place_bed_file(dem::System& s, const BedFile& b, const Scene& sc) {
     check_box(b, sc);
     const Placed p = checked_positions(b, sc);

@@ -28,6 +28,9 @@
 namespace conepen::study {
 
 void check_bed_file(const BedFile& b, const Scene& sc);
+// The box and inside checks alone (no overlaps), and the grains' positions in conepen's box
+// (shifted by -x_lo, -y_lo, wrapped into [0, side)), N x 3 [m]: for the frames of an import.
+std::vector<double> positions_in_box(const BedFile& b, const Scene& sc);
 
 // check_bed_file, then the grains into `s` (from dem::system_for_scene, no grains yet), the
 // neighbour list built and the forces evaluated; the bed's report, its source included.

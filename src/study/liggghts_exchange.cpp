@@ -189,4 +189,23 @@ int import_run(const std::string& dir, const std::string& out) {
     return 0;
 }
 
+int import_foreign_run(const ForeignImport& in, const std::string& out) {
+    check_run_output_path(out);
+    const FileLock lock(run_lock_path(out), "run file " + out, /*quiet=*/false);
+    const ForeignImportReport r = import_foreign_liggghts_run(in, out);
+    const auto missing = [](bool v, bool w) {
+        if (v && w) return std::string();
+        return fmt::format(" (the dumps have no {}: not stored)",
+                           !v && !w ? "velocities and angular velocities"
+                           : !v     ? "velocities"
+                                    : "angular velocities");
+    };
+    fmt::print(
+        "imported {}: {} grains, bed at timestep {}, {} force samples, {} frames{}, dt = {:.4g} "
+        "s, z_s = {:.3f} mm, tip from {:.3f} mm, psi_bulk = {:.4f}\n",
+        out, r.grains, r.bed_step, r.samples, r.frames, missing(r.velocity, r.angular_velocity),
+        r.dt, 1e3 * r.surface_z, 1e3 * r.tip_start_z, r.psi_bulk);
+    return 0;
+}
+
 }  // namespace conepen::study

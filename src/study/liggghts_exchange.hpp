@@ -6,6 +6,7 @@
 #include <string>
 
 #include "io/liggghts_deck.hpp"
+#include "study/liggghts_foreign_import.hpp"
 
 namespace conepen::study {
 
@@ -24,5 +25,7 @@ int export_paper(const std::string& dir, const DeckOptions& o, double throughput
 int export_one(const std::string& scene_path, const std::string& dir, const DeckOptions& o);
 // The finished deck run in dir as the run file `out`.
 int import_run(const std::string& dir, const std::string& out);
+// A LIGGGHTS run conepen did not write (study/liggghts_foreign_import.hpp) as the run file `out`.
+int import_foreign_run(const ForeignImport& in, const std::string& out);
 
 }  // namespace conepen::study
