@@ -109,9 +109,10 @@ void read_box(TextLines& lines, std::string_view item, DumpBox& box,
                 fmt::format("{} numbers (lo hi{})", want, box.triclinic ? " tilt" : ""));
         box.lo[k] = parse_finite(t[0], lines, "box bound");
         box.hi[k] = parse_finite(t[1], lines, "box bound");
+        // LAMMPS and LIGGGHTS write bounds with %g at least ("-0.015" is -0.0150000).
         resolution[k] =
             print_resolution(std::max(std::abs(box.lo[k]), std::abs(box.hi[k])),
-                             std::max(significant_digits(t[0]), significant_digits(t[1])));
+                             std::max({6, significant_digits(t[0]), significant_digits(t[1])}));
         if (box.triclinic) tilt[k] = parse_finite(t[2], lines, "tilt factor");
         if (!(box.hi[k] > box.lo[k]))
             throw lines.error(line, "box upper bound is not above the lower bound");

@@ -37,7 +37,7 @@ struct DumpSnapshot {
     // The largest rounding error of the numbers as written (io/liggghts_text.hpp,
     // print_resolution, with the most significant digits of the file's tokens of that kind):
     // of the atoms' x, y, z / of their radii (positions and radii share one count of digits,
-    // as %g writes both) / of the box bounds of each axis [m].
+    // as %g writes both) / of the box bounds of each axis (with at least %g's six digits) [m].
     double position_resolution = 0, radius_resolution = 0;
     std::array<double, 3> box_resolution{};
 };

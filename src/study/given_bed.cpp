@@ -152,10 +152,15 @@ void check_bed_file(const BedFile& b, const Scene& sc) {
 
 std::vector<double> positions_in_box(const BedFile& b, const Scene& sc) {
     check_box(b, sc);
-    const Placed p = checked_positions(b, sc);
-    std::vector<double> out;
-    out.reserve(3 * p.x.size());
-    for (const dem::Vec3& x : p.x) out.insert(out.end(), {x.x, x.y, x.z});
+    const Frame& f = b.grains;
+    const double side[2] = {sc.bed.width, sc.bed.depth}, lo[2] = {b.x_lo, b.y_lo};
+    std::vector<double> out = f.position;
+    for (std::size_t k = 0; k < f.size(); ++k)
+        for (int a = 0; a < 2; ++a) {
+            double u = std::fmod(out[3 * k + a] - lo[a], side[a]);
+            if (u < 0) u += side[a];
+            out[3 * k + a] = std::min(u, std::nextafter(side[a], 0.0));
+        }
     return out;
 }
 

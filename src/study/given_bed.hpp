@@ -28,8 +28,10 @@
 namespace conepen::study {
 
 void check_bed_file(const BedFile& b, const Scene& sc);
-// The box and inside checks alone (no overlaps), and the grains' positions in conepen's box
-// (shifted by -x_lo, -y_lo, wrapped into [0, side)), N x 3 [m]: for the frames of an import.
+// The box check alone, and the grains' positions in conepen's box (shifted by -x_lo, -y_lo,
+// wrapped into [0, side) however far out), N x 3 [m]: for the frames of an import, since
+// LAMMPS and LIGGGHTS wrap a grain that crossed a periodic side only at the next neighbour-list
+// build, and dump it outside the cell until then.
 std::vector<double> positions_in_box(const BedFile& b, const Scene& sc);
 
 // check_bed_file, then the grains into `s` (from dem::system_for_scene, no grains yet), the

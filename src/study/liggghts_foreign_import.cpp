@@ -80,7 +80,6 @@ ForeignImportReport import_foreign_liggghts_run(const ForeignImport& in,
     if (bed.grains.size() == 0)
         throw InputError({bed.source.file, 0, ""}, "0 grains", "the bed dump holds no grains",
                          "the settled bed's grains");
-    check_bed_file(bed, sc);
     for (const BedFile& f : steps) check_same_grains(bed, f);
 
     Frame bed_frame = bed.grains;

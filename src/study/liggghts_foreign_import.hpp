@@ -6,7 +6,8 @@
 //            vx vy vz and omegax omegay omegaz where present, io/liggghts_dump.hpp), ordered by
 //            timestep; each must hold the bed's grain ids and lie in the scene's box (x and y
 //            extents bed.width, bed.depth, periodic; study/given_bed.hpp), positions shifted
-//            into [0, W) x [0, D). A frame without angular velocities stores none, and
+//            and wrapped into [0, W) x [0, D) (LIGGGHTS dumps a grain that crossed a periodic
+//            side outside the cell until its next neighbour-list build). A frame without angular velocities stores none, and
 //            /bed_source/angular_velocity = 0 says so (likewise velocities).
 //   /bed     the earliest timestep is the bed, before the cone moves; measured as conepen's
 //            own beds (core/bed_levels.hpp) about the scene's intruder.axis (default the box
