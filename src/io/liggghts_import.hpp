@@ -7,8 +7,9 @@
 //             the same code as conepen's own beds (core/bed_levels.hpp), so that z_p means the
 //             same in runs of both engines:
 //             grains; mean_diameter d = <2 r> by number, of the dump's grains [m];
-//             axis_x, axis_y = the scene's intruder.axis (default W / 2, D / 2) [m]; psi_bulk, the exact sphere-slab packing in
-//             [2 d, max(3 d, z_flat - 2 d)], and surface_z = 2 d + V(z > 2 d) / (psi_bulk pi
+//             axis_x, axis_y = the scene's intruder.axis (default W / 2, D / 2) [m];
+//             psi_bulk, the exact sphere-slab packing in [2 d, max(3 d, z_flat - 2 d)], and
+//             surface_z = 2 d + V(z > 2 d) / (psi_bulk pi
 //             rc^2) in the cylinder of radius rc = min(W / 2, D / 2, max(R, 10 d)) about the
 //             axis [m], both as core/bed_levels.hpp defines them;
 //             surface_z_deck = the deck's z_s = 2 <z>_mass, on which it placed the cone [m];

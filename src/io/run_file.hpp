@@ -11,6 +11,8 @@
 //   /scene/<table>/<key>   scalar datasets of the resolved scene, each with `units`
 //                          (e.g. /scene/intruder/half_angle [rad], /scene/bed/width [m])
 //   /bed/<key>             measured bed properties (surface_z [m], psi_bulk [1], ...)
+//   /bed_source/<key>      a given or imported bed's file: file, format, bytes, checksum, step,
+//                          missing, velocity, angular_velocity (io/grains_source_record.hpp)
 //   /series/<name>         time series, one sample per force_every steps, each with `units`:
 //                          step [1], time [s], tip_z [m], tip_depth [m], force_x/y/z [N]
 //                          (force of the grains on the cone; +z resists the push),

@@ -7,8 +7,9 @@
 //            timestep; each must hold the bed's grain ids and lie in the scene's box (x and y
 //            extents bed.width, bed.depth, periodic; study/given_bed.hpp), positions shifted
 //            and wrapped into [0, W) x [0, D) (LIGGGHTS dumps a grain that crossed a periodic
-//            side outside the cell until its next neighbour-list build). A frame without angular velocities stores none, and
-//            /bed_source/angular_velocity = 0 says so (likewise velocities).
+//            side outside the cell until its next neighbour-list build). A frame without
+//            angular velocities stores none, and /bed_source/angular_velocity = 0 says so
+//            (likewise velocities).
 //   /bed     the earliest timestep is the bed, before the cone moves; measured as conepen's
 //            own beds (core/bed_levels.hpp) about the scene's intruder.axis (default the box
 //            centre): grains, mean_diameter, surface_z z_s, psi_bulk, axis_x, axis_y;

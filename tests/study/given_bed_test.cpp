@@ -149,8 +149,8 @@ TEST(GivenBed, PushStartsFromExactlyTheGrainsOfAConepenRunFile) {
                          sc.material.density * 4.0 / 3.0 * kPi * std::pow(f.radius[k], 3));
     }
     // Measured by the code that measures conepen's own beds, about the scene's axis.
-    EXPECT_EQ(rep.axis_x, 0.017);
-    EXPECT_EQ(rep.axis_y, 0.022);
+    EXPECT_DOUBLE_EQ(rep.axis_x, 0.017);
+    EXPECT_DOUBLE_EQ(rep.axis_y, 0.022);
     EXPECT_GT(rep.surface_z, 0.01);
     EXPECT_LT(rep.surface_z, 0.03);
 
@@ -158,7 +158,7 @@ TEST(GivenBed, PushStartsFromExactlyTheGrainsOfAConepenRunFile) {
     simulate_scene(sc, out, quiet_one_thread(), "", CheckpointUse::refuse);
     const RunReader run(out);
     EXPECT_EQ(run.scalar("bed", "surface_z"), rep.surface_z);
-    EXPECT_EQ(run.scalar("bed", "axis_x"), 0.017);
+    EXPECT_DOUBLE_EQ(run.scalar("bed", "axis_x"), 0.017);
     EXPECT_FALSE(run.has_scalar("bed", "preparation_time"));
     const Series series = run.series();
     ASSERT_GT(series.size(), 5u);
