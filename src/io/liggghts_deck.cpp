@@ -69,7 +69,7 @@ std::string g(double v) { return fmt::format("{:.10g}", v); }
 
 }  // namespace
 
-DeckPlan plan_liggghts_deck(const Scene& scene, const DeckOptions& o) {
+DeckPlan plan_liggghts_deck(const Scene& scene, const DeckOptions& o, const DeckBed* bed) {
     check_options(o);
     const auto& m = scene.material;
     const auto& b = scene.bed;
@@ -78,16 +78,25 @@ DeckPlan plan_liggghts_deck(const Scene& scene, const DeckOptions& o) {
     p.mean_grain_volume = mean_grain_volume(m, b.grain_scale);
     p.mean_diameter = scene.mean_diameter();
     p.grains =
-        std::llround(b.packing_fraction * b.width * b.depth * b.height / p.mean_grain_volume);
+        bed ? static_cast<std::int64_t>(bed->size())
+            : std::llround(b.packing_fraction * b.width * b.depth * b.height / p.mean_grain_volume);
     p.dt = resolved_dt(scene.numerics, scene_rayleigh_time(scene));
     p.skin = scene.numerics.skin * p.mean_diameter;
     p.insert_height = p.grains * p.mean_grain_volume / (b.width * b.depth * o.insert_fraction);
     const double d_max = *std::max_element(d.begin(), d.end());
     double needed = p.insert_height;
     const bool penetration = scene.kind == "penetration";
+    double surface = b.height;
+    if (bed) {
+        double top = 0.0;
+        for (std::size_t i = 0; i < bed->size(); ++i)
+            top = std::max(top, bed->position[3 * i + 2] + bed->radius[i]);
+        needed = top;
+        surface = bed->surface_z;
+    }
     if (penetration) {
         const auto& c = scene.intruder;
-        needed = std::max(needed, b.height + c.start_gap + c.shape.height() + c.shape.shaft_height);
+        needed = std::max(needed, surface + c.start_gap + c.shape.height() + c.shape.shaft_height);
     }
     if (o.box_height) {
         if (*o.box_height < needed)
@@ -237,7 +246,36 @@ std::string header(const Scene& scene, const DeckPlan& p, const LiggghtsMaterial
 
 }  // namespace
 
-std::string liggghts_input_script(const Scene& scene, const DeckOptions& o, const DeckPlan& p) {
+namespace {
+
+// The given bed's grains, one `create_atoms single` and one `set atom` each (ids 1..N in order).
+std::string given_bed_atoms(const Scene& scene, const DeckBed& bed) {
+    const auto x = [](double v) { return fmt::format("{:.17g}", v); };
+    std::string s =
+        fmt::format("# The given bed: {} grains from {}.\n", bed.size(), scene.bed.grains);
+    const bool moving = !bed.velocity.empty(), spinning = !bed.angular_velocity.empty();
+    for (std::size_t i = 0; i < bed.size(); ++i) {
+        const double* r = &bed.position[3 * i];
+        s += fmt::format("create_atoms 1 single {} {} {} units box\n", x(r[0]), x(r[1]), x(r[2]));
+        s += fmt::format("set atom {} diameter {} density {}", i + 1, x(2 * bed.radius[i]),
+                         x(scene.material.density));
+        if (moving) {
+            const double* v = &bed.velocity[3 * i];
+            s += fmt::format(" vx {} vy {} vz {}", x(v[0]), x(v[1]), x(v[2]));
+        }
+        if (spinning) {
+            const double* w = &bed.angular_velocity[3 * i];
+            s += fmt::format(" omegax {} omegay {} omegaz {}", x(w[0]), x(w[1]), x(w[2]));
+        }
+        s += "\n";
+    }
+    return s;
+}
+
+}  // namespace
+
+std::string liggghts_input_script(const Scene& scene, const DeckOptions& o, const DeckPlan& p,
+                                  const DeckBed* bed) {
     const auto& m = scene.material;
     const auto& b = scene.bed;
     const auto prep = map_liggghts_material(m, b.preparation.friction, b.preparation.rolling_chi);
@@ -252,8 +290,13 @@ std::string liggghts_input_script(const Scene& scene, const DeckOptions& o, cons
     s += fmt::format("region domain block 0 {} 0 {} 0 {} units box\ncreate_box 2 domain\n",
                      g(b.width), g(b.depth), g(p.box_height));
     s += fmt::format("neighbor {} bin\nneigh_modify delay 0\n\n", g(p.skin));
-    s += "# Materials for the preparation (lower friction); restored below.\n";
-    s += material_fixes(prep, false, rolls(scene));
+    if (bed) {
+        s += "# The scene's own materials: the bed is given, not prepared.\n";
+        s += material_fixes(fin, false, rolls(scene));
+    } else {
+        s += "# Materials for the preparation (lower friction); restored below.\n";
+        s += material_fixes(prep, false, rolls(scene));
+    }
     s += fmt::format("\npair_style gran {}{}\npair_coeff * *\n", model(scene),
                      rolls(scene) ? " torsionTorque on" : "");
     s += fmt::format("timestep {}\n\n", g(p.dt));
@@ -270,25 +313,29 @@ std::string liggghts_input_script(const Scene& scene, const DeckOptions& o, cons
             "fix wall_y1 all wall/gran {0} primitive type 1 yplane {1}\n",
             wall_model, g(b.depth));
 
-    const auto d = scene.scaled_diameters();
-    s += "\n# Size mix by number.\n";
-    std::string dist;
-    for (std::size_t i = 0; i < d.size(); ++i) {
+    if (bed) {
+        s += "\n" + given_bed_atoms(scene, *bed) + "\n";
+    } else {
+        const auto d = scene.scaled_diameters();
+        s += "\n# Size mix by number.\n";
+        std::string dist;
+        for (std::size_t i = 0; i < d.size(); ++i) {
+            s += fmt::format(
+                "fix grain{} all particletemplate/sphere {} atom_type 1 density constant "
+                "{} radius constant {}\n",
+                i + 1, prime(), g(m.density), g(0.5 * d[i]));
+            dist += fmt::format(" grain{} {:.12g}", i + 1, m.number_ratio[i]);
+        }
+        s += fmt::format("fix sizes all particledistribution/discrete/numberbased {} {}{}\n",
+                         prime(), d.size(), dist);
+        s += fmt::format("region fill block 0 {} 0 {} 0 {} units box\n", g(b.width), g(b.depth),
+                         g(p.insert_height));
         s += fmt::format(
-            "fix grain{} all particletemplate/sphere {} atom_type 1 density constant "
-            "{} radius constant {}\n",
-            i + 1, prime(), g(m.density), g(0.5 * d[i]));
-        dist += fmt::format(" grain{} {:.12g}", i + 1, m.number_ratio[i]);
+            "fix fill all insert/pack seed {} distributiontemplate sizes maxattempt 1000 "
+            "insert_every once overlapcheck yes all_in yes particles_in_region {} "
+            "region fill\n\n",
+            prime(), p.grains);
     }
-    s += fmt::format("fix sizes all particledistribution/discrete/numberbased {} {}{}\n", prime(),
-                     d.size(), dist);
-    s += fmt::format("region fill block 0 {} 0 {} 0 {} units box\n", g(b.width), g(b.depth),
-                     g(p.insert_height));
-    s += fmt::format(
-        "fix fill all insert/pack seed {} distributiontemplate sizes maxattempt 1000 "
-        "insert_every once overlapcheck yes all_in yes particles_in_region {} "
-        "region fill\n\n",
-        prime(), p.grains);
     s += fmt::format(
         "fix integrate all nve/sphere\nfix gravity all gravity {} vector 0.0 0.0 "
         "-1.0\n",
@@ -297,25 +344,30 @@ std::string liggghts_input_script(const Scene& scene, const DeckOptions& o, cons
          "variable grains equal atoms\n";
     s += fmt::format("thermo_style custom step atoms c_kin\nthermo_modify norm no\nthermo {}\n\n",
                      p.check_steps);
-    s += "# Insert, fall, settle with the preparation friction.\nrun 1\nunfix fill\n";
-    s += fmt::format("print \"conepen: inserted ${{grains}} of {} grains\"\n", p.grains);
-    s += fmt::format("run {}\n", p.fall_steps);
-    const double ke = b.preparation.kinetic_energy_per_grain;
-    s += settle_loop("settle", p.check_steps, p.max_settle_checks, ke);
-    s += "\n# The scene's own friction and rolling resistance from here on.\n";
-    s += material_fixes(fin, true, rolls(scene));
-    s += fmt::format("run {}\n", p.relax_steps);
-    s += settle_loop("relax", p.check_steps, p.max_settle_checks, ke);
-    s += "variable zs_now equal 2.0*xcm(all,z)\nvariable zs equal ${zs_now}\n"
-         "print \"conepen: surface z_s = ${zs} m\"\n\nreset_timestep 0\n";
+    if (bed) {
+        s += fmt::format("variable zs equal {:.17g}\n", bed->surface_z);
+        s += "print \"conepen: surface z_s = ${zs} m (measured by conepen on the given bed)\"\n\n";
+    } else {
+        s += "# Insert, fall, settle with the preparation friction.\nrun 1\nunfix fill\n";
+        s += fmt::format("print \"conepen: inserted ${{grains}} of {} grains\"\n", p.grains);
+        s += fmt::format("run {}\n", p.fall_steps);
+        const double ke = b.preparation.kinetic_energy_per_grain;
+        s += settle_loop("settle", p.check_steps, p.max_settle_checks, ke);
+        s += "\n# The scene's own friction and rolling resistance from here on.\n";
+        s += material_fixes(fin, true, rolls(scene));
+        s += fmt::format("run {}\n", p.relax_steps);
+        s += settle_loop("relax", p.check_steps, p.max_settle_checks, ke);
+        s += "variable zs_now equal 2.0*xcm(all,z)\nvariable zs equal ${zs_now}\n"
+             "print \"conepen: surface z_s = ${zs} m\"\n\nreset_timestep 0\n";
+    }
     s += "# The settled bed before the cone moves: the importer measures /bed from it.\n";
     s += fmt::format("write_dump all custom {} {} modify sort id\n", p.bed_file, kDumpColumns);
 
     if (scene.kind != "penetration") return s + "print \"conepen: done\"\n";
     const auto& c = scene.intruder;
     const double per_step = c.speed * p.dt;
-    const double cx = 0.5 * b.width, cy = 0.5 * b.depth;
-    s += "\n# The cone, apex at the origin in cone.stl, placed centred above the surface.\n";
+    const auto [cx, cy] = scene.cone_axis();
+    s += "\n# The cone, apex at the origin in cone.stl, placed on the axis above the surface.\n";
     s += fmt::format("variable tip0 equal ${{zs}}+{}\n", g(c.start_gap));
     s += fmt::format(
         "fix cone all mesh/surface/stress file cone.stl type 2 move {0} {1} ${{tip0}} "
@@ -380,6 +432,7 @@ std::string manifest(const Scene& scene, const DeckOptions& o, const DeckPlan& p
     j["dt"] = {{"value", p.dt}, {"units", "s"}};
     j["box_height"] = {{"value", p.box_height}, {"units", "m"}};
     j["bed_file"] = p.bed_file;
+    j["given_bed"] = !scene.bed.grains.empty();
     j["ranks"] = o.ranks;
     if (scene.kind == "penetration") {
         j["speed"] = {{"value", scene.intruder.speed}, {"units", "m/s"}};
@@ -400,9 +453,10 @@ std::string manifest(const Scene& scene, const DeckOptions& o, const DeckPlan& p
 
 }  // namespace
 
-DeckPlan write_liggghts_deck(const Scene& scene, const std::string& dir, const DeckOptions& o) {
-    const DeckPlan plan = plan_liggghts_deck(scene, o);
-    const std::string script = liggghts_input_script(scene, o, plan);
+DeckPlan write_liggghts_deck(const Scene& scene, const std::string& dir, const DeckOptions& o,
+                             const DeckBed* bed) {
+    const DeckPlan plan = plan_liggghts_deck(scene, o, bed);
+    const std::string script = liggghts_input_script(scene, o, plan, bed);
     const fs::path target = fs::absolute(fs::path(dir)).lexically_normal();
     const fs::path parent = target.parent_path();
     if (fs::exists(target) && !o.overwrite)

@@ -13,8 +13,13 @@
 //                      (translational + rotational), contacts (grain pairs)
 // The penetration phase starts at LIGGGHTS timestep 0 (reset after settling) with the tip
 // `start_gap` above the surface estimate z_s = 2 <z> (the bed's mean grain height doubled), so
-// tip_z(step) = z_s + gap - v step dt. Files go to a temporary sibling directory first and are
-// renamed into place, so a failure leaves nothing half-written.
+// tip_z(step) = z_s + gap - v step dt. A scene whose bed is given (bed.grains) gets a deck that
+// creates exactly those grains (create_atoms single, set atom: diameter, density, velocity and
+// angular velocity, 17 significant digits) instead of preparing a bed, runs the scene's own
+// friction from the start, and places the tip `start_gap` above the z_s conepen measured on
+// the same grains (DeckBed), so that both engines push the same bed along the same path.
+// The cone stands on the scene's axis (Scene::cone_axis). Files go to a temporary sibling
+// directory first and are renamed into place, so a failure leaves nothing half-written.
 #pragma once
 
 #include <cstdint>
@@ -61,13 +66,25 @@ struct DeckPlan {
     std::string bed_file = "frames/bed.txt";  // dump of the settled bed at step 0
 };
 
-DeckPlan plan_liggghts_deck(const Scene& scene, const DeckOptions& options);
+// A bed the deck starts from instead of preparing one: the grains in conepen's box, in id order.
+struct DeckBed {
+    std::vector<double> radius;            // [m]
+    std::vector<double> position;          // [m], N x 3, inside [0, W) x [0, D)
+    std::vector<double> velocity;          // [m/s], N x 3
+    std::vector<double> angular_velocity;  // [rad/s], N x 3
+    double surface_z = 0.0;                // z_s as conepen measures it (core/bed_levels.hpp)
+    std::size_t size() const { return radius.size(); }
+};
+
+// bed: the given bed, or null to prepare one.
+DeckPlan plan_liggghts_deck(const Scene& scene, const DeckOptions& options,
+                            const DeckBed* bed = nullptr);
 // The text of in.cone for that plan.
 std::string liggghts_input_script(const Scene& scene, const DeckOptions& options,
-                                  const DeckPlan& plan);
+                                  const DeckPlan& plan, const DeckBed* bed = nullptr);
 // Writes the deck; throws InputError for bad options or an existing `dir` without overwrite,
 // RuntimeFailure for I/O errors. Returns the plan it used.
-DeckPlan write_liggghts_deck(const Scene& scene, const std::string& dir,
-                             const DeckOptions& options);
+DeckPlan write_liggghts_deck(const Scene& scene, const std::string& dir, const DeckOptions& options,
+                             const DeckBed* bed = nullptr);
 
 }  // namespace conepen

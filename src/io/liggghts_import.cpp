@@ -160,6 +160,8 @@ DeckManifest read_deck_manifest(const std::string& deck_dir) {
     m.dt = r.quantity("dt", "s");
     m.ranks = r.get<int>("ranks");
     m.bed_file = r.get<std::string>("bed_file");
+    // Absent in manifests written before decks could start from a given bed.
+    m.given_bed = j.contains("given_bed") && r.get<bool>("given_bed");
     if (!(m.dt > 0.0)) throw InputError({m.path, 0, "dt"}, fmt::format("{:g}", m.dt), "dt <= 0");
     if (m.kind == "penetration") {
         m.speed = r.quantity("speed", "m/s");
@@ -293,7 +295,7 @@ LiggghtsImportReport import_liggghts_run(const std::string& deck_dir,
         surface_z_deck = tr.tip_z.front() + tr.tip_depth.front();
         // The bed dump must be the bed the deck measured z_s on: 2 <z> printed with %.15g by the
         // deck, recomputed from %g positions (6 digits: <= 1e-7 m at 0.3 m, averaged down).
-        if (std::abs(z_mass - surface_z_deck) > 1e-6)
+        if (!m.given_bed && std::abs(z_mass - surface_z_deck) > 1e-6)
             throw InputError({bed_path.string(), 0, ""}, fmt::format("2 <z> = {:.9g} m", z_mass),
                              "the bed dump is not the bed of this force file",
                              fmt::format("z_s = {:.9g} m from {}", surface_z_deck, m.force_file));
@@ -301,6 +303,12 @@ LiggghtsImportReport import_liggghts_run(const std::string& deck_dir,
     const ScalarTable bed_scalars =
         imported_bed_scalars(bed.frame, in.scene, surface_z_deck, log, m.dt);
     const double surface_z = bed_scalars.at("surface_z").value;
+    // A given bed's deck placed the tip above conepen's z_s of those grains: measured again on
+    // the bed dump (%g positions) it agrees to the dump's rounding.
+    if (m.given_bed && m.kind == "penetration" && std::abs(surface_z - surface_z_deck) > 1e-6)
+        throw InputError({bed_path.string(), 0, ""}, fmt::format("z_s = {:.9g} m", surface_z),
+                         "the bed dump is not the given bed the deck was written for",
+                         fmt::format("z_s = {:.9g} m from {}", surface_z_deck, m.force_file));
     // Depths below conepen's surface: tip_depth = z_s - tip_z, as in conepen's own runs.
     const double shift = surface_z - surface_z_deck;  // [m]
     Series series;

@@ -51,6 +51,7 @@ struct DeckManifest {
     std::int64_t penetration_steps = 0;
     int force_every = 0;
     std::string force_file, bed_file;  // relative to the deck directory
+    bool given_bed = false;  // the deck created a given bed; z_s is conepen's measure of it
     std::vector<DeckFrame> frames;
 };
 

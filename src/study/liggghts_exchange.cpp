@@ -24,10 +24,13 @@
 #include "core/file_lock.hpp"
 #include "core/scene.hpp"
 #include "core/time_step.hpp"
+#include "dem/scene_setup.hpp"
+#include "io/bed_file.hpp"
 #include "io/liggghts_deck.hpp"
 #include "io/liggghts_import.hpp"
 #include "io/run_file.hpp"
 #include "io/xdmf.hpp"
+#include "study/given_bed.hpp"
 #include "study/run_output.hpp"
 
 namespace conepen::study {
@@ -154,9 +157,42 @@ int export_paper(const std::string& dir, const DeckOptions& o, double throughput
     return 0;
 }
 
+namespace {
+
+// A scene's given bed (bed.grains) as the deck creates it: checked and placed as simulate places
+// it, so that the deck gets the same grains and the surface z_s conepen measures on them.
+DeckBed deck_bed_of(const Scene& sc) {
+    dem::System s = dem::system_for_scene(sc, 1);
+    const dem::BedReport rep = place_bed_file(s, read_bed_file(sc.bed.grains), sc);
+    const dem::Particles& p = s.particles;
+    DeckBed bed;
+    bed.surface_z = rep.surface_z;
+    const std::size_t n = p.size();
+    bed.radius.resize(n);
+    bed.position.resize(3 * n);
+    bed.velocity.resize(3 * n);
+    bed.angular_velocity.resize(3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto k = static_cast<std::size_t>(p.id[i]);
+        bed.radius[k] = p.radius[i];
+        const dem::Vec3 *x = &p.position[i], *v = &p.velocity[i], *w = &p.omega[i];
+        for (const auto& [out, in] :
+             {std::pair{&bed.position, x}, {&bed.velocity, v}, {&bed.angular_velocity, w}}) {
+            (*out)[3 * k] = in->x;
+            (*out)[3 * k + 1] = in->y;
+            (*out)[3 * k + 2] = in->z;
+        }
+    }
+    return bed;
+}
+
+}  // namespace
+
 int export_one(const std::string& scene_path, const std::string& dir, const DeckOptions& o) {
     const Scene sc = load_scene(scene_path);
-    const DeckPlan p = write_liggghts_deck(sc, dir, o);
+    std::optional<DeckBed> bed;
+    if (!sc.bed.grains.empty()) bed = deck_bed_of(sc);
+    const DeckPlan p = write_liggghts_deck(sc, dir, o, bed ? &*bed : nullptr);
     fmt::print(
         "deck {}: {} grains, dt = {:.4g} s, {} penetration steps, {} frames; run it with "
         "{}/run.sh [RANKS] (written for {})\n",

@@ -96,8 +96,10 @@ TEST(EnergyWatch, StopsATimeStepFarBeyondTheLimit) {
     System& s = p.system;
     s.dt = 2.5 * rayleigh_of(p.scene);
     s.max_overlap_ratio = 1.0;
+    // Checked every step: the energy grows by orders of magnitude within a few steps, and a
+    // sparser check let a grain pass through the floor first on some round-off of the bed.
     EnergyWatchSettings ws;
-    ws.check_every = 10;
+    ws.check_every = 1;
     try {
         run_penetration(s, p.scene, p.bed, {}, ws);
         ADD_FAILURE() << "the run at 4 T_R finished";
