@@ -129,4 +129,30 @@ void write_chart_json(const nlohmann::json& chart, const std::filesystem::path& 
     study::write_json_file(file.string(), chart);
 }
 
+json equivalence_json(const EquivalencePlot& plot) {
+    json panels = json::array();
+    for (const EquivalencePanel& p : plot.panels) {
+        json series = json::array();
+        for (const EquivalenceSeries& e : p.series) {
+            if (e.mean.size() != plot.z_p.size() || e.se.size() != plot.z_p.size())
+                throw InputError({"", 0, "equivalence"}, e.label,
+                                 "a series' bins differ from the depth bins",
+                                 fmt::format("{} bins", plot.z_p.size()));
+            series.push_back({{"label", e.label},
+                              {"engine", e.engine},
+                              {"mean", numbers(e.mean)},
+                              {"se", numbers(e.se)}});
+        }
+        panels.push_back({{"title", p.title},
+                          {"series", series},
+                          {"bias", number(p.bias)},
+                          {"bias_se", number(p.bias_se)}});
+    }
+    return {{"chart", "equivalence"},
+            {"title", plot.title},
+            {"units", {{"z_p", "m"}, {"mean", "N"}, {"se", "N"}}},
+            {"z_p", numbers(plot.z_p)},
+            {"panels", panels}};
+}
+
 }  // namespace conepen::render

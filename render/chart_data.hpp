@@ -15,6 +15,9 @@
 //                          "points": [{"label", "wall_s", "error"}], "means": [{"label",
 //                          "wall_s", "error", "standard_error"}], "points_legend",
 //                          "means_legend"}
+//   equivalence           {"chart": "equivalence", "title", "z_p": [m] (bin centres),
+//                          "panels": [{"title", "series": [{"label", "engine", "mean": [N],
+//                          "se": [N]}], "bias", "bias_se"}]}
 // Values that are not finite are written as null. Every file has "units" naming the unit of
 // each array key.
 #pragma once
@@ -104,12 +107,29 @@ struct SpeedErrorPlot {
     bool log_error = false;  // errors span decades: a log axis without the points <= 0
 };
 
+// One engine's per-bin means of F_z with their standard errors.
+struct EquivalenceSeries {
+    std::string label, engine;      // "LIGGGHTS 3.8, epsd3"; "conepen" or "liggghts"
+    std::vector<double> mean, se;  // [N]
+};
+struct EquivalencePanel {
+    std::string title;
+    std::vector<EquivalenceSeries> series;
+    double bias = 0, bias_se = 0;  // mean over bins of the first / second series - 1 [-]
+};
+struct EquivalencePlot {
+    std::string title;
+    std::vector<double> z_p;  // bin centres [m]
+    std::vector<EquivalencePanel> panels;
+};
+
 // The JSON documents described above. Throw InputError when a DEM curve's or a series' arrays
 // differ in length.
 nlohmann::json force_depth_json(const ForceDepthPlot& plot);
 nlohmann::json deviation_json(const DeviationPlot& plot);
 nlohmann::json sandpile_json(const SandpilePlot& plot);
 nlohmann::json speed_error_json(const SpeedErrorPlot& plot);
+nlohmann::json equivalence_json(const EquivalencePlot& plot);
 
 // Writes `chart` to `file` (through a temporary name, so a reader never sees half a file).
 void write_chart_json(const nlohmann::json& chart, const std::filesystem::path& file);

@@ -51,6 +51,53 @@ std::string type_label(const std::string& material) {
 }
 
 // Fig. 3 for one material: every run of it, sorted by Theta.
+std::vector<double> numbers_of(const json& j, const char* key) {
+    std::vector<double> out;
+    for (const json& v : j.value(key, json::array()))
+        out.push_back(v.is_number() ? v.get<double>() : std::nan(""));
+    return out;
+}
+
+render::EquivalenceSeries equivalence_series(const json& bins, const std::string& label,
+                                             const std::string& engine) {
+    return {label, engine, numbers_of(bins, "mean_N"), numbers_of(bins, "se_N")};
+}
+
+// The per-bin comparison: one panel per law both engines ran, and one of conepen's Jiang law
+// against its epsd3 (what the rolling law does).
+json equivalence_plot(const json& eq) {
+    render::EquivalencePlot plot;
+    plot.title = "F_z by depth bin, mean over the pushes (bar: 1 SE)";
+    for (const json& b : eq.value("bins_m", json::array()))
+        plot.z_p.push_back(0.5 * (b.at(0).get<double>() + b.at(1).get<double>()));
+    const json models = eq.value("models", json::object());
+    for (const char* law : {"none", "epsd3"}) {
+        if (!models.contains(law)) continue;
+        const json& m = models[law];
+        const std::string name = std::string(law) == "none" ? "no rolling resistance" : "epsd3";
+        render::EquivalencePanel p;
+        p.title = "Both engines, " + name;
+        p.series.push_back(equivalence_series(m.at("conepen"), "conepen", "conepen"));
+        p.series.push_back(equivalence_series(m.at("liggghts"), "LIGGGHTS 3.8", "liggghts"));
+        p.bias = number_or_nan(m, "mean_bias");
+        p.bias_se = number_or_nan(m, "mean_bias_se");
+        plot.panels.push_back(p);
+    }
+    const json effects = eq.value("law_effects", json::object());
+    if (effects.contains("jiang_vs_epsd3") && models.contains("epsd3")) {
+        const json& e = effects["jiang_vs_epsd3"];
+        render::EquivalencePanel p;
+        p.title = "conepen, Jiang (Eq. 4) against epsd3";
+        p.series.push_back(equivalence_series(e.at("a"), "conepen, Jiang", "conepen"));
+        p.series.push_back(
+            equivalence_series(models["epsd3"].at("conepen"), "conepen, epsd3", "conepen"));
+        p.bias = number_or_nan(e, "mean_bias");
+        p.bias_se = number_or_nan(e, "mean_bias_se");
+        plot.panels.push_back(p);
+    }
+    return render::equivalence_json(plot);
+}
+
 render::ForceDepthPlot material_force_depth(const fs::path& dir, const json& all_runs,
                                             const std::string& material) {
     std::vector<const json*> runs;
@@ -235,6 +282,14 @@ std::vector<std::string> render_study_figures(const json& index, const std::stri
         });
     } else {
         skip("speed_error.json", "the study has no speed-against-error comparison");
+    }
+
+    // conepen against LIGGGHTS on one bed (data/reference/equivalence/results.json).
+    const json eq = index.value("equivalence", json());
+    if (eq.is_object()) {
+        attempt("equivalence.json", [&] { return equivalence_plot(eq); });
+    } else {
+        skip("equivalence.json", "the study has no engine comparison");
     }
     return failures;
 }

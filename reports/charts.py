@@ -1,6 +1,7 @@
 """The 2-D charts of the report, drawn with matplotlib as SVG from the chart-data JSON files
 that `conepen render` writes (render/chart_data.hpp): F_z against z_p (the paper's Fig. 3),
-D_MALT and D_TS against Theta (Fig. 4), the sandpiles (Fig. 2) and speed against error.
+D_MALT and D_TS against Theta (Fig. 4), the sandpiles (Fig. 2), speed against error and the
+engine comparison (conepen against LIGGGHTS per depth bin, one panel per law).
 
 Every legend and key stands outside the plot area (right of it), so that nothing covers the
 data; points are told apart by marker and colour, not by labels placed among them. The paper's
@@ -27,7 +28,7 @@ matplotlib.use("svg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.ticker import FormatStrFormatter, LogLocator, NullFormatter  # noqa: E402
 
-CHART_KINDS = ("force_depth", "deviation", "sandpiles", "speed_error")
+CHART_KINDS = ("force_depth", "deviation", "sandpiles", "speed_error", "equivalence")
 
 # The paper's values, by material type: phi [deg] from its sandpiles, K_phi of Eq. (1).
 PAPER_PHI_DEG = {"A": 17.3, "B": 25.0, "C": 35.6, "D": 38.6}
@@ -308,8 +309,40 @@ def _speed_error(fig, ax, data):
         legend._legend_box.align = "left"
 
 
+def _equivalence(fig, ax, data):
+    """One panel per comparison, side by side: each series' per-bin mean with a 1 SE bar, and
+    the panel's mean bias in its title."""
+    panels = data.get("panels", [])
+    if not panels:
+        raise ChartDataError("no panel")
+    z = [1e3 * v for v in data["z_p"]]
+    title = ax.get_title(loc="left")
+    ax.remove()
+    fig.set_size_inches(WIDTH_IN * 1.5, HEIGHT_IN)
+    axes = fig.subplots(1, len(panels), sharey=True)
+    axes = [axes] if len(panels) == 1 else list(axes)
+    if title:
+        fig.suptitle(title, x=0.02, ha="left", fontsize=plt.rcParams["axes.titlesize"])
+    for k, (a, panel) in enumerate(zip(axes, panels)):
+        for j, series in enumerate(panel["series"]):
+            shift = (j - 0.5 * (len(panel["series"]) - 1)) * 0.12  # side by side in a bin
+            container = a.errorbar([v + shift for v in z], series["mean"], yerr=series["se"],
+                                   fmt=MARKERS[j % len(MARKERS)], ms=4, capsize=2, lw=0.8,
+                                   color=plt.cm.tab10(j), label=series["label"])
+            container[0].set_gid(f"series-equivalence-{k}-{slug(series['label'])}")
+        bias, se = panel.get("bias"), panel.get("bias_se")
+        head = panel.get("title") or ""
+        if bias is not None and se is not None:
+            head += f"\nbias {100 * bias:+.1f} % \u00b1 {100 * se:.1f} %"
+        a.set_title(head, loc="left", fontsize=7.5)
+        a.set_xlabel("z_p (mm)")
+        a.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), fontsize=6.5, frameon=False)
+    axes[0].set_ylabel("F_z (N)")
+    return axes[0]
+
+
 DRAW = {"force_depth": _force_depth, "deviation": _deviation, "sandpiles": _sandpiles,
-        "speed_error": _speed_error}
+        "speed_error": _speed_error, "equivalence": _equivalence}
 
 
 def load_chart(path, kind=None):
@@ -336,7 +369,8 @@ def make_figure(data):
     try:
         if data.get("title"):
             ax.set_title(data["title"], loc="left")
-        DRAW[kind](fig, ax, data)
+        # A chart of several panels replaces the axes and returns its first one.
+        ax = DRAW[kind](fig, ax, data) or ax
     except (KeyError, TypeError, AttributeError) as error:
         plt.close(fig)
         raise ChartDataError(f"malformed {kind} data: {error!r}") from None

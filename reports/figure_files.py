@@ -115,8 +115,9 @@ def _check_paths(study_dir, study, study_file):
     for group in ("force_depth", "run_force_depth", "sections", "axisymmetric", "bed_view"):
         listed += [(pointer("figures", group, name), value)
                    for name, value in figures.get(group, {}).items()]
-    if study["speed_error"] is not None:
-        listed.append((pointer("speed_error", "figure"), study["speed_error"]["figure"]))
+    for key in ("speed_error", "equivalence"):
+        if study.get(key) is not None:
+            listed.append((pointer(key, "figure"), study[key]["figure"]))
     for key, value in listed:
         if value is not None:
             _inside(study_dir, value, key, study_file)
@@ -151,4 +152,7 @@ def resolve_figures(study_dir, study, study_file):
         "speed_error": None if speed is None else resolve_chart(
             study_dir, speed["figure"], pointer("speed_error", "figure"), study_file,
             "speed_error"),
+        "equivalence": None if study.get("equivalence") is None else resolve_chart(
+            study_dir, study["equivalence"]["figure"], pointer("equivalence", "figure"),
+            study_file, "equivalence"),
     }

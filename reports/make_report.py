@@ -51,6 +51,7 @@ SECTIONS = [
     ("d-malt-and-d-ts", "D<sub>MALT</sub> and D<sub>TS</sub>"),
     ("stagnant-zone", "Stagnant zone"),
     ("speed-against-error", "Speed against error"),
+    ("engine-equivalence", "conepen against LIGGGHTS"),
     ("run-costs", "Run costs"),
     ("provenance", "Provenance"),
     ("appendix-runs", "Appendix: the runs"),

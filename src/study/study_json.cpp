@@ -288,6 +288,8 @@ json study_index(const StudyIndexSource& s) {
                     {"run_force_depth", json::object()}};
     j["bench"] = reference_object("bench.json");
     j["sz_ladder"] = reference_object("sz/results.json");
+    j["equivalence"] = reference_object("equivalence/results.json");
+    if (j["equivalence"].is_object()) j["equivalence"]["figure"] = nullptr;
     return j;
 }
 
@@ -337,11 +339,12 @@ StudyIndexSource study_index_of_folder(const std::string& dir) {
 
 void attach_figures_on_disk(const std::string& dir, json& index) {
     index["figures"] = figures_on_disk(dir, index);
-    if (index.contains("speed_error") && index["speed_error"].is_object())
-        index["speed_error"]["figure"] =
-            fs::is_regular_file(fs::path(dir) / "figures/speed_error.json")
-                ? json("figures/speed_error.json")
-                : json();
+    for (const char* key : {"speed_error", "equivalence"}) {
+        const std::string chart = std::string("figures/") + key + ".json";
+        if (index.contains(key) && index[key].is_object())
+            index[key]["figure"] =
+                fs::is_regular_file(fs::path(dir) / chart) ? json(chart) : json();
+    }
 }
 
 json load_or_build_study_index(const std::string& dir, bool write) {

@@ -118,6 +118,27 @@ TEST(ChartData, SpeedErrorKeepsLabelsAndTheAxisChoice) {
     EXPECT_EQ(j["error_title"], "error of D_MALT (-)");
 }
 
+TEST(ChartData, EquivalenceHasAPanelPerComparisonAndRefusesMismatchedBins) {
+    EquivalencePlot plot;
+    plot.title = "F_z by bin";
+    plot.z_p = {1.5e-3, 2.5e-3};
+    plot.panels.push_back(
+        {"Both engines, epsd3",
+         {{"conepen", "conepen", {1.0, 2.0}, {0.1, 0.2}},
+          {"LIGGGHTS 3.8", "liggghts", {1.1, 2.1}, {0.1, 0.3}}},
+         -0.05,
+         0.02});
+    const json j = equivalence_json(plot);
+    EXPECT_EQ(j["chart"], "equivalence");
+    EXPECT_EQ(j["z_p"][1], 2.5e-3);
+    EXPECT_EQ(j["panels"][0]["series"][1]["engine"], "liggghts");
+    EXPECT_EQ(j["panels"][0]["series"][1]["se"][1], 0.3);
+    EXPECT_EQ(j["panels"][0]["bias"], -0.05);
+    EXPECT_EQ(j["units"]["mean"], "N");
+    plot.panels[0].series[0].mean.pop_back();
+    EXPECT_THROW(equivalence_json(plot), InputError);
+}
+
 TEST(ChartData, WrittenFileReadsBack) {
     const auto dir = make_test_dir("chart_data");
     DeviationPlot plot;

@@ -36,6 +36,7 @@ def documents():
         "force_depth": by_path["figures/force_depth_A.json"],
         "deviation": by_path["figures/deviation.json"],
         "speed_error": by_path["figures/speed_error.json"],
+        "equivalence": by_path["figures/equivalence.json"],
         "sandpiles": synthetic_study.sandpile_chart(),
     }
 
@@ -109,6 +110,14 @@ class ChartSvg(unittest.TestCase):
                              "series-mean-grain_scale_2.5_3_beds"],
                         strings=["E = 10 MPa", "grain scale 2.5", "grain scale 2.5 (3 beds)",
                                  "wall time (s)"])
+
+
+    def test_equivalence_has_a_panel_per_law_with_both_engines(self):
+        self.assert_has("equivalence",
+                        ids=["series-equivalence-0-conepen", "series-equivalence-0-LIGGGHTS_3.8",
+                             "series-equivalence-1-conepen"],
+                        strings=["Both engines, none", "Both engines, epsd3", "z_p (mm)",
+                                 "bias +2.0 % \u00b1 3.0 %"])
 
 
 class NothingCoversThePlot(unittest.TestCase):

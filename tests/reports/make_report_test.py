@@ -36,6 +36,7 @@ SECTIONS = [
     ("d-malt-and-d-ts", "DMALT and DTS"),
     ("stagnant-zone", "Stagnant zone"),
     ("speed-against-error", "Speed against error"),
+    ("engine-equivalence", "conepen against LIGGGHTS"),
     ("run-costs", "Run costs"),
     ("provenance", "Provenance"),
     ("appendix-runs", "Appendix: the runs"),
@@ -166,6 +167,15 @@ class HtmlReport(ReportFixture):
         for src in images:
             self.assertFalse(os.path.isabs(src), src)
             self.assertTrue((self.study_dir / src).is_file(), src)
+
+    def test_engine_comparison_table_and_chart(self):
+        section = self.sections["engine-equivalence"]
+        row = section.row("Comparison",
+                          "conepen / LIGGGHTS 3.8, rolling epsd3, tangential liggghts")
+        self.assertEqual(row["Mean bias [%]"], "2.0")
+        self.assertEqual(row["Standard error [%]"], "3.0")
+        self.assertIn("make_equivalence.py", section.text)
+        self.assertIn("report_files/figures/equivalence.svg", section.images)
 
     def test_speed_error_table_present(self):
         row = self.sections["speed-against-error"].row("Setting", "E = 10 MPa")

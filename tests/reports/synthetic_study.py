@@ -160,6 +160,7 @@ def study_document():
                                 "beta_pred_deg": 32.5, "error_deg": 7.15}]}},
             "failed": {"D_jam": "unstable at step 100641: overlap of grain 16589 is 15 % of the "
                                 "smaller radius (limit 15 %)"}},
+        "equivalence": equivalence_entry(),
     }
 
 
@@ -169,6 +170,7 @@ DRAWN = ["A-15/section.png", "A-45/section.png", "A-75/section.png", "B-15/secti
          "A-45/axisymmetric.png", "A-45/bed_view.png"]
 MISSING = ["figures/force_depth_B.json"]
 CHARTS = ["figures/force_depth_A.json", "figures/deviation.json", "figures/speed_error.json",
+          "figures/equivalence.json",
           "A-15/force_depth.json", "A-45/force_depth.json", "A-75/force_depth.json"]
 
 
@@ -191,6 +193,24 @@ def _force_depth_chart(title, material, runs, phi, k_phi):
             "units": {"z_p": "m", "F_z": "N", "theta_deg": "deg"}, "curves": curves}
 
 
+def equivalence_entry():
+    """data/reference/equivalence/results.json as study.json copies it: two laws, three bins."""
+    bins = [[0.001 * k, 0.001 * (k + 1)] for k in (1, 2, 3)]
+
+    def engine(scale):
+        return {"mean_N": [scale * v for v in (1.0, 2.5, 4.0)], "se_N": [0.1, 0.2, 0.3]}
+
+    models = {law: {"tangential": "liggghts", "pushes": 16, "conepen": engine(1.02),
+                    "liggghts": engine(1.0), "mean_bias": 0.02, "mean_bias_se": 0.03}
+              for law in ("none", "epsd3")}
+    return {"command": "make_equivalence.py", "pushes": 16, "bins_m": bins, "models": models,
+            "law_effects": {"jiang_vs_epsd3": {
+                "a": {"engine": "conepen", "rolling": "jiang", "tangential": "history"},
+                "b": {"engine": "conepen", "rolling": "epsd3", "tangential": "liggghts"},
+                "mean_bias": 0.15, "mean_bias_se": 0.04}},
+            "figure": "figures/equivalence.json"}
+
+
 def chart_documents(document):
     """The chart-data files of the study `document`, by path relative to the study folder."""
     runs = document["runs"]
@@ -209,6 +229,19 @@ def chart_documents(document):
     out["figures/deviation.json"] = {
         "chart": "deviation", "title": "Deviation from MALT (D_MALT) and the modified model",
         "units": {"theta_deg": "deg", "D_MALT": "1", "D_TS": "1"}, "series": series}
+    eq = document.get("equivalence")
+    if eq is not None:
+        z = [0.5 * (a + b) for a, b in eq["bins_m"]]
+        panels = [{"title": f"Both engines, {law}", "bias": m["mean_bias"],
+                   "bias_se": m["mean_bias_se"],
+                   "series": [{"label": "conepen", "engine": "conepen",
+                               "mean": m["conepen"]["mean_N"], "se": m["conepen"]["se_N"]},
+                              {"label": "LIGGGHTS 3.8", "engine": "liggghts",
+                               "mean": m["liggghts"]["mean_N"], "se": m["liggghts"]["se_N"]}]}
+                  for law, m in eq["models"].items()]
+        out["figures/equivalence.json"] = {
+            "chart": "equivalence", "title": "F_z by depth bin (bar: 1 SE)",
+            "units": {"z_p": "m", "mean": "N", "se": "N"}, "z_p": z, "panels": panels}
     speed = document["speed_error"]
     if speed is None:
         return out
