@@ -94,7 +94,8 @@ def binned(run_file):
     for a, b in zip(edges[:-1], edges[1:]):
         sel = (z > a) & (z <= b)
         if not sel.any():
-            raise SystemExit(f"{run_file}: no force sample with {a * 1e3:g} < z_p <= {b * 1e3:g} mm")
+            raise SystemExit(f"{run_file}: no force sample with "
+                             f"{a * 1e3:g} < z_p <= {b * 1e3:g} mm")
         out.append(float(f[sel].mean()))
     return out
 

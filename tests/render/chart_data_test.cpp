@@ -122,12 +122,11 @@ TEST(ChartData, EquivalenceHasAPanelPerComparisonAndRefusesMismatchedBins) {
     EquivalencePlot plot;
     plot.title = "F_z by bin";
     plot.z_p = {1.5e-3, 2.5e-3};
-    plot.panels.push_back(
-        {"Both engines, epsd3",
-         {{"conepen", "conepen", {1.0, 2.0}, {0.1, 0.2}},
-          {"LIGGGHTS 3.8", "liggghts", {1.1, 2.1}, {0.1, 0.3}}},
-         -0.05,
-         0.02});
+    plot.panels.push_back({"Both engines, epsd3",
+                           {{"conepen", "conepen", {1.0, 2.0}, {0.1, 0.2}},
+                            {"LIGGGHTS 3.8", "liggghts", {1.1, 2.1}, {0.1, 0.3}}},
+                           -0.05,
+                           0.02});
     const json j = equivalence_json(plot);
     EXPECT_EQ(j["chart"], "equivalence");
     EXPECT_EQ(j["z_p"][1], 2.5e-3);
