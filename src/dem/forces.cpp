@@ -74,14 +74,18 @@ void gather_lanes(const System& s, const TouchingPair* tp, std::size_t n, Contac
         L[F::roll_x][c] = h.roll.x, L[F::roll_y][c] = h.roll.y, L[F::roll_z][c] = h.roll.z;
         L[F::twist][c] = h.twist;
     }
-    // epsd3's dashpot needs the pair's rolling inertia.
+    // epsd3's dashpot needs the pair's rolling inertia. A frozen grain (infinite mass, e.g. a
+    // sandpile's base) takes the limit of the pair's, the wall's 1.4 m r^2 of the moving grain,
+    // as its contact is damped as against a wall (the pair formula would give inf / inf).
     if (s.materials.grain.rolling_law != RollingLaw::epsd3) return;
     for (std::size_t c = 0; c < n; ++c) {
         const auto i = static_cast<std::size_t>(tp[c].i);
         const auto j = static_cast<std::size_t>(tp[c].j);
-        const double a = p.radius[i] * p.radius[i] / p.inv_mass[i];
-        const double b = p.radius[j] * p.radius[j] / p.inv_mass[j];
-        L[F::rolling_inertia][c] = epsd3_pair_inertia(a, b);
+        const double a = p.frozen(i) ? 0.0 : p.radius[i] * p.radius[i] / p.inv_mass[i];
+        const double b = p.frozen(j) ? 0.0 : p.radius[j] * p.radius[j] / p.inv_mass[j];
+        L[F::rolling_inertia][c] = p.frozen(i)   ? epsd3_wall_inertia(b)
+                                   : p.frozen(j) ? epsd3_wall_inertia(a)
+                                                 : epsd3_pair_inertia(a, b);
     }
 }
 

@@ -193,6 +193,34 @@ System sandpile_system(const SandpileSpec& spec) {
     return s;
 }
 
+SandpileProtocol sandpile_protocol(const SandpileSpec& spec, const System& s) {
+    SandpileProtocol p;
+    const double d_max = d_max_of(spec);
+    p.dt = s.dt;
+    p.centre_x = 0.5 * s.box.lx;
+    p.centre_y = 0.5 * s.box.ly;
+    double r_sum = 0;  // the grains present are the base, centres at d_max / 2
+    for (double r : s.particles.radius) r_sum += r;
+    p.base_z =
+        0.5 * d_max + r_sum / static_cast<double>(std::max<std::size_t>(1, s.particles.size()));
+    p.inlet_radius = spec.inlet_radius;
+    p.inlet_height = 2 * d_max;
+    // Grains enter as if they had fallen through the inlet's height from rest: the inlet then
+    // passes far more than the default rate (at rest they would clog it at a few hundred /s).
+    p.entry_speed = std::sqrt(2 * kGravity * p.inlet_height);
+    p.drop_height = spec.drop_height;
+    p.pour_rate = spec.pour_rate;
+    // Insertions every ~1 ms: the inlet holds far more than the grains due in that time.
+    p.insert_every = std::max<std::int64_t>(1, std::llround(1e-3 / s.dt));
+    p.check_every = std::max<std::int64_t>(1, std::llround(0.002 / s.dt));
+    p.slow = 0.1 * std::sqrt(kGravity * spec.mean_diameter());
+    p.top_reach = 2 * spec.inlet_radius;
+    // Never stop before the last grains have fallen from the inlet to the pile.
+    p.min_settle_time = 2 * std::sqrt(2 * (spec.drop_height + 2 * d_max) / kGravity);
+    p.z_limit = 0.9 * s.box.z_max;
+    return p;
+}
+
 namespace {
 std::string generator_text(const std::mt19937_64& g) {
     std::ostringstream out;
@@ -215,6 +243,9 @@ SandpileReport pour_sandpile(System& s, const SandpileSpec& spec, const Sandpile
     SandpileState st;
     SandpileReport& rep = st.report;
     const bool resumed_settling = resume && resume->settling;
+    // base_z and the axis as the state has them, the constants as the spec and the system give
+    // them (the same for a resumed pour: the system is restored to the base it poured on).
+    const SandpileProtocol pr = sandpile_protocol(spec, s);
     if (resume) {
         st = *resume;
     } else {
@@ -222,20 +253,18 @@ SandpileReport pour_sandpile(System& s, const SandpileSpec& spec, const Sandpile
         // The grains present are the rough base, held still for the whole pour (sandpile.hpp).
         for (std::size_t i = 0; i < s.particles.size(); ++i) s.particles.freeze(i);
         rep.dt = s.dt;
-        rep.centre_x = 0.5 * s.box.lx;
-        rep.centre_y = 0.5 * s.box.ly;
-        for (double r : s.particles.radius) rep.base_z += r;  // base centres at d_max / 2
-        rep.base_z = 0.5 * d_max_of(spec) + rep.base_z / std::max<std::int64_t>(1, rep.base_grains);
+        rep.centre_x = pr.centre_x;
+        rep.centre_y = pr.centre_y;
+        rep.base_z = pr.base_z;
         st.pour_start = s.time;
         st.inlet_z = rep.base_z + spec.drop_height;
     }
 
     const auto d = spec.scaled_diameters();
-    const double d_max = d_max_of(spec);
     Inlet inlet{rep.centre_x,
                 rep.centre_y,
                 spec.inlet_radius,
-                2 * d_max,
+                pr.inlet_height,
                 resume ? generator_from(resume->inlet_rng) : std::mt19937_64(spec.seed),
                 std::discrete_distribution<int>(spec.material.number_ratio.begin(),
                                                 spec.material.number_ratio.end()),
@@ -256,15 +285,12 @@ SandpileReport pour_sandpile(System& s, const SandpileSpec& spec, const Sandpile
         rep.steps += n;
         rep.moving_particle_steps += n * poured();
     };
-    // Insertions every ~1 ms: the inlet holds far more than the grains due in that time.
-    const auto insert_every = std::max<std::int64_t>(1, std::llround(1e-3 / s.dt));
+    const auto insert_every = pr.insert_every;
     const auto report_every = std::max<std::int64_t>(1, std::llround(0.05 / s.dt));
     const double t0 = st.pour_start;
-    const double slow = 0.1 * std::sqrt(kGravity * spec.mean_diameter());  // [m/s]
-    double& z0 = st.inlet_z;  // inlet bottom, rises with the pile [m]
-    // Grains enter as if they had fallen through the inlet's height from rest: the inlet then
-    // passes far more than the default rate (at rest they would clog it at a few hundred /s).
-    const double entry_speed = std::sqrt(2 * kGravity * inlet.height);  // [m/s]
+    const double slow = pr.slow;                // [m/s]
+    double& z0 = st.inlet_z;                    // inlet bottom, rises with the pile [m]
+    const double entry_speed = pr.entry_speed;  // [m/s]
     while (!st.settling && poured() < spec.grains) {
         const double t = s.time - t0;
         const auto due = std::min<std::int64_t>(
@@ -272,7 +298,7 @@ SandpileReport pour_sandpile(System& s, const SandpileSpec& spec, const Sandpile
         if (due > poured()) {
             z0 = std::max(z0, inlet.pile_top(s, rep.base_z, z0, slow) + spec.drop_height);
             inlet.insert(s, due - poured(), z0, entry_speed);
-            if (z0 + inlet.height > 0.9 * s.box.z_max)
+            if (z0 + inlet.height > pr.z_limit)
                 throw RuntimeFailure(
                     fmt::format("sandpile: the pile reached z = {:.4g} m, near the box top", z0));
         }
@@ -290,9 +316,8 @@ SandpileReport pour_sandpile(System& s, const SandpileSpec& spec, const Sandpile
 
     // Relax: never stop before the last grains have fallen from the inlet to the pile. A
     // resumed relaxation first takes the convergence test of the check it stopped at.
-    const double fall = std::sqrt(2 * (spec.drop_height + 2 * d_max) / kGravity);
     const double t1 = st.settle_start;
-    const auto check_every = std::max<std::int64_t>(1, std::llround(0.002 / s.dt));
+    const auto check_every = pr.check_every;
     bool checked = resumed_settling;
     while (checked || s.time - t1 < spec.max_settle_time) {
         if (!checked) {
@@ -303,7 +328,7 @@ SandpileReport pour_sandpile(System& s, const SandpileSpec& spec, const Sandpile
             chunk_done();
         }
         checked = false;
-        if (s.time - t1 >= 2 * fall &&
+        if (s.time - t1 >= pr.min_settle_time &&
             rep.kinetic_energy_per_grain < spec.kinetic_energy_per_grain) {
             rep.settled = true;
             break;

@@ -87,6 +87,27 @@ struct SandpileReport {
 // The system before pouring: box, materials, dt, the rough base (ids 0 .. base - 1).
 System sandpile_system(const SandpileSpec& spec);
 
+// The numbers of the pouring protocol that pour_sandpile derives from the spec and the system
+// (sandpile_system's, before pouring): what a LIGGGHTS deck of the same pour needs
+// (io/liggghts_sandpile_deck.hpp).
+struct SandpileProtocol {
+    double dt = 0;                      // [s]
+    double base_z = 0;                  // mean top of the base grains [m]
+    double centre_x = 0, centre_y = 0;  // the inlet axis [m]
+    double inlet_radius = 0;            // [m]
+    double inlet_height = 0;            // 2 d_max [m]
+    double entry_speed = 0;             // sqrt(2 g inlet_height), downwards [m/s]
+    double drop_height = 0;             // inlet bottom above the pile top near the axis [m]
+    double pour_rate = 0;               // [grains/s]
+    std::int64_t insert_every = 1;      // steps between insertions (and lifts of the inlet)
+    std::int64_t check_every = 1;       // steps between settling checks
+    double slow = 0;                    // a grain slower than this rests, for the pile top [m/s]
+    double top_reach = 0;               // the pile top is sought within this of the axis [m]
+    double min_settle_time = 0;         // never settled before twice the inlet's fall time [s]
+    double z_limit = 0;                 // inlet top above this: the pile reached the box top [m]
+};
+SandpileProtocol sandpile_protocol(const SandpileSpec& spec, const System& s);
+
 // progress(phase, simulated time in the phase [s], poured grains, KE per poured grain [J])
 using SandpileProgress = std::function<void(const char*, double, std::int64_t, double)>;
 
