@@ -16,12 +16,13 @@
 #include "core/units.hpp"
 #include "io/cone_stl.hpp"
 #include "io/liggghts_contact.hpp"
+#include "io/liggghts_deck_parts.hpp"
 
 namespace conepen {
 
 namespace fs = std::filesystem;
 
-namespace {
+namespace deck_parts {
 
 // The contact model of every pair style and wall: [contact] rolling = "none" leaves LIGGGHTS's
 // rolling resistance out; "epsd3" and "jiang" (which LIGGGHTS-PUBLIC lacks) take epsd3.
@@ -32,7 +33,6 @@ std::string model(const Scene& scene) {
 }
 
 bool rolls(const Scene& scene) { return scene.contact.rolling != ContactSpec::Rolling::none; }
-constexpr const char* kDumpColumns = "id type radius x y z vx vy vz omegax omegay omegaz";
 
 void check_options(const DeckOptions& o) {
     const auto fail = [](const char* key, double v, const char* allowed) {
@@ -67,7 +67,9 @@ std::int64_t steps_for(double time, double dt) {
 
 std::string g(double v) { return fmt::format("{:.10g}", v); }
 
-}  // namespace
+}  // namespace deck_parts
+
+using namespace deck_parts;
 
 DeckPlan plan_liggghts_deck(const Scene& scene, const DeckOptions& o, const DeckBed* bed) {
     check_options(o);
@@ -137,7 +139,7 @@ DeckPlan plan_liggghts_deck(const Scene& scene, const DeckOptions& o, const Deck
     return p;
 }
 
-namespace {
+namespace deck_parts {
 
 std::string pair_matrix(double gg, double go) {
     return fmt::format("peratomtypepair 2 {} {} {} {}", g(gg), g(go), g(go), g(go));
@@ -184,12 +186,9 @@ std::string settle_loop(const std::string& name, std::int64_t chunk, std::int64_
         name, max_chunks, chunk, g(ke_threshold));
 }
 
-std::string header(const Scene& scene, const DeckPlan& p, const LiggghtsMaterial& fin) {
+std::string contact_mapping_comment(const Scene& scene, const LiggghtsMaterial& fin) {
     const auto& m = scene.material;
-    std::string s = fmt::format(
-        "# LIGGGHTS 3.8 deck exported by conepen from scene '{}' ({}).\n"
-        "# Units SI. Atom type 1: grains (and the floor); type 2: the cone mesh.\n"
-        "#\n"
+    return fmt::format(
         "# Parameter mapping (conepen -> LIGGGHTS):\n"
         "#   E = {} Pa, nu = {}, e = {} for both types and every pair.\n"
         "#   coefficientFriction: mu_gg = {} (pair 1-1), mu_og = {} (pairs 1-2, 2-2).\n"
@@ -213,15 +212,30 @@ std::string header(const Scene& scene, const DeckPlan& p, const LiggghtsMaterial
         "#     are compared.\n"
         "#   The scene's [contact]: rolling = \"{}\" (\"none\": no rolling_friction below),\n"
         "#     tangential = \"{}\"; LIGGGHTS runs its own integration of the tangential spring,\n"
-        "#     which conepen runs for tangential = \"liggghts\".\n"
+        "#     which conepen runs for tangential = \"liggghts\".\n",
+        g(m.youngs_modulus), g(m.poisson_ratio), g(m.restitution), g(m.friction_grain_grain),
+        g(m.friction_object_grain), g(m.rolling_chi), g(fin.grain_grain.rolling_friction),
+        g(fin.rolling_stiffness), g(fin.grain_grain.rolling_damping),
+        g(fin.grain_object.rolling_damping), rolling_name(scene.contact.rolling),
+        tangential_name(scene.contact.tangential));
+}
+
+}  // namespace deck_parts
+
+namespace {
+
+std::string header(const Scene& scene, const DeckPlan& p, const LiggghtsMaterial& fin) {
+    const auto& m = scene.material;
+    std::string s = fmt::format(
+        "# LIGGGHTS 3.8 deck exported by conepen from scene '{}' ({}).\n"
+        "# Units SI. Atom type 1: grains (and the floor); type 2: the cone mesh.\n"
+        "#\n",
+        scene.name, scene.kind);
+    s += contact_mapping_comment(scene, fin);
+    s += fmt::format(
         "#   Preparation: mu_gg = {}, chi = {} while the bed settles, then the values above.\n"
         "#\n"
         "# Bed: {} grains; diameters by number:",
-        scene.name, scene.kind, g(m.youngs_modulus), g(m.poisson_ratio), g(m.restitution),
-        g(m.friction_grain_grain), g(m.friction_object_grain), g(m.rolling_chi),
-        g(fin.grain_grain.rolling_friction), g(fin.rolling_stiffness),
-        g(fin.grain_grain.rolling_damping), g(fin.grain_object.rolling_damping),
-        rolling_name(scene.contact.rolling), tangential_name(scene.contact.tangential),
         g(scene.bed.preparation.friction), g(scene.bed.preparation.rolling_chi), p.grains);
     const auto d = scene.scaled_diameters();
     for (std::size_t i = 0; i < d.size(); ++i)
@@ -400,7 +414,7 @@ std::string liggghts_input_script(const Scene& scene, const DeckOptions& o, cons
     return s + "print \"conepen: penetration end\"\n";
 }
 
-namespace {
+namespace deck_parts {
 
 void write_text(const fs::path& path, const std::string& text) {
     write_file_atomically(path.string(), text);
@@ -421,6 +435,37 @@ std::string run_script(const DeckOptions& o) {
         "-in in.cone -log log.liggghts > screen.txt 2>&1\n",
         o.ranks);
 }
+
+void write_deck_folder(const std::string& dir, bool overwrite,
+                       const std::function<void(const fs::path&)>& fill) {
+    const fs::path target = fs::absolute(fs::path(dir)).lexically_normal();
+    const fs::path parent = target.parent_path();
+    if (fs::exists(target) && !overwrite)
+        throw InputError({dir, 0, ""}, dir, "the deck directory exists already",
+                         "a new directory, or overwrite");
+    if (!fs::is_directory(parent))
+        throw InputError({dir, 0, ""}, parent.string(), "parent directory does not exist");
+    std::random_device rd;
+    const fs::path tmp =
+        parent / fmt::format(".{}.partial-{:08x}", target.filename().string(), rd());
+    try {
+        fs::create_directory(tmp);
+        fill(tmp);
+        replace_folder(tmp.string(), target.string());
+    } catch (const fs::filesystem_error& e) {
+        std::error_code ec;
+        fs::remove_all(tmp, ec);
+        throw RuntimeFailure(fmt::format("cannot write LIGGGHTS deck '{}': {}", dir, e.what()));
+    } catch (...) {
+        std::error_code ec;
+        fs::remove_all(tmp, ec);
+        throw;
+    }
+}
+
+}  // namespace deck_parts
+
+namespace {
 
 std::string manifest(const Scene& scene, const DeckOptions& o, const DeckPlan& p) {
     nlohmann::json j;
@@ -457,18 +502,7 @@ DeckPlan write_liggghts_deck(const Scene& scene, const std::string& dir, const D
                              const DeckBed* bed) {
     const DeckPlan plan = plan_liggghts_deck(scene, o, bed);
     const std::string script = liggghts_input_script(scene, o, plan, bed);
-    const fs::path target = fs::absolute(fs::path(dir)).lexically_normal();
-    const fs::path parent = target.parent_path();
-    if (fs::exists(target) && !o.overwrite)
-        throw InputError({dir, 0, ""}, dir, "the deck directory exists already",
-                         "a new directory, or overwrite");
-    if (!fs::is_directory(parent))
-        throw InputError({dir, 0, ""}, parent.string(), "parent directory does not exist");
-    std::random_device rd;
-    const fs::path tmp =
-        parent / fmt::format(".{}.partial-{:08x}", target.filename().string(), rd());
-    try {
-        fs::create_directory(tmp);
+    write_deck_folder(dir, o.overwrite, [&](const fs::path& tmp) {
         fs::create_directory(tmp / "frames");
         write_text(tmp / "in.cone", script);
         if (scene.kind == "penetration") {
@@ -483,16 +517,7 @@ DeckPlan write_liggghts_deck(const Scene& scene, const std::string& dir, const D
                         fs::perm_options::add);
         write_text(tmp / "scene.toml", scene.resolved_toml);
         write_text(tmp / "conepen_deck.json", manifest(scene, o, plan));
-        replace_folder(tmp.string(), target.string());
-    } catch (const fs::filesystem_error& e) {
-        std::error_code ec;
-        fs::remove_all(tmp, ec);
-        throw RuntimeFailure(fmt::format("cannot write LIGGGHTS deck '{}': {}", dir, e.what()));
-    } catch (...) {
-        std::error_code ec;
-        fs::remove_all(tmp, ec);
-        throw;
-    }
+    });
     return plan;
 }
 

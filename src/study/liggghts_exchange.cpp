@@ -24,10 +24,12 @@
 #include "core/file_lock.hpp"
 #include "core/scene.hpp"
 #include "core/time_step.hpp"
+#include "dem/sandpile.hpp"
 #include "dem/scene_setup.hpp"
 #include "io/bed_file.hpp"
 #include "io/liggghts_deck.hpp"
 #include "io/liggghts_import.hpp"
+#include "io/liggghts_sandpile_deck.hpp"
 #include "io/run_file.hpp"
 #include "io/xdmf.hpp"
 #include "study/given_bed.hpp"
@@ -188,8 +190,43 @@ DeckBed deck_bed_of(const Scene& sc) {
 
 }  // namespace
 
+SandpileDeckInputs sandpile_deck_inputs(const Scene& sc) {
+    const dem::SandpileSpec spec = dem::sandpile_spec_for_scene(sc, 1);
+    const dem::System s = dem::sandpile_system(spec);  // the base, ids 0 .. B - 1
+    SandpileDeckInputs in;
+    in.protocol = dem::sandpile_protocol(spec, s);
+    in.grains = spec.grains;
+    in.box_width = spec.box_width;
+    in.box_height = s.box.z_max;
+    in.skin = spec.skin * spec.mean_diameter();
+    in.kinetic_energy_per_grain = spec.kinetic_energy_per_grain;
+    in.max_settle_time = spec.max_settle_time;
+    const dem::Particles& p = s.particles;
+    in.base_radius.resize(p.size());
+    in.base_position.resize(3 * p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const auto k = static_cast<std::size_t>(p.id[i]);
+        in.base_radius[k] = p.radius[i];
+        in.base_position[3 * k] = p.position[i].x;
+        in.base_position[3 * k + 1] = p.position[i].y;
+        in.base_position[3 * k + 2] = p.position[i].z;
+    }
+    return in;
+}
+
 int export_one(const std::string& scene_path, const std::string& dir, const DeckOptions& o) {
     const Scene sc = load_scene(scene_path);
+    if (sc.kind == "sandpile") {
+        const SandpileDeckInputs in = sandpile_deck_inputs(sc);
+        const SandpileDeckPlan p = write_liggghts_sandpile_deck(sc, dir, o, in);
+        fmt::print(
+            "deck {}: a pile of {} grains poured onto {} base grains in chunks of {} steps "
+            "(dt = {:.4g} s, at most {} chunks); run it with {}/run.sh [RANKS] (written for "
+            "{})\n",
+            dir, in.grains, in.base_radius.size(), in.protocol.insert_every, in.protocol.dt,
+            p.max_pour_chunks, dir, o.ranks);
+        return 0;
+    }
     std::optional<DeckBed> bed;
     if (!sc.bed.grains.empty()) bed = deck_bed_of(sc);
     const DeckPlan p = write_liggghts_deck(sc, dir, o, bed ? &*bed : nullptr);

@@ -5,7 +5,9 @@
 
 #include <string>
 
+#include "core/scene.hpp"
 #include "io/liggghts_deck.hpp"
+#include "io/liggghts_sandpile_deck.hpp"
 #include "study/liggghts_foreign_import.hpp"
 
 namespace conepen::study {
@@ -21,7 +23,11 @@ constexpr double kLiggghtsThroughput = 3.9e6;  // [particle-steps/s per core]
 // (the particle-steps and core-hours of each at `throughput` and MPI `efficiency`).
 int export_paper(const std::string& dir, const DeckOptions& o, double throughput,
                  double efficiency);
-// A runnable deck of the scene at scene_path in dir.
+// What the sandpile deck of a kind = "sandpile" scene is built from: conepen's protocol for it
+// (dem::sandpile_protocol) and the base dem::sandpile_system lays, grain for grain.
+SandpileDeckInputs sandpile_deck_inputs(const Scene& sc);
+// A runnable deck of the scene at scene_path in dir (for a sandpile: the pour,
+// io/liggghts_sandpile_deck.hpp).
 int export_one(const std::string& scene_path, const std::string& dir, const DeckOptions& o);
 // The finished deck run in dir as the run file `out`.
 int import_run(const std::string& dir, const std::string& out);
