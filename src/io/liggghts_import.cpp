@@ -173,8 +173,30 @@ DeckManifest read_deck_manifest(const std::string& deck_dir) {
             throw InputError({m.path, 0, "speed"}, "",
                              "speed, force_every and penetration_steps "
                              "must be positive");
+    } else if (m.kind == "sandpile") {
+        const auto& sp = r.at(j, "sandpile", "sandpile");
+        const ManifestReader q(sp, m.path);
+        m.base_grains = q.get<std::int64_t>("base_grains", nullptr, "sandpile.");
+        m.base_density_factor = q.get<double>("base_density_factor", nullptr, "sandpile.");
+        const auto length = [&](const char* key) {
+            const double v = q.quantity(key, "m");
+            if (!(v >= 0.0))
+                throw InputError({m.path, 0, std::string("sandpile.") + key},
+                                 fmt::format("{:g}", v), "negative length", ">= 0 m");
+            return v;
+        };
+        m.base_z = length("base_z");
+        m.axis_x = length("axis_x");
+        m.axis_y = length("axis_y");
+        m.box_width = length("box_width");
+        if (m.base_grains < 1 || m.grains < 1 || !(m.box_width > 0.0))
+            throw InputError({m.path, 0, "sandpile.base_grains"},
+                             fmt::format("{} base grains, {} to pour, box {:g} m", m.base_grains,
+                                         m.grains, m.box_width),
+                             "a pile needs a base, grains and a box", ">= 1, >= 1, > 0 m");
     } else if (m.kind != "bed") {
-        throw InputError({m.path, 0, "kind"}, m.kind, "unknown scene kind", "penetration, bed");
+        throw InputError({m.path, 0, "kind"}, m.kind, "unknown scene kind",
+                         "penetration, bed, sandpile");
     }
     const auto& frames = r.at(j, "frames", "frames");
     if (!frames.is_array()) throw InputError({m.path, 0, "frames"}, "", "frames is not a list");

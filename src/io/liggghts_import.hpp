@@ -53,6 +53,12 @@ struct DeckManifest {
     std::string force_file, bed_file;  // relative to the deck directory
     bool given_bed = false;  // the deck created a given bed; z_s is conepen's measure of it
     std::vector<DeckFrame> frames;
+    // kind = "sandpile" (io/liggghts_sandpile_deck.hpp): bed_file is the final pile's dump.
+    std::int64_t base_grains = 0;       // ids 1 .. base_grains: conepen's base
+    double base_z = 0.0;                // [m]
+    double axis_x = 0.0, axis_y = 0.0;  // the inlet axis [m]
+    double box_width = 0.0;             // periodic x and y [m]
+    double base_density_factor = 1.0;   // [-]
 };
 
 DeckManifest read_deck_manifest(const std::string& deck_dir);

@@ -24,6 +24,7 @@
 #include "core/file_lock.hpp"
 #include "core/scene.hpp"
 #include "core/time_step.hpp"
+#include "core/units.hpp"
 #include "dem/sandpile.hpp"
 #include "dem/scene_setup.hpp"
 #include "io/bed_file.hpp"
@@ -33,6 +34,7 @@
 #include "io/run_file.hpp"
 #include "io/xdmf.hpp"
 #include "study/given_bed.hpp"
+#include "study/liggghts_sandpile_import.hpp"
 #include "study/run_output.hpp"
 
 namespace conepen::study {
@@ -242,6 +244,17 @@ int import_run(const std::string& dir, const std::string& out) {
     const FileLock lock(run_lock_path(out), "run file " + out, /*quiet=*/false);
     LiggghtsImportInputs in;
     const DeckManifest m = read_deck_manifest(dir);
+    if (m.kind == "sandpile") {
+        const SandpileImportReport r = import_liggghts_sandpile(dir, m, out);
+        fmt::print(
+            "imported {}: {} grains poured onto {} base grains ({}settled; the base within "
+            "{:.2g} m of conepen's), phi = {}\n",
+            out, r.poured, r.base_grains, r.settled ? "" : "NOT ", r.max_base_shift,
+            r.fit_status == "ok"
+                ? fmt::format("{:.2f} +- {:.2f} deg", rad_to_deg(r.phi), rad_to_deg(r.se))
+                : "not fitted: " + r.fit_status);
+        return 0;
+    }
     in.scene = load_scene((fs::path(dir) / "scene.toml").string());
     const double t_r = scene_rayleigh_time(in.scene);
     in.scene_scalars = scene_scalars(in.scene, m.dt, t_r);

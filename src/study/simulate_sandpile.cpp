@@ -26,8 +26,6 @@
 
 namespace conepen::study {
 
-namespace {
-
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
@@ -64,18 +62,20 @@ ScalarTable pile_scalars(const dem::SandpileReport& r, double mean_diameter) {
         {"max_toe_radius", {r.max_toe_radius, "m"}}};
 }
 
-}  // namespace
-
 SandpileRecord fit_sandpile(const dem::System& s, const dem::SandpileReport& report,
                             const Scene& sc) {
+    return fit_sandpile_grains(dem::pile_grains(s, report), report, s.box.lx, s.box.ly, sc);
+}
+
+SandpileRecord fit_sandpile_grains(const dem::PileGrains& pile, const dem::SandpileReport& report,
+                                   double period_x, double period_y, const Scene& sc) {
     SandpileRecord rec;
     rec.material = sc.material.name;
     if (sc.material.repose_angle_paper) rec.phi_paper = *sc.material.repose_angle_paper;
 #ifdef CONEPEN_HAVE_ANALYSIS
-    const dem::PileGrains pile = dem::pile_grains(s, report);
     analysis::ReposeFitOptions o;
-    o.period_x = s.box.lx;
-    o.period_y = s.box.ly;
+    o.period_x = period_x;
+    o.period_y = period_y;
     const analysis::SurfaceProfile prof = analysis::surface_profile(
         pile.positions, pile.radii, report.centre_x, report.centre_y, report.base_z, o);
     const analysis::ReposeFit fit = analysis::fit_repose_angle(
@@ -115,8 +115,10 @@ SandpileRecord fit_sandpile(const dem::System& s, const dem::SandpileReport& rep
     rec.surface_h = prof.h;
     rec.surface_azimuth = prof.azimuth;
 #else
-    (void)s;
+    (void)pile;
     (void)report;
+    (void)period_x;
+    (void)period_y;
 #endif
     return rec;
 }

@@ -9,12 +9,14 @@
 
 #include <string>
 
+#include "io/run_file.hpp"
 #include "io/sandpile_record.hpp"
 #include "study/simulate_run.hpp"
 
 namespace conepen::dem {
 struct System;
 struct SandpileReport;
+struct PileGrains;
 }  // namespace conepen::dem
 
 namespace conepen::study {
@@ -26,5 +28,14 @@ SimulateResult simulate_sandpile(const Scene& sc, const std::string& out_path, c
 // without the analysis library).
 SandpileRecord fit_sandpile(const dem::System& s, const dem::SandpileReport& report,
                             const Scene& sc);
+// The same fit on the poured grains of a pile in a periodic box of period_x x period_y [m]
+// (a LIGGGHTS pile read back by import-liggghts).
+SandpileRecord fit_sandpile_grains(const dem::PileGrains& pile, const dem::SandpileReport& report,
+                                   double period_x, double period_y, const Scene& sc);
+
+// /scene of a sandpile run file: the material and numerics, [sandpile] instead of bed and cone.
+ScalarTable sandpile_scene_scalars(const Scene& sc, double dt, double t_r);
+// /bed of a sandpile run file: the pile's counts, timings and its base.
+ScalarTable pile_scalars(const dem::SandpileReport& r, double mean_diameter);
 
 }  // namespace conepen::study
