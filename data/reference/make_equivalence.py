@@ -7,7 +7,8 @@
 1. LIGGGHTS prepares the bed of data/reference/equivalence/bed_scene.toml (`conepen
    export-liggghts`, the deck's run.sh on one rank): about 2500 Type C grains scaled twice in
    a 60 x 60 mm periodic box.
-2. The cone of push_scene.toml (45 deg, R = 12 mm, 50 mm/s to 1 mm past burial) is pushed into
+2. The cone of push_scene.toml (45 deg, R = 12 mm, from 4 mm above z_s at 50 mm/s to 1 mm past
+   burial) is pushed into
    that bed at POSITIONS places on a square grid over the periodic box, by both engines from
    the same grains. A LIGGGHTS mesh cannot cross a periodic side, so the cone stays on the box
    centre and the bed is shifted instead: the grains of the dump moved by (W/2 - x, D/2 - y)
@@ -89,6 +90,8 @@ def series(run_file):
 
 def binned(run_file):
     z, f = series(run_file)
+    if f[0] != 0.0:
+        raise SystemExit(f"{run_file}: the cone touches the bed at the start (F_z = {f[0]:g} N)")
     edges = np.arange(BIN_LO, BIN_HI + 0.5 * BIN_W, BIN_W)
     out = []
     for a, b in zip(edges[:-1], edges[1:]):

@@ -92,7 +92,7 @@ void gather_lanes(const System& s, const TouchingPair* tp, std::size_t n, Contac
 // The pairs listed under the grains [lo, hi), a screened chunk at a time: gathered into SIMD
 // lanes, evaluated together, and scattered back in pair order (so the sums are those of a
 // pair-by-pair loop). Partners inside the block are written directly, the others go to `cross`.
-void pair_forces(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me) {
+void pair_forces(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me, double dt) {
     using F = ContactLanes;
     Particles& p = s.particles;
     NeighborList& nl = s.neighbors;
@@ -109,7 +109,7 @@ void pair_forces(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me) {
         const std::size_t touching = screen_pairs(s, nl, a, b, buffer.data());
         L.reserve(touching);
         gather_lanes(s, buffer.data(), touching, L);
-        evaluate_contact_lanes(L, touching, s.materials.grain, s.dt);
+        evaluate_contact_lanes(L, touching, s.materials.grain, dt);
         for (std::size_t c = 0; c < touching; ++c) {
             const TouchingPair& tp = buffer[c];
             const auto i = static_cast<std::size_t>(tp.i);
@@ -143,7 +143,7 @@ double wall_inertia(const Particles& p, std::size_t i) {
 
 // Floor and cone: one wall contact of each kind per grain, no write conflicts. Each kind runs
 // the rolling law only if its own row of the material table has chi > 0.
-void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally) {
+void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally, double dt) {
     Particles& p = s.particles;
     Vec3* const force = p.force.data();
     Vec3* const torque = p.torque.data();
@@ -166,7 +166,7 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally) {
                     {0, 0, 1},         r - x.z, r, 0.0, r, std::sqrt(1.0 / p.inv_mass[i]),
                     wall_inertia(p, i)};
                 const ContactMotion mo{p.velocity[i], zero, p.omega[i], zero};
-                const ContactResult c = evaluate_contact(g, mo, s.materials.floor, h, s.dt);
+                const ContactResult c = evaluate_contact(g, mo, s.materials.floor, h, dt);
                 force[i] += c.force_i;
                 torque[i] += c.torque_i;
                 tally.floor_force -= c.force_i;
@@ -186,7 +186,7 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally) {
                     cc.normal,         cc.overlap, r, 0.0, r, std::sqrt(1.0 / p.inv_mass[i]),
                     wall_inertia(p, i)};
                 const ContactMotion mo{p.velocity[i], s.cone.velocity, p.omega[i], zero};
-                const ContactResult c = evaluate_contact(g, mo, s.materials.cone, h, s.dt);
+                const ContactResult c = evaluate_contact(g, mo, s.materials.cone, h, dt);
                 force[i] += c.force_i;
                 torque[i] += c.torque_i;
                 tally.cone_force -= c.force_i;
@@ -205,7 +205,8 @@ void ensure_scratch(System& s, int nt) {
     if (s.scratch.size() < static_cast<std::size_t>(nt)) s.scratch.resize(nt);
 }
 
-void force_pass_local(System& s, int t, int nt) {
+void force_pass_local(System& s, int t, int nt, bool advance_histories) {
+    const double dt = advance_histories ? s.dt : 0.0;
     Particles& p = s.particles;
     const BlockRange b = thread_block(s, t, nt);
     const std::size_t lo = b.first, hi = b.last;
@@ -217,8 +218,8 @@ void force_pass_local(System& s, int t, int nt) {
         p.force[i] = p.frozen(i) ? Vec3{} : (1.0 / p.inv_mass[i]) * s.gravity;
         p.torque[i] = {};
     }
-    pair_forces(s, lo, hi, me);
-    wall_forces(s, lo, hi, me.tally);
+    pair_forces(s, lo, hi, me, dt);
+    wall_forces(s, lo, hi, me.tally, dt);
 }
 
 void force_pass_apply_cross(System& s, int t, int nt) {
@@ -313,17 +314,17 @@ void force_pass_publish(System& s, int nt) {
     }
 }
 
-void compute_forces(System& s) {
+void compute_forces(System& s, bool advance_histories) {
     const int nt = worker_threads(s);
     ensure_scratch(s, nt);
     ensure_blocks(s);
     if (nt == 1) {
-        force_pass_local(s, 0, 1);
+        force_pass_local(s, 0, 1, advance_histories);
     } else {
 #pragma omp parallel num_threads(nt)
         {
             const int t = omp_get_thread_num();
-            force_pass_local(s, t, nt);
+            force_pass_local(s, t, nt, advance_histories);
 #pragma omp barrier
             force_pass_apply_cross(s, t, nt);
         }

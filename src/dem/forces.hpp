@@ -15,12 +15,15 @@
 namespace conepen::dem {
 
 // The whole evaluation, in its own parallel region of worker_threads(s) threads.
-void compute_forces(System& s);
+// advance_histories = false evaluates the forces of the present state without adding the
+// step's relative motion to the contact springs (the evaluation before the first step, as
+// LIGGGHTS's setup does it): otherwise the first step would count its motion twice.
+void compute_forces(System& s, bool advance_histories = true);
 
 // The two halves of the evaluation for thread t of nt, to be called inside a parallel region
 // (integrator.cpp fuses them with the drift and the kick): between them every thread of the
 // team must have finished force_pass_local (a barrier). s.scratch must hold nt entries.
-void force_pass_local(System& s, int t, int nt);
+void force_pass_local(System& s, int t, int nt, bool advance_histories = true);
 void force_pass_apply_cross(System& s, int t, int nt);
 
 // True when some thread's tally holds a failure (overlap above the limit, grain in the cone).

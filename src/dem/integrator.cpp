@@ -355,7 +355,7 @@ void initialize(System& s) {
     if (s.neighbors.cutoff <= 0) prepare_neighbors(s, s.neighbors.skin);
     s.neighbors.builds = 0;
     rebuild(s);
-    compute_forces(s);
+    compute_forces(s, /*advance_histories=*/false);
 }
 
 void advance(System& s, std::int64_t steps, const StepHook& hook) {

@@ -13,7 +13,8 @@
 
 namespace conepen::dem {
 
-// Builds the neighbour list and evaluates the forces of the initial state.
+// Builds the neighbour list and evaluates the forces of the initial state; the contact springs
+// keep their values (the first step adds its own motion to them, once).
 void initialize(System& s);
 // Called after every completed step of advance(). With several threads it runs on one of them
 // while the others go on with the next step's drift, so it may read only the observables

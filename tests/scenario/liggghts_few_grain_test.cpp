@@ -21,6 +21,14 @@
 // or a bug in one of the codes: each test also runs conepen's own tangential integration
 // (length kept on projection, the cap on spring and dashpot) on the same input and requires
 // it to leave the band, so that the comparison is shown to see a law's difference.
+//
+// Found on the way: conepen's force evaluation before the first step advanced the contact
+// springs by the first step's motion, which the first step then added again (now it does not,
+// as LIGGGHTS's setup does not: GrainStartingInContact). And LIGGGHTS 3.8's move/mesh sets the
+// mesh's velocity to zero in the setup of every run (src/fix_move_mesh.cpp, FixMoveMesh::setup),
+// so a grain that touches a moving mesh when a run starts gets its first half kick from a mesh
+// at rest; the cone here starts clear of the grain, as the pushes do. LIGGGHTS's epsd3 setup
+// evaluation differs as well (GrainStartingInContact).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -118,14 +126,52 @@ FewGrainScene sliding_on_cone() {
     return sc;
 }
 
-// eps_geom of the top of the file for a grain of radius r pressed on a wall by its weight's
-// part g_n, with its centre at coordinates of size x.
-double geometry_rounding(const FewGrainScene& sc, double r, double g_n, double x) {
+// The cone's apex, moving down at 50 mm/s, meets a grain lying on the floor a little off its
+// axis (LIGGGHTS moves its mesh, conepen its analytic cone).
+FewGrainScene apex_on_grain(double offset) {
+    FewGrainScene sc;
+    sc.name = "apex_on_grain";
+    FewGrainCone& c = sc.cone;
+    c.present = true;
+    c.half_angle = kPi / 4;
+    c.radius = 0.012;
+    c.shaft = 0.005;
+    c.axis_x = c.axis_y = kC;
+    const double r = 1.0e-3;
+    c.tip_z = 2 * r + 0.05e-3;
+    c.speed = 0.05;
+    sc.gravity = {0, 0, -9.81};
+    sc.grains = {{r, {kC + offset, kC, r}, {}, {}}};
+    sc.steps = 1200;
+    sc.every = 20;
+    return sc;
+}
+
+// A grain already pressed 1 um into the floor at the start, sliding and spinning: the forces
+// before the first step must not advance the contact springs (LIGGGHTS's setup does not).
+FewGrainScene starting_in_contact() {
+    FewGrainScene sc = rolling_on_floor();
+    sc.name = "starting_in_contact";
+    sc.grains[0].x.z -= 1e-6;
+    sc.grains[0].omega = {30, -10, 40};
+    sc.steps = 5000;
+    sc.every = 50;
+    return sc;
+}
+
+// eps_geom of the top of the file for a grain of radius r pressed on a wall by a force f, with
+// its centre at coordinates of size x.
+double geometry_rounding_at(const FewGrainScene& sc, double r, double f, double x) {
     const FewGrainMaterial& m = sc.material;
     const double y_star = m.E / (2 * (1 - m.nu * m.nu));
-    const double weight = m.rho * 4.0 / 3.0 * kPi * r * r * r * g_n;
-    const double delta = std::pow(weight / (4.0 / 3.0 * y_star * std::sqrt(r)), 2.0 / 3.0);
+    const double delta = std::pow(f / (4.0 / 3.0 * y_star * std::sqrt(r)), 2.0 / 3.0);
     return 1.5 * kEps * x / delta;
+}
+
+// The same for a grain pressed by its weight's part g_n.
+double geometry_rounding(const FewGrainScene& sc, double r, double g_n, double x) {
+    const double weight = sc.material.rho * 4.0 / 3.0 * kPi * r * r * r * g_n;
+    return geometry_rounding_at(sc, r, weight, x);
 }
 
 struct Gap {
@@ -168,14 +214,15 @@ double contact_effect(const FewGrainScene& sc, const std::vector<FewGrainFrame>&
     return off / std::max(vmax, norm(sc.gravity) * sc.dt * sc.steps);
 }
 
-void run_both(const FewGrainScene& sc, double eps_geom) {
+void run_both(const FewGrainScene& sc, double eps_geom,
+              std::vector<RollingLaw> laws = {RollingLaw::none, RollingLaw::epsd3}) {
     if (std::system("command -v liggghts > /dev/null 2>&1") != 0)
         GTEST_SKIP() << "no liggghts on PATH";
     const double tol_state = 10 * (sc.steps * kEps + eps_geom);
     const double tol_force = 10 * eps_geom;
     const fs::path root = fs::temp_directory_path() /
                           ("conepen_few_grain_" + sc.name + "_" + std::to_string(getpid()));
-    for (RollingLaw law : {RollingLaw::none, RollingLaw::epsd3}) {
+    for (RollingLaw law : laws) {
         const std::string name = law == RollingLaw::none ? "none" : "epsd3";
         const fs::path dir = root / name;
         fs::create_directories(dir);
@@ -221,6 +268,23 @@ TEST(LiggghtsFewGrain, GrainRollingOnTheFloorMatchesToRoundOff) {
 TEST(LiggghtsFewGrain, GrainTwistingOnTheFloorMatchesToRoundOff) {
     const FewGrainScene sc = twisting_on_floor();
     run_both(sc, geometry_rounding(sc, 1e-3, 9.81, 1e-3));
+}
+
+// Without rolling resistance only: LIGGGHTS's epsd3 adds the step's rotation k_r w dt to the
+// moment it applies in the setup evaluation, without storing it (src/rolling_model_epsd3.h:
+// r_torque = history + dr_torque before the update_history test), while its tangential spring
+// is left alone there; the moment of that one half kick then differs by k_r w dt, which gave
+// gaps of 1e-5 in this scenario. conepen adds neither.
+TEST(LiggghtsFewGrain, GrainStartingInContactMatchesToRoundOff) {
+    const FewGrainScene sc = starting_in_contact();
+    run_both(sc, geometry_rounding(sc, 1e-3, 9.81, 1e-3), {RollingLaw::none});
+}
+
+// The apex is 0.03 m from the origin and presses the grain with up to 0.05 N: eps_geom =
+// 1.5 eps 0.06 m / delta(0.05 N), taken at the largest force the comparison scales by.
+TEST(LiggghtsFewGrain, MovingConeMeetingAGrainMatchesToRoundOff) {
+    const FewGrainScene sc = apex_on_grain(0.3e-3);
+    run_both(sc, geometry_rounding_at(sc, 1e-3, 0.05, 0.06));
 }
 
 // The face is 0.06 m from the origin: eps_geom = 1.5 eps 0.06 m / delta.

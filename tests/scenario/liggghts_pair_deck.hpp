@@ -46,6 +46,7 @@ struct FewGrainCone {
     bool present = false;
     double half_angle = 0.0, radius = 0.0, shaft = 0.0;  // Theta [rad], R, S [m]
     double axis_x = 0.0, axis_y = 0.0, tip_z = 0.0;      // apex [m]
+    double speed = 0.0;                                  // downward [m/s]
     int facets = 64;
 };
 
@@ -164,7 +165,7 @@ inline std::vector<FewGrainFrame> run_conepen(const FewGrainScene& sc, dem::Roll
         s.cone.axis_x = sc.cone.axis_x;
         s.cone.axis_y = sc.cone.axis_y;
         s.cone.tip_z = sc.cone.tip_z;
-        s.cone.velocity = {};
+        s.cone.velocity = {0, 0, -sc.cone.speed};
     }
     dem::initialize(s);
     std::vector<FewGrainFrame> frames;
@@ -224,6 +225,9 @@ inline void write_liggghts_deck(const FewGrainScene& sc, dem::RollingLaw rolling
         write_stl(detail::circumscribed_cone(sc.cone), dir + "/cone.stl", StlFormat::ascii);
         s += "fix cone all mesh/surface/stress file cone.stl type 2\n";
         s += fmt::format("fix cone_wall all wall/gran {} mesh n_meshes 1 meshes cone\n", model);
+        if (sc.cone.speed > 0)
+            s += fmt::format("fix cone_move all move/mesh mesh cone linear 0 0 {}\n",
+                             g(-sc.cone.speed));
         s += "variable fx equal f_cone[1]\nvariable fy equal f_cone[2]\n"
              "variable fz equal f_cone[3]\n";
     } else {
