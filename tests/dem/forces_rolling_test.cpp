@@ -68,5 +68,32 @@ TEST(ForcesRolling, OnlyContactKindsWithChiAboveZeroRoll) {
             ASSERT_TRUE(finite(s->particles.force[i]) && finite(s->particles.torque[i]));
 }
 
+// epsd3 between a moving grain and a frozen one (a sandpile's base): the rolling dashpot takes
+// the frozen side's limit, the wall's inertia 1.4 m r^2 of the moving grain, as its contact is
+// damped as against a wall. The pair formula gives inf / inf there, and every epsd3 pile
+// turned NaN within a few thousand steps.
+TEST(ForcesRolling, Epsd3AgainstAFrozenGrainIsDampedAsAgainstAWall) {
+    TestMaterial m;
+    m.chi = 0.5;
+    System s = testing::make_system(m);
+    s.materials.grain = make_pair_material(m.E, m.nu, m.E, m.nu, m.e, m.mu, m.chi,
+                                           LawChoice{RollingLaw::epsd3, true});
+    s.materials.floor = s.materials.grain;
+    const double r = 1e-3;
+    s.particles.add(r, m.rho, {0.01, 0.01, 0.005});
+    s.particles.add(r, m.rho, {0.01, 0.01, 0.005 + 1.998e-3});
+    s.particles.freeze(0);
+    s.particles.omega[1] = {40.0, -25.0, 10.0};
+    s.dt = 0.05 * testing::rayleigh(m, r);
+    prepare_neighbors(s, 0.5 * r);
+    initialize(s);
+    ASSERT_TRUE(finite(s.particles.torque[1])) << "the first evaluation";
+    ASSERT_GT(norm(s.particles.torque[1]), 0.0) << "the contact must resist the spin";
+    const double spin0 = norm(s.particles.omega[1]);
+    advance(s, 2000);
+    ASSERT_TRUE(finite(s.particles.torque[1]) && finite(s.particles.omega[1]));
+    EXPECT_LT(norm(s.particles.omega[1]), spin0) << "rolling resistance slows the spin";
+}
+
 }  // namespace
 }  // namespace conepen::dem
