@@ -109,7 +109,7 @@ struct SpeedErrorPlot {
 
 // One engine's per-bin means of F_z with their standard errors.
 struct EquivalenceSeries {
-    std::string label, engine;      // "LIGGGHTS 3.8, epsd3"; "conepen" or "liggghts"
+    std::string label, engine;     // "LIGGGHTS 3.8, epsd3"; "conepen" or "liggghts"
     std::vector<double> mean, se;  // [N]
 };
 struct EquivalencePanel {

@@ -194,8 +194,7 @@ void expect_study_json_follows_the_contract(const fs::path& dir) {
     const fs::path reference = fs::path(CONEPEN_SOURCE_DIR) / "data" / "reference";
     EXPECT_EQ(j["speed_error"].is_null(), !fs::exists(reference / "speed_error.json"));
     EXPECT_EQ(j["bench"].is_null(), !fs::exists(reference / "bench.json"));
-    EXPECT_EQ(j["equivalence"].is_null(),
-              !fs::exists(reference / "equivalence" / "results.json"));
+    EXPECT_EQ(j["equivalence"].is_null(), !fs::exists(reference / "equivalence" / "results.json"));
 }
 
 // The chart data of `conepen render` (render/chart_data.hpp), which the report draws.
