@@ -319,7 +319,8 @@ def _equivalence(fig, ax, data):
     title = ax.get_title(loc="left")
     ax.remove()
     fig.set_size_inches(WIDTH_IN * 1.5, HEIGHT_IN)
-    axes = fig.subplots(1, len(panels), sharey=True)
+    # Each panel its own force axis: the laws differ by an order of magnitude in F_z.
+    axes = fig.subplots(1, len(panels))
     axes = [axes] if len(panels) == 1 else list(axes)
     if title:
         fig.suptitle(title, x=0.02, ha="left", fontsize=plt.rcParams["axes.titlesize"])
@@ -336,8 +337,9 @@ def _equivalence(fig, ax, data):
             head += f"\nbias {100 * bias:+.1f} % \u00b1 {100 * se:.1f} %"
         a.set_title(head, loc="left", fontsize=7.5)
         a.set_xlabel("z_p (mm)")
+        a.set_ylabel("F_z (N)")
         a.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), fontsize=6.5, frameon=False)
-    axes[0].set_ylabel("F_z (N)")
+    fig.subplots_adjust(wspace=0.35)
     return axes[0]
 
 
