@@ -1,5 +1,7 @@
 #include "dem/contact_lanes.hpp"
 
+#include <algorithm>
+
 #include "dem/contact/contact_kernel.hpp"
 
 namespace conepen::dem {
@@ -16,8 +18,8 @@ template <RollingLaw kLaw>
     const double* __restrict d2 = L[F::d2];
     const double* __restrict ri = L[F::r_i];
     const double* __restrict rj = L[F::r_j];
-    const double* __restrict reff = L[F::r_eff];
-    const double* __restrict sqm = L[F::sqrt_m_eff];
+    const double* __restrict imi = L[F::inv_m_i];
+    const double* __restrict imj = L[F::inv_m_j];
     const double* __restrict inertia = L[F::rolling_inertia];
     const double* __restrict vix = L[F::v_ix];
     const double* __restrict viy = L[F::v_iy];
@@ -47,7 +49,7 @@ template <RollingLaw kLaw>
     double* __restrict tjx = L[F::t_jx];
     double* __restrict tjy = L[F::t_jy];
     double* __restrict tjz = L[F::t_jz];
-    double* __restrict ov = L[F::overlap];
+    double* __restrict ov = L[F::overlap_ratio];
     // No dependence between contacts; -fno-trapping-math (src/CMakeLists.txt) lets the compiler
     // evaluate both sides of the law's selects, which changes no value.
 #pragma GCC ivdep
@@ -58,8 +60,8 @@ template <RollingLaw kLaw>
         g.overlap = ri[c] + rj[c] - dist;
         g.r_i = ri[c];
         g.r_j = rj[c];
-        g.r_eff = reff[c];
-        g.sqrt_m_eff = sqm[c];
+        g.r_eff = reduced_radius(ri[c], rj[c]);
+        g.sqrt_m_eff = sqrt_reduced_mass(imi[c], imj[c]);
         g.rolling_inertia = kLaw == RollingLaw::epsd3 ? inertia[c] : 0.0;
         const ContactMotion mo{{vix[c], viy[c], viz[c]},
                                {vjx[c], vjy[c], vjz[c]},
@@ -76,7 +78,7 @@ template <RollingLaw kLaw>
         fx[c] = r.force_i.x, fy[c] = r.force_i.y, fz[c] = r.force_i.z;
         tix[c] = r.torque_i.x, tiy[c] = r.torque_i.y, tiz[c] = r.torque_i.z;
         tjx[c] = r.torque_j.x, tjy[c] = r.torque_j.y, tjz[c] = r.torque_j.z;
-        ov[c] = g.overlap;
+        ov[c] = g.overlap * (1.0 / std::min(ri[c], rj[c]));
     }
 }
 

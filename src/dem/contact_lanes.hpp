@@ -18,18 +18,19 @@ namespace conepen::dem {
 
 class ContactLanes {
   public:
-    // Inputs: x_i - x_j and its square, radii, R*, sqrt(m*), the rolling inertia I_r (filled
-    // for an epsd3 row only), velocities, angular velocities, and the history; outputs: force
-    // and torques; `overlap` is written by the kernel.
+    // Inputs: x_i - x_j and its square, radii, inverse masses (R* and sqrt(m*) follow from
+    // them, contact_patch.hpp), the rolling inertia I_r (filled for an epsd3 row only),
+    // velocities, angular velocities, and the history; outputs: force and torques, and the
+    // overlap as a share of the smaller radius, delta / min(r_i, r_j) (the run's guard).
     // The history fields are updated in place.
     // The fields in rows by kind of quantity (clang-format would put one on each line).
     // clang-format off
     enum Field {
-        dx, dy, dz, d2, r_i, r_j, r_eff, sqrt_m_eff, rolling_inertia,
+        dx, dy, dz, d2, r_i, r_j, inv_m_i, inv_m_j, rolling_inertia,
         v_ix, v_iy, v_iz, v_jx, v_jy, v_jz,
         w_ix, w_iy, w_iz, w_jx, w_jy, w_jz,
         shear_x, shear_y, shear_z, roll_x, roll_y, roll_z, twist,
-        f_x, f_y, f_z, t_ix, t_iy, t_iz, t_jx, t_jy, t_jz, overlap,
+        f_x, f_y, f_z, t_ix, t_iy, t_iz, t_jx, t_jy, t_jz, overlap_ratio,
         kFields
     };
     // clang-format on

@@ -31,6 +31,10 @@ std::size_t screen_pairs(const System& s, NeighborList& nl, std::size_t lo, std:
     const Particles& p = s.particles;
     const Vec3* const x = p.position.data();
     const double* const radius = p.radius.data();
+    const Vec3* const v = p.velocity.data();
+    const Vec3* const w = p.omega.data();
+    const Vec3* const f = p.force.data();
+    const Vec3* const t = p.torque.data();
     std::uint8_t* const maybe = nl.maybe_active.data();
     std::size_t n = 0;
     for (std::size_t i = lo; i < hi; ++i) {
@@ -38,6 +42,13 @@ std::size_t screen_pairs(const System& s, NeighborList& nl, std::size_t lo, std:
         const double ri = radius[i];
         for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
             const auto j = static_cast<std::size_t>(nl.partner[k]);
+            // The partner's other arrays, which the gather and the scatter read: a partner
+            // across a fold of the storage order (dem/grain_order.hpp) is far in memory, and
+            // its lines are fetched while the rest of the chunk is screened.
+            __builtin_prefetch(v + j);
+            __builtin_prefetch(w + j);
+            __builtin_prefetch(f + j, 1);
+            __builtin_prefetch(t + j, 1);
             const Vec3 d = s.box.delta(xi, x[j]);
             const double rsum = ri + radius[j];
             const double d2 = norm2(d);
@@ -65,7 +76,7 @@ void gather_lanes(const System& s, const TouchingPair* tp, std::size_t n, Contac
         const ContactHistory& h = nl.history[k];
         L[F::dx][c] = d.x, L[F::dy][c] = d.y, L[F::dz][c] = d.z, L[F::d2][c] = tp[c].d2;
         L[F::r_i][c] = p.radius[i], L[F::r_j][c] = p.radius[j];
-        L[F::r_eff][c] = nl.r_eff[k], L[F::sqrt_m_eff][c] = nl.sqrt_m_eff[k];
+        L[F::inv_m_i][c] = p.inv_mass[i], L[F::inv_m_j][c] = p.inv_mass[j];
         L[F::v_ix][c] = vi.x, L[F::v_iy][c] = vi.y, L[F::v_iz][c] = vi.z;
         L[F::v_jx][c] = vj.x, L[F::v_jy][c] = vj.y, L[F::v_jz][c] = vj.z;
         L[F::w_ix][c] = wi.x, L[F::w_iy][c] = wi.y, L[F::w_iz][c] = wi.z;
@@ -128,7 +139,7 @@ void pair_forces(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me, d
             } else {
                 me.cross.push_back({static_cast<std::int32_t>(j), -f, tj});
             }
-            keep_worst(worst, L[F::overlap][c] * nl.inv_r_min[tp.k], p.id[i], p.id[j]);
+            keep_worst(worst, L[F::overlap_ratio][c], p.id[i], p.id[j]);
         }
         contacts += static_cast<std::int64_t>(touching);
     }
@@ -149,6 +160,7 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally, d
     Vec3* const torque = p.torque.data();
     const Vec3 zero{};
     const ConeShapeCache shape(s.cone);
+    std::uint8_t* const touching = p.wall_touching.data();
     for (std::size_t i = lo; i < hi; ++i) {
         const Vec3& x = p.position[i];
         const double r = p.radius[i];
@@ -160,8 +172,8 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally, d
             continue;
         }
         if (s.box.floor) {
-            ContactHistory& h = p.floor_history[i];
             if (x.z < r) {
+                ContactHistory& h = p.floor_history[i];
                 const ContactGeometry g{
                     {0, 0, 1},         r - x.z, r, 0.0, r, std::sqrt(1.0 / p.inv_mass[i]),
                     wall_inertia(p, i)};
@@ -172,16 +184,18 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally, d
                 tally.floor_force -= c.force_i;
                 ++tally.contacts;
                 keep_worst(tally.worst, g.overlap / r, p.id[i], -1);
-            } else if (h.active()) {
-                h.reset();
+                touching[i] |= Particles::kFloorTouching;
+            } else if (touching[i] & Particles::kFloorTouching) {
+                p.floor_history[i].reset();
+                touching[i] &= ~Particles::kFloorTouching;
             }
         }
         if (s.cone.active) {
-            ContactHistory& h = p.cone_history[i];
             const ConeContact cc = cone_contact(s.cone, shape, s.box, x, r);
             if (cc.inside) {
                 tally.inside_id = p.id[i];
             } else if (cc.touching) {
+                ContactHistory& h = p.cone_history[i];
                 const ContactGeometry g{
                     cc.normal,         cc.overlap, r, 0.0, r, std::sqrt(1.0 / p.inv_mass[i]),
                     wall_inertia(p, i)};
@@ -192,8 +206,10 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally, d
                 tally.cone_force -= c.force_i;
                 ++tally.contacts;
                 keep_worst(tally.worst, g.overlap / r, p.id[i], -2);
-            } else if (h.active()) {
-                h.reset();
+                touching[i] |= Particles::kConeTouching;
+            } else if (touching[i] & Particles::kConeTouching) {
+                p.cone_history[i].reset();
+                touching[i] &= ~Particles::kConeTouching;
             }
         }
     }
@@ -203,9 +219,11 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally, d
 
 void ensure_scratch(System& s, int nt) {
     if (s.scratch.size() < static_cast<std::size_t>(nt)) s.scratch.resize(nt);
+    // Grains assembled field by field (a tiled bed, a test) get their flags here.
+    if (s.particles.wall_touching.size() != s.particles.size()) s.particles.refresh_wall_touching();
 }
 
-void force_pass_local(System& s, int t, int nt, bool advance_histories) {
+void force_pass_local(System& s, int t, int nt, bool advance_histories, bool gravity_set) {
     const double dt = advance_histories ? s.dt : 0.0;
     Particles& p = s.particles;
     const BlockRange b = thread_block(s, t, nt);
@@ -213,11 +231,8 @@ void force_pass_local(System& s, int t, int nt, bool advance_histories) {
     ThreadScratch& me = s.scratch[static_cast<std::size_t>(t)];
     me.cross.clear();
     me.tally = ForceTally{};
-    // Gravity initialises this thread's block.
-    for (std::size_t i = lo; i < hi; ++i) {
-        p.force[i] = p.frozen(i) ? Vec3{} : (1.0 / p.inv_mass[i]) * s.gravity;
-        p.torque[i] = {};
-    }
+    if (!gravity_set)
+        for (std::size_t i = lo; i < hi; ++i) initial_load(s, i, p.force[i], p.torque[i]);
     pair_forces(s, lo, hi, me, dt);
     wall_forces(s, lo, hi, me.tally, dt);
 }

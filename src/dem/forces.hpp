@@ -23,7 +23,20 @@ void compute_forces(System& s, bool advance_histories = true);
 // The two halves of the evaluation for thread t of nt, to be called inside a parallel region
 // (integrator.cpp fuses them with the drift and the kick): between them every thread of the
 // team must have finished force_pass_local (a barrier). s.scratch must hold nt entries.
-void force_pass_local(System& s, int t, int nt, bool advance_histories = true);
+// With gravity_set, every grain's force and torque already hold its weight and zero (the
+// drift wrote them, initial_load, behind the barrier before this pass); otherwise the pass
+// writes them for its block first.
+void force_pass_local(System& s, int t, int nt, bool advance_histories = true,
+                      bool gravity_set = false);
+
+// What a force pass starts from for grain i: its weight (none for a frozen grain) and no
+// torque. The drift writes it once it has used the last forces, so that the force pass does
+// not stream the force and torque arrays once more.
+inline void initial_load(const System& s, std::size_t i, Vec3& force, Vec3& torque) {
+    const Particles& p = s.particles;
+    force = p.frozen(i) ? Vec3{} : (1.0 / p.inv_mass[i]) * s.gravity;
+    torque = {};
+}
 void force_pass_apply_cross(System& s, int t, int nt);
 
 // True when some thread's tally holds a failure (overlap above the limit, grain in the cone).

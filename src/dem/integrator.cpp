@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "dem/forces.hpp"
+#include "dem/grain_order.hpp"
 
 namespace conepen::dem {
 
@@ -43,7 +44,8 @@ void balance_blocks(System& s) {
         std::int64_t w = kPerGrain + (nl.offset[i + 1] - nl.offset[i]);
         for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k)
             w += kPerTouching * nl.maybe_active[k];
-        w += kPerWallContact * (p.floor_history[i].active() + p.cone_history[i].active());
+        w += kPerWallContact * (((p.wall_touching[i] & Particles::kFloorTouching) != 0) +
+                                ((p.wall_touching[i] & Particles::kConeTouching) != 0));
         done[i + 1] = done[i] + w;
     }
     int t = 1;
@@ -62,10 +64,11 @@ namespace {
 
 void rebuild(System& s) {
     NeighborList& nl = s.neighbors;
+    if (s.particles.wall_touching.size() != s.particles.size()) s.particles.refresh_wall_touching();
     // The sort grid depends on the grains only (not on the skin), so the order of the grains,
     // and with it every floating-point sum, is the same for any skin.
     if (nl.builds % std::max(1, s.sort_every_builds) == 0)
-        sort_by_cell(s.particles, s.box, nl.cutoff - nl.skin);
+        sort_for_locality(s.particles, s.box, nl.cutoff - nl.skin);
     build_neighbor_list(nl, s.particles, s.box, worker_threads(s));
     balance_blocks(s);
 }
@@ -87,6 +90,8 @@ void rebuild(System& s) {
 // squared displacement since the list build and its first bad grain go to `me`. With
 // kClosingKick it first applies the previous step's closing half kick, which uses the same
 // forces: the same two additions as a separate kick() pass, without reading the grains twice.
+// The forces used, it sets each grain's force and torque to what the next force pass starts
+// from (initial_load), while they are in the cache.
 template <bool kClosingKick>
 void kick_drift_impl(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me) {
     Particles& p = s.particles;
@@ -105,6 +110,7 @@ void kick_drift_impl(System& s, std::size_t lo, std::size_t hi, ThreadScratch& m
         }
         v += dv;
         w += dw;
+        initial_load(s, i, p.force[i], p.torque[i]);
         Vec3& x = p.position[i];
         x += s.dt * v;
         s.box.wrap(x);
@@ -196,7 +202,7 @@ AfterDrift drift_phase(System& s, int t, int nt, double lim2, std::int64_t& bad,
 // step's drift is to apply it (skipped when the force pass failed: the run stops there). False
 // when it failed, for every thread alike.
 bool force_phase(System& s, int t, int nt, PhaseTimer& timer, bool closing_kick = true) {
-    force_pass_local(s, t, nt);
+    force_pass_local(s, t, nt, /*advance_histories=*/true, /*gravity_set=*/true);
     timer.lap(&PhaseSeconds::forces);
     team_barrier(nt);
     timer.lap(&PhaseSeconds::forces_wait);

@@ -45,11 +45,11 @@ std::size_t engine_heap_bytes(const System& s) {
     const Particles& p = s.particles;
     std::size_t b = bytes(p.id) + bytes(p.radius) + bytes(p.inv_mass) + bytes(p.inv_inertia) +
                     bytes(p.position) + bytes(p.velocity) + bytes(p.omega) + bytes(p.force) +
-                    bytes(p.torque) + bytes(p.floor_history) + bytes(p.cone_history);
+                    bytes(p.torque) + bytes(p.floor_history) + bytes(p.cone_history) +
+                    bytes(p.wall_touching);
     const NeighborList& nl = s.neighbors;
     b += bytes(nl.offset) + bytes(nl.partner) + bytes(nl.partner_id) + bytes(nl.owner_id) +
-         bytes(nl.history) + bytes(nl.reference_position) + bytes(nl.r_eff) + bytes(nl.sqrt_m_eff) +
-         bytes(nl.inv_r_min) + bytes(nl.maybe_active);
+         bytes(nl.history) + bytes(nl.reference_position) + bytes(nl.maybe_active);
     b += bytes(s.scratch);
     for (const auto& t : s.scratch) b += bytes(t.cross) + bytes(t.touching) + t.lanes.heap_bytes();
     return b;

@@ -11,13 +11,6 @@
 
 namespace conepen::dem {
 
-std::vector<std::int32_t> sort_by_cell(Particles& p, const Box& box, double cell_size) {
-    const CellGrid g = make_grid(p, box, cell_size);
-    std::vector<std::int32_t> order(g.members.begin(), g.members.end());
-    p.permute(order);
-    return order;
-}
-
 void build_neighbor_list(NeighborList& nl, const Particles& p, const Box& box, int threads) {
     const std::size_t n = p.size();
     const double skin = nl.skin;
@@ -90,18 +83,6 @@ void build_neighbor_list(NeighborList& nl, const Particles& p, const Box& box, i
                     }
                 }
             }
-        }
-    }
-    nl.r_eff.resize(partner.size());
-    nl.sqrt_m_eff.resize(partner.size());
-    nl.inv_r_min.resize(partner.size());
-    for (std::size_t i = 0; i < n; ++i) {
-        for (int k = offset[i]; k < offset[i + 1]; ++k) {
-            const int j = partner[k];
-            const double ri = p.radius[i], rj = p.radius[j];
-            nl.r_eff[k] = ri * rj / (ri + rj);
-            nl.sqrt_m_eff[k] = std::sqrt(1.0 / (p.inv_mass[i] + p.inv_mass[j]));
-            nl.inv_r_min[k] = 1.0 / std::min(ri, rj);
         }
     }
     nl.offset = std::move(offset);

@@ -30,8 +30,6 @@ struct NeighborList {
     // Invariant: maybe_active[k] == 0 implies history[k] is all zero. refresh_maybe_active()
     // restores it after anyone writes `history` directly (a list build, a state file).
     std::vector<std::uint8_t> maybe_active;
-    // Constants of each listed pair, computed at the build: R*, sqrt(m*), 1 / min(r_i, r_j).
-    std::vector<double> r_eff, sqrt_m_eff, inv_r_min;
     std::vector<Vec3> reference_position;  // positions at the last build
     std::int64_t builds = 0;
 
@@ -41,10 +39,6 @@ struct NeighborList {
         for (std::size_t k = 0; k < history.size(); ++k) maybe_active[k] = history[k].active();
     }
 };
-
-// Orders grains by cell (z, then y, then x) for memory locality; returns the permutation
-// (new index k holds old index order[k]) after applying it to `p`.
-std::vector<std::int32_t> sort_by_cell(Particles& p, const Box& box, double cell_size);
 
 // Rebuilds `nl` for the current positions, carrying contact histories over by grain id.
 void build_neighbor_list(NeighborList& nl, const Particles& p, const Box& box, int threads);

@@ -17,7 +17,16 @@ std::size_t Particles::add(double r, double rho, const Vec3& x, const Vec3& v) {
     torque.push_back({});
     floor_history.push_back({});
     cone_history.push_back({});
+    wall_touching.push_back(0);
     return id.size() - 1;
+}
+
+void Particles::refresh_wall_touching() {
+    wall_touching.resize(size());
+    for (std::size_t i = 0; i < size(); ++i)
+        wall_touching[i] =
+            static_cast<std::uint8_t>((floor_history[i].active() ? kFloorTouching : 0) |
+                                      (cone_history[i].active() ? kConeTouching : 0));
 }
 
 namespace {
@@ -41,6 +50,10 @@ void Particles::permute(const std::vector<std::int32_t>& order) {
     apply(torque, order);
     apply(floor_history, order);
     apply(cone_history, order);
+    if (wall_touching.size() == order.size())
+        apply(wall_touching, order);
+    else
+        refresh_wall_touching();
 }
 
 }  // namespace conepen::dem

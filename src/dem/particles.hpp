@@ -26,6 +26,12 @@ struct Particles {
     std::vector<Vec3> torque;                   // [N m]
     std::vector<ContactHistory> floor_history;  // one possible floor contact per grain
     std::vector<ContactHistory> cone_history;   // one possible cone contact (the cone is convex)
+    // Bit kFloorTouching (kConeTouching) set where floor_history (cone_history) may be non-zero,
+    // clear where it is zero, as NeighborList::maybe_active for the pairs: the force pass reads a
+    // grain's 112 bytes of wall histories only while it touches a wall, not for every grain at
+    // every step. Whoever writes the histories directly calls refresh_wall_touching().
+    std::vector<std::uint8_t> wall_touching;
+    static constexpr std::uint8_t kFloorTouching = 1, kConeTouching = 2;
 
     std::size_t size() const { return id.size(); }
     // Mass of a sphere of radius r and density rho, and its 1 / (2/5 m r^2): what add() stores,
@@ -42,6 +48,7 @@ struct Particles {
         inv_mass[i] = inv_inertia[i] = 0.0;
         velocity[i] = omega[i] = {};
     }
+    void refresh_wall_touching();
     // Applies a permutation: new index k takes the grain at old index order[k].
     void permute(const std::vector<std::int32_t>& order);
 };

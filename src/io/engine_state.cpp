@@ -62,10 +62,6 @@ void write_state(hid_t g, const dem::System& s, bool compress) {
     h5::write_ints(g, "list_owner_id", widen(nl.owner_id), "1", compress);
     h5::write_doubles(g, "list_history", flat(nl.history), 7, history_units, compress);
     h5::write_doubles(g, "list_reference_position", flat(nl.reference_position), 3, "m", compress);
-    // The per-pair constants of the build, so that a checkpoint continues without a rebuild.
-    h5::write_doubles(g, "list_r_eff", nl.r_eff, 1, "m", compress);
-    h5::write_doubles(g, "list_sqrt_m_eff", nl.sqrt_m_eff, 1, "kg^0.5", compress);
-    h5::write_doubles(g, "list_inv_r_min", nl.inv_r_min, 1, "1/m", compress);
     h5::write_attr(g, "list_builds", nl.builds);
     h5::write_attr(g, "list_skin", nl.skin);
     h5::write_attr(g, "list_cutoff", nl.cutoff);
@@ -105,6 +101,7 @@ void read_state(hid_t g, dem::System& s) {
     unflat(h5::read_doubles(g, "torque"), p.torque);
     unflat(h5::read_doubles(g, "floor_history"), p.floor_history);
     unflat(h5::read_doubles(g, "cone_history"), p.cone_history);
+    p.refresh_wall_touching();
     const std::size_t n = p.id.size();
     if (p.radius.size() != n || p.position.size() != n || p.force.size() != n ||
         p.cone_history.size() != n)
@@ -117,17 +114,8 @@ void read_state(hid_t g, dem::System& s) {
     unflat(h5::read_doubles(g, "list_history"), nl.history);
     nl.refresh_maybe_active();
     unflat(h5::read_doubles(g, "list_reference_position"), nl.reference_position);
-    // Absent from bed-cache files of earlier versions: empty, and the next build fills them.
-    auto optional = [g](const char* name) {
-        return h5::exists(g, name) ? h5::read_doubles(g, name) : std::vector<double>{};
-    };
-    nl.r_eff = optional("list_r_eff");
-    nl.sqrt_m_eff = optional("list_sqrt_m_eff");
-    nl.inv_r_min = optional("list_inv_r_min");
-    if (!nl.r_eff.empty() &&
-        (nl.r_eff.size() != nl.partner.size() || nl.sqrt_m_eff.size() != nl.partner.size() ||
-         nl.inv_r_min.size() != nl.partner.size()))
-        throw RuntimeFailure("state: pair arrays differ in length");
+    // Files of earlier versions also hold list_r_eff, list_sqrt_m_eff and list_inv_r_min,
+    // which the force pass now computes from the radii and masses: not read.
     nl.builds = h5::read_attr_int(g, "list_builds");
     nl.skin = h5::read_attr_double(g, "list_skin");
     nl.cutoff = h5::read_attr_double(g, "list_cutoff");

@@ -173,14 +173,21 @@ int bench_scaling(const std::string& scene_path, int steps, const std::vector<do
             points[c].push_back(pt);
             const std::string speedup =
                 c > 0 ? fmt::format(", speed-up {:.2f}x", points[0].back().wall_s / pt.wall_s) : "";
+            // Thread 0's phases per particle-step of the steps without a list build, and the
+            // builds: what grows with N shows here.
+            const dem::PhaseSeconds& ph = s.scratch.front().phases;
+            const double per =
+                1e9 / (static_cast<double>(pt.grains) * std::max<std::int64_t>(1, ph.steps));
             fmt::print(
                 "  N = {:>8} ({:>2} x {:>2} tiles, {:.0f} x {:.0f} mm), {} thread(s): "
                 "{:.2f} s, {:.3e} s per particle-step ({:.3e} particle-steps/s{}), {:.0f} "
-                "bytes/grain, {:.2f} contacts/grain\n",
+                "bytes/grain, {:.2f} contacts/grain; {} list builds; thread 0 per particle-step "
+                "(ns): drift {:.1f}, forces {:.1f}, waits {:.1f}, rest {:.1f}\n",
                 pt.grains, kx, ky, 1e3 * s.box.lx, 1e3 * s.box.ly, counts[c], pt.wall_s,
                 pt.wall_s / (static_cast<double>(pt.grains) * steps),
                 static_cast<double>(pt.grains) * steps / pt.wall_s, speedup, pt.bytes_per_grain,
-                pt.contacts_per_grain);
+                pt.contacts_per_grain, s.neighbors.builds, per * ph.drift, per * ph.forces,
+                per * (ph.drift_wait + ph.forces_wait), per * ph.finish);
             std::fflush(stdout);
         }
     }

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cfenv>
 #include <cstring>
 #include <random>
@@ -22,7 +23,8 @@ struct Case {
     ContactGeometry g;
     ContactMotion mo;
     ContactHistory h;
-    Vec3 d;  // x_i - x_j
+    Vec3 d;                           // x_i - x_j
+    double inv_m_i = 0, inv_m_j = 0;  // [1/kg]
 };
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -43,9 +45,11 @@ std::vector<Case> random_cases(std::size_t n, unsigned seed) {
         k.d = dist * dir;
         k.g.r_i = ri;
         k.g.r_j = rj;
-        k.g.r_eff = ri * rj / (ri + rj);
         const double mi = 2500 * 4.18879 * ri * ri * ri, mj = 2500 * 4.18879 * rj * rj * rj;
-        k.g.sqrt_m_eff = std::sqrt(mi * mj / (mi + mj));
+        k.inv_m_i = 1.0 / mi;
+        k.inv_m_j = 1.0 / mj;
+        k.g.r_eff = reduced_radius(ri, rj);
+        k.g.sqrt_m_eff = sqrt_reduced_mass(k.inv_m_i, k.inv_m_j);
         k.g.rolling_inertia = epsd3_pair_inertia(mi * ri * ri, mj * rj * rj);
         k.mo = {vec(0.5), vec(0.5), vec(300.0), vec(300.0)};
         const int kind = static_cast<int>(c % 3);
@@ -64,7 +68,7 @@ void fill_lanes(ContactLanes& L, const std::vector<Case>& cases) {
         const Case& k = cases[c];
         const double in[] = {
             k.d.x,          k.d.y,          k.d.z,          norm2(k.d),          k.g.r_i,
-            k.g.r_j,        k.g.r_eff,      k.g.sqrt_m_eff, k.g.rolling_inertia, k.mo.v_i.x,
+            k.g.r_j,        k.inv_m_i,      k.inv_m_j,      k.g.rolling_inertia, k.mo.v_i.x,
             k.mo.v_i.y,     k.mo.v_i.z,     k.mo.v_j.x,     k.mo.v_j.y,          k.mo.v_j.z,
             k.mo.omega_i.x, k.mo.omega_i.y, k.mo.omega_i.z, k.mo.omega_j.x,      k.mo.omega_j.y,
             k.mo.omega_j.z, k.h.shear.x,    k.h.shear.y,    k.h.shear.z,         k.h.roll.x,
@@ -97,9 +101,12 @@ void check_lanes_match_scalar(RollingLaw law, bool liggghts_tangential = false) 
         const Vec3 ft = r.force_i - r.normal_force * k.g.normal;
         sliding += std::abs(norm(ft) - m.tangential.friction * std::abs(r.normal_force)) <
                    1e-9 * std::abs(r.normal_force);
-        const double want[] = {r.force_i.x,  r.force_i.y,  r.force_i.z,  r.torque_i.x, r.torque_i.y,
-                               r.torque_i.z, r.torque_j.x, r.torque_j.y, r.torque_j.z, k.g.overlap};
-        for (int f = F::f_x; f <= F::overlap; ++f)
+        const double want[] = {r.force_i.x,  r.force_i.y,
+                               r.force_i.z,  r.torque_i.x,
+                               r.torque_i.y, r.torque_i.z,
+                               r.torque_j.x, r.torque_j.y,
+                               r.torque_j.z, k.g.overlap * (1.0 / std::min(k.g.r_i, k.g.r_j))};
+        for (int f = F::f_x; f <= F::overlap_ratio; ++f)
             ASSERT_TRUE(same_bits(L[static_cast<F::Field>(f)][c], want[f - F::f_x]))
                 << "contact " << c << ", output field " << f;
         const double hist[] = {k.h.shear.x, k.h.shear.y, k.h.shear.z, k.h.roll.x,

@@ -29,13 +29,13 @@ struct ParticlesFields {
     Vec<double> radius, inv_mass, inv_inertia;           // written
     Vec<Vec3> position, velocity, omega, force, torque;  // written
     Vec<ContactHistory> floor_history, cone_history;     // written
+    Vec<std::uint8_t> wall_touching;                     // derived from the histories on read
 };
 struct NeighborListFields {
     double skin, cutoff;                                      // written
     Vec<std::int32_t> offset, partner, partner_id, owner_id;  // written
     Vec<ContactHistory> history;                              // written
     Vec<std::uint8_t> maybe_active;                           // derived from history on read
-    Vec<double> r_eff, sqrt_m_eff, inv_r_min;                 // written
     Vec<Vec3> reference_position;                             // written
     std::int64_t builds;                                      // written
 };
@@ -119,9 +119,6 @@ dem::System distinctive_system() {
     nl.owner_id = {10, 10, 11};
     nl.history = {history(), ContactHistory{}, history()};
     nl.refresh_maybe_active();
-    nl.r_eff = {next(), next(), next()};
-    nl.sqrt_m_eff = {next(), next(), next()};
-    nl.inv_r_min = {next(), next(), next()};
     nl.reference_position = {vec3(), vec3(), vec3()};
     nl.builds = 17;
     s.box.z_max = next();
@@ -156,6 +153,10 @@ TEST(EngineState, EveryCarriedFieldRoundTripsBitForBit) {
     EXPECT_TRUE(same_bits(p.torque, q.torque));
     EXPECT_TRUE(same_bits(p.floor_history, q.floor_history));
     EXPECT_TRUE(same_bits(p.cone_history, q.cone_history));
+    EXPECT_EQ(q.wall_touching.size(), q.size());  // derived again on read
+    for (std::size_t i = 0; i < q.size(); ++i)
+        EXPECT_EQ(q.wall_touching[i] != 0,
+                  p.floor_history[i].active() || p.cone_history[i].active());
     const dem::NeighborList &m = a.neighbors, &n = b.neighbors;
     EXPECT_TRUE(same_bits(m.skin, n.skin));
     EXPECT_TRUE(same_bits(m.cutoff, n.cutoff));
@@ -165,9 +166,6 @@ TEST(EngineState, EveryCarriedFieldRoundTripsBitForBit) {
     EXPECT_TRUE(same_bits(m.owner_id, n.owner_id));
     EXPECT_TRUE(same_bits(m.history, n.history));
     EXPECT_TRUE(same_bits(m.maybe_active, n.maybe_active));  // derived again on read
-    EXPECT_TRUE(same_bits(m.r_eff, n.r_eff));
-    EXPECT_TRUE(same_bits(m.sqrt_m_eff, n.sqrt_m_eff));
-    EXPECT_TRUE(same_bits(m.inv_r_min, n.inv_r_min));
     EXPECT_TRUE(same_bits(m.reference_position, n.reference_position));
     EXPECT_EQ(m.builds, n.builds);
     EXPECT_TRUE(same_bits(a.box.z_max, b.box.z_max));

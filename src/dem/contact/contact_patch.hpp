@@ -18,6 +18,15 @@ struct ContactPatch {
     double damping_scale;  // sqrt(m* a) [kg^1/2 m^1/2]
 };
 
+// The pair's reduced radius R* = r_i r_j / (r_i + r_j) [m] and sqrt(m*) = sqrt(1 / (1/m_i +
+// 1/m_j)) [kg^1/2] from the grains' radii and inverse masses (a frozen grain's 1/m = 0 gives
+// the wall's m* = m_i). The force pass computes them for each touching pair in the SIMD lanes:
+// at 10^6 grains a stored value per listed pair cost more in memory traffic than the division.
+inline double reduced_radius(double r_i, double r_j) { return r_i * r_j / (r_i + r_j); }
+inline double sqrt_reduced_mass(double inv_m_i, double inv_m_j) {
+    return std::sqrt(1.0 / (inv_m_i + inv_m_j));
+}
+
 // overlap delta_n [m], R* [m], sqrt(m*) [kg^1/2].
 inline ContactPatch contact_patch(double overlap, double r_eff, double sqrt_m_eff) {
     const double a = std::sqrt(r_eff * overlap);
