@@ -199,6 +199,12 @@ NumericsSpec numerics_from_table(const ConfigTable& t) {
     if (n.freeze_beyond > 0 && n.freeze_beyond < 1)
         throw t.error("freeze_beyond", "the active zone would not hold the cone itself",
                       "0 (no freezing) or 1 .. 100 (x R)");
+    n.sleep = t.boolean_or("sleep", false);
+    n.sleep_speed = t.quantity_or("sleep_speed", dim::speed, Range::left_open(0.0, 1.0), 0.5e-3);
+    n.sleep_load = t.quantity_or("sleep_load", dim::none, Range::left_open(0.0, 10.0), 1.0);
+    if (n.sleep && n.freeze_beyond > 0)
+        throw t.error("sleep", "sleeping grains and far-field freezing both hold grains still",
+                      "one of them: sleep = false, or freeze_beyond = 0");
     t.reject_unknown();
     return n;
 }

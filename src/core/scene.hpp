@@ -148,6 +148,12 @@ struct NumericsSpec {
     // Release a frozen grain once its neighbours' load on it changed by more than this many
     // times its weight; 0: the zone stays as it was frozen.
     double freeze_release = 0.0;
+    // Sleeping grains during the push (dem/sleep.hpp): grains that drift by less than
+    // sleep_speed [m/s] under a net load below sleep_load / 2 times their weight fall asleep,
+    // and wake beyond sleep_load times their weight. Off by default.
+    bool sleep = false;
+    double sleep_speed = 0.5e-3;
+    double sleep_load = 1.0;
 };
 
 // The default length of the analysis window: `conepen analyze` averages the frames over the

@@ -36,12 +36,15 @@ std::size_t screen_pairs(const System& s, NeighborList& nl, std::size_t lo, std:
     const Vec3* const f = p.force.data();
     const Vec3* const t = p.torque.data();
     std::uint8_t* const maybe = nl.maybe_active.data();
+    const std::uint8_t* const state = p.sleeping_on() ? p.sleep_state.data() : nullptr;
     std::size_t n = 0;
     for (std::size_t i = lo; i < hi; ++i) {
         const Vec3 xi = x[i];
         const double ri = radius[i];
+        const bool i_asleep = state && state[i] == kAsleep;
         for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
             const auto j = static_cast<std::size_t>(nl.partner[k]);
+            if (i_asleep && state[j] == kAsleep) continue;  // both at rest: in their kept loads
             // The partner's other arrays, which the gather and the scatter read: a partner
             // across a fold of the storage order (dem/grain_order.hpp) is far in memory, and
             // its lines are fetched while the rest of the chunk is screened.
@@ -161,9 +164,12 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally, d
     const Vec3 zero{};
     const ConeShapeCache shape(s.cone);
     std::uint8_t* const touching = p.wall_touching.data();
+    const std::uint8_t* const state = p.sleeping_on() ? p.sleep_state.data() : nullptr;
     for (std::size_t i = lo; i < hi; ++i) {
         const Vec3& x = p.position[i];
         const double r = p.radius[i];
+        // A sleeping grain's floor contact is evaluated at rest, on a copy of its spring.
+        const bool at_rest = state && state[i] == kAsleep;
         if (p.frozen(i)) {
             // Held still: no floor contact needed. The cone must not reach it (the zone was too
             // small): reported like a grain inside the cone, as the run's failure.
@@ -173,12 +179,14 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally, d
         }
         if (s.box.floor) {
             if (x.z < r) {
-                ContactHistory& h = p.floor_history[i];
+                ContactHistory frozen;
+                ContactHistory& h = at_rest ? (frozen = p.floor_history[i]) : p.floor_history[i];
                 const ContactGeometry g{
                     {0, 0, 1},         r - x.z, r, 0.0, r, std::sqrt(1.0 / p.inv_mass[i]),
                     wall_inertia(p, i)};
                 const ContactMotion mo{p.velocity[i], zero, p.omega[i], zero};
-                const ContactResult c = evaluate_contact(g, mo, s.materials.floor, h, dt);
+                const ContactResult c =
+                    evaluate_contact(g, mo, s.materials.floor, h, at_rest ? 0.0 : dt);
                 force[i] += c.force_i;
                 torque[i] += c.torque_i;
                 tally.floor_force -= c.force_i;
@@ -233,6 +241,7 @@ void force_pass_local(System& s, int t, int nt, bool advance_histories, bool gra
     me.tally = ForceTally{};
     if (!gravity_set)
         for (std::size_t i = lo; i < hi; ++i) initial_load(s, i, p.force[i], p.torque[i]);
+    if (p.sleeping_on()) apply_wake_corrections(s, lo, hi);
     pair_forces(s, lo, hi, me, dt);
     wall_forces(s, lo, hi, me.tally, dt);
 }

@@ -10,6 +10,7 @@
 // bitwise reproducible for it.
 #pragma once
 
+#include "dem/sleep.hpp"
 #include "dem/system.hpp"
 
 namespace conepen::dem {
@@ -30,12 +31,17 @@ void force_pass_local(System& s, int t, int nt, bool advance_histories = true,
                       bool gravity_set = false);
 
 // What a force pass starts from for grain i: its weight (none for a frozen grain) and no
-// torque. The drift writes it once it has used the last forces, so that the force pass does
-// not stream the force and torque arrays once more.
+// torque, plus, for a sleeping grain, the load its sleeping partners put on it (dem/sleep.hpp).
+// The drift writes it once it has used the last forces, so that the force pass does not
+// stream the force and torque arrays once more.
 inline void initial_load(const System& s, std::size_t i, Vec3& force, Vec3& torque) {
     const Particles& p = s.particles;
     force = p.frozen(i) ? Vec3{} : (1.0 / p.inv_mass[i]) * s.gravity;
     torque = {};
+    if (p.sleeping_on() && p.sleep_state[i] == kAsleep) {
+        force += p.kept_force[i];
+        torque = p.kept_torque[i];
+    }
 }
 void force_pass_apply_cross(System& s, int t, int nt);
 

@@ -65,11 +65,15 @@ namespace {
 void rebuild(System& s) {
     NeighborList& nl = s.neighbors;
     if (s.particles.wall_touching.size() != s.particles.size()) s.particles.refresh_wall_touching();
+    // The sleepers' kept loads are complete before the grains move in memory (the drift has
+    // written the initial loads).
+    flush_wake_corrections(s, /*to_forces=*/true);
     // The sort grid depends on the grains only (not on the skin), so the order of the grains,
     // and with it every floating-point sum, is the same for any skin.
     if (nl.builds % std::max(1, s.sort_every_builds) == 0)
         sort_for_locality(s.particles, s.box, nl.cutoff - nl.skin);
     build_neighbor_list(nl, s.particles, s.box, worker_threads(s));
+    if (s.sleep.enabled) build_partner_index(nl, s.particles.size());
     balance_blocks(s);
 }
 
@@ -99,14 +103,28 @@ void kick_drift_impl(System& s, std::size_t lo, std::size_t hi, ThreadScratch& m
     const bool track = p.size() == s.neighbors.reference_position.size();
     double worst = track ? 0.0 : INFINITY;
     std::int64_t bad = -1;
+    std::uint8_t* const state = p.sleeping_on() ? p.sleep_state.data() : nullptr;
     for (std::size_t i = lo; i < hi; ++i) {
+        // Sleeping grains (dem/sleep.hpp) stay where they are; a grain starting from rest takes
+        // the opening half kick only.
+        bool starting = false;
+        if (state) {
+            if (state[i] == kAsleep || state[i] == kWokenHeld) {
+                initial_load(s, i, p.force[i], p.torque[i]);
+                continue;
+            }
+            starting = state[i] == kWokenStarting;
+            if (starting) state[i] = kAwake;
+        }
         Vec3& v = p.velocity[i];
         Vec3& w = p.omega[i];
         const Vec3 dv = (h * p.inv_mass[i]) * p.force[i];
         const Vec3 dw = (h * p.inv_inertia[i]) * p.torque[i];
         if constexpr (kClosingKick) {
-            v += dv;
-            w += dw;
+            if (!starting) {
+                v += dv;
+                w += dw;
+            }
         }
         v += dv;
         w += dw;
@@ -131,11 +149,14 @@ void kick_drift(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me, bo
         kick_drift_impl<false>(s, lo, hi, me);
 }
 
-// The closing half kick of the grains [lo, hi).
+// The closing half kick of the grains [lo, hi) (not of the sleeping and the woken ones, which
+// are at rest).
 void kick(System& s, std::size_t lo, std::size_t hi) {
     Particles& p = s.particles;
     const double h = 0.5 * s.dt;
+    const std::uint8_t* const state = p.sleeping_on() ? p.sleep_state.data() : nullptr;
     for (std::size_t i = lo; i < hi; ++i) {
+        if (state && state[i] != kAwake) continue;
         p.velocity[i] += (h * p.inv_mass[i]) * p.force[i];
         p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
     }
@@ -208,6 +229,7 @@ bool force_phase(System& s, int t, int nt, PhaseTimer& timer, bool closing_kick 
     timer.lap(&PhaseSeconds::forces_wait);
     force_pass_apply_cross(s, t, nt);
     if (force_pass_failed(s, nt)) return false;
+    wake_disturbed(s, t, nt);
     if (closing_kick) {
         const BlockRange b = drift_range(s, t, nt);
         kick(s, b.first, b.last);
@@ -368,11 +390,15 @@ void advance(System& s, std::int64_t steps, const StepHook& hook) {
     const double lim2 = 0.25 * s.neighbors.skin * s.neighbors.skin;
     const int nt = worker_threads(s);
     ensure_scratch(s, nt);
+    ensure_sleep_arrays(s);
     ensure_blocks(s);
     if (nt == 1)
         advance_one_thread(s, steps, lim2, hook);
     else
         advance_threads(s, nt, steps, lim2, hook);
+    // Between steps the sleepers' kept loads are complete (the last step's force sums had the
+    // partners that woke at its end still at rest).
+    flush_wake_corrections(s, /*to_forces=*/false);
 }
 
 double kinetic_energy(const System& s) {

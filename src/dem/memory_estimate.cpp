@@ -46,12 +46,15 @@ std::size_t engine_heap_bytes(const System& s) {
     std::size_t b = bytes(p.id) + bytes(p.radius) + bytes(p.inv_mass) + bytes(p.inv_inertia) +
                     bytes(p.position) + bytes(p.velocity) + bytes(p.omega) + bytes(p.force) +
                     bytes(p.torque) + bytes(p.floor_history) + bytes(p.cone_history) +
-                    bytes(p.wall_touching);
+                    bytes(p.wall_touching) + bytes(p.sleep_state) + bytes(p.quiet_checks) +
+                    bytes(p.sleep_anchor) + bytes(p.kept_force) + bytes(p.kept_torque);
     const NeighborList& nl = s.neighbors;
     b += bytes(nl.offset) + bytes(nl.partner) + bytes(nl.partner_id) + bytes(nl.owner_id) +
-         bytes(nl.history) + bytes(nl.reference_position) + bytes(nl.maybe_active);
+         bytes(nl.history) + bytes(nl.reference_position) + bytes(nl.maybe_active) +
+         bytes(nl.partner_offset) + bytes(nl.partner_entry);
     b += bytes(s.scratch);
-    for (const auto& t : s.scratch) b += bytes(t.cross) + bytes(t.touching) + t.lanes.heap_bytes();
+    for (const auto& t : s.scratch)
+        b += bytes(t.cross) + bytes(t.wake_corrections) + bytes(t.touching) + t.lanes.heap_bytes();
     return b;
 }
 

@@ -95,6 +95,17 @@ void build_neighbor_list(NeighborList& nl, const Particles& p, const Box& box, i
     ++nl.builds;
 }
 
+void build_partner_index(NeighborList& nl, std::size_t n) {
+    nl.partner_offset.assign(n + 1, 0);
+    for (const std::int32_t j : nl.partner) ++nl.partner_offset[static_cast<std::size_t>(j) + 1];
+    std::partial_sum(nl.partner_offset.begin(), nl.partner_offset.end(), nl.partner_offset.begin());
+    nl.partner_entry.resize(nl.partner.size());
+    std::vector<std::int32_t> fill(nl.partner_offset.begin(), nl.partner_offset.end() - 1);
+    for (std::size_t k = 0; k < nl.partner.size(); ++k)
+        nl.partner_entry[static_cast<std::size_t>(
+            fill[static_cast<std::size_t>(nl.partner[k])]++)] = static_cast<std::int32_t>(k);
+}
+
 bool needs_rebuild(const NeighborList& nl, const Particles& p, const Box& box) {
     if (nl.reference_position.size() != p.size()) return true;
     const double lim2 = 0.25 * nl.skin * nl.skin;

@@ -31,6 +31,10 @@ struct NeighborList {
     // restores it after anyone writes `history` directly (a list build, a state file).
     std::vector<std::uint8_t> maybe_active;
     std::vector<Vec3> reference_position;  // positions at the last build
+    // With sleeping grains (dem/sleep.hpp): the entries where each grain is the partner, in CSR
+    // form (entries partner_entry[partner_offset[i] .. partner_offset[i+1]) have partner i), so
+    // that a grain finds all its pairs; empty otherwise. Derived from `partner`.
+    std::vector<std::int32_t> partner_offset, partner_entry;
     std::int64_t builds = 0;
 
     std::size_t pairs() const { return partner.size(); }
@@ -39,6 +43,9 @@ struct NeighborList {
         for (std::size_t k = 0; k < history.size(); ++k) maybe_active[k] = history[k].active();
     }
 };
+
+// Fills partner_offset and partner_entry for the current list of n grains.
+void build_partner_index(NeighborList& nl, std::size_t n);
 
 // Rebuilds `nl` for the current positions, carrying contact histories over by grain id.
 void build_neighbor_list(NeighborList& nl, const Particles& p, const Box& box, int threads);

@@ -18,6 +18,13 @@ std::size_t Particles::add(double r, double rho, const Vec3& x, const Vec3& v) {
     floor_history.push_back({});
     cone_history.push_back({});
     wall_touching.push_back(0);
+    if (!sleep_state.empty()) {
+        sleep_state.push_back(0);
+        quiet_checks.push_back(0);
+        sleep_anchor.push_back(x);
+        kept_force.push_back({});
+        kept_torque.push_back({});
+    }
     return id.size() - 1;
 }
 
@@ -54,6 +61,13 @@ void Particles::permute(const std::vector<std::int32_t>& order) {
         apply(wall_touching, order);
     else
         refresh_wall_touching();
+    if (sleep_state.size() == order.size()) {
+        apply(sleep_state, order);
+        apply(quiet_checks, order);
+        apply(sleep_anchor, order);
+        apply(kept_force, order);
+        apply(kept_torque, order);
+    }
 }
 
 }  // namespace conepen::dem

@@ -32,6 +32,12 @@ struct Particles {
     // every step. Whoever writes the histories directly calls refresh_wall_touching().
     std::vector<std::uint8_t> wall_touching;
     static constexpr std::uint8_t kFloorTouching = 1, kConeTouching = 2;
+    // Sleeping grains (dem/sleep.hpp), empty while sleeping is off: the SleepState, the quiet
+    // checks in a row, where that streak began [m], and the load of the sleeping partners kept
+    // for a sleeping grain [N], [N m].
+    std::vector<std::uint8_t> sleep_state, quiet_checks;
+    std::vector<Vec3> sleep_anchor;
+    std::vector<Vec3> kept_force, kept_torque;
 
     std::size_t size() const { return id.size(); }
     // Mass of a sphere of radius r and density rho, and its 1 / (2/5 m r^2): what add() stores,
@@ -49,6 +55,7 @@ struct Particles {
         velocity[i] = omega[i] = {};
     }
     void refresh_wall_touching();
+    bool sleeping_on() const { return !sleep_state.empty(); }
     // Applies a permutation: new index k takes the grain at old index order[k].
     void permute(const std::vector<std::int32_t>& order);
 };

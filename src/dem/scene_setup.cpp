@@ -11,6 +11,7 @@
 #include "core/time_step.hpp"
 #include "dem/far_field.hpp"
 #include "dem/integrator.hpp"
+#include "dem/sleep.hpp"
 
 namespace conepen::dem {
 
@@ -46,6 +47,7 @@ System system_for_scene(const Scene& sc, int threads) {
     s.dt = resolved_dt(sc.numerics, scene_rayleigh_time(sc));
     s.threads = threads;
     s.max_overlap_ratio = sc.numerics.max_overlap;
+    s.sleep = {sc.numerics.sleep, sc.numerics.sleep_speed, sc.numerics.sleep_load};
     s.cone.shape = sc.intruder.shape;
     s.cone.axis_x = sc.cone_axis()[0];
     s.cone.axis_y = sc.cone_axis()[1];
@@ -142,6 +144,7 @@ BedReport prepare_bed(System& s, const Scene& sc, const BedProgress& progress,
 namespace {
 
 constexpr std::int64_t kReleaseCheckEvery = 10;  // steps between far-field release checks
+constexpr std::int64_t kSleepCheckEvery = 100;   // steps between sleep checks (dem/sleep.hpp)
 
 // The frame depths of a push, ascending; depths within 1 nm of each other (the last of
 // frames_per_run and of the window frames are both final_depth) give one frame.
@@ -187,7 +190,7 @@ constexpr std::int64_t kMaxChunk = 200;
 
 struct ChunkEvents {
     std::int64_t total, every, progress_every;
-    bool release, progress;
+    bool release, progress, sleep;
     const std::vector<double>& depths;
     const std::vector<double>& times;
 };
@@ -197,6 +200,7 @@ std::int64_t chunk_length(const System& s, const BedReport& bed, const Penetrati
     const std::int64_t k = st.steps_done;
     std::int64_t n = std::min({kMaxChunk, ev.total - k, to_multiple(k, ev.every)});
     if (ev.release) n = std::min(n, to_multiple(k, kReleaseCheckEvery));
+    if (ev.sleep) n = std::min(n, to_multiple(k, kSleepCheckEvery));
     if (ev.progress) n = std::min(n, to_multiple(k, ev.progress_every));
     if (const std::int64_t c = watch.steps_to_check(s); c > 0) n = std::min(n, c);
     if (static_cast<std::size_t>(st.next_frame) < ev.depths.size() && s.cone.active)
@@ -282,8 +286,9 @@ bool continue_penetration(System& s, const Scene& sc, const BedReport& bed, Pene
     watch.start(s);
     const double release = st.frozen_grains > 0 ? sc.numerics.freeze_release : 0.0;
     bool rebase_watch = false;
-    const ChunkEvents events{total,  every, progress_every, release > 0, bool(hooks.progress),
-                             depths, times};
+    const ChunkEvents events{
+        total,           every,  progress_every, release > 0, bool(hooks.progress),
+        s.sleep.enabled, depths, times};
     // The steps of a chunk before its last only add to the energy watch's cone work and to
     // the peak overlap since the last sample, as the body below would.
     const StepHook plain_step = [&](const System& sys) {
@@ -309,6 +314,11 @@ bool continue_penetration(System& s, const Scene& sc, const BedReport& bed, Pene
             const std::int64_t n = release_disturbed(s, release, s.materials.density);
             st.released_grains += n;
             rebase_watch = n > 0;
+        }
+        if (s.sleep.enabled && (st.steps_done + 1) % kSleepCheckEvery == 0) {
+            const std::int64_t asleep = fall_asleep(s, kSleepCheckEvery * s.dt);
+            ++st.sleep_checks;
+            st.asleep_share_sum += static_cast<double>(asleep) / s.particles.size();
         }
         st.overlap_since_sample = std::max(st.overlap_since_sample, s.last.max_overlap_ratio);
         const std::int64_t k1 = ++st.steps_done;

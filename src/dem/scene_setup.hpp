@@ -127,6 +127,8 @@ struct PenetrationState {
     double overlap_since_sample = 0;   // peak delta / r_min since the last sample [-]
     std::int64_t frozen_grains = 0;    // held still by far-field freezing (dem/far_field.hpp)
     std::int64_t released_grains = 0;  // of those, released when disturbed
+    std::int64_t sleep_checks = 0;     // sleeping grains (dem/sleep.hpp): checks so far
+    double asleep_share_sum = 0;       // and the sum over them of the share of grains asleep
     bool finished() const { return steps_done >= total_steps; }
 };
 

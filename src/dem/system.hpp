@@ -83,12 +83,22 @@ struct PhaseSeconds {
 
 struct alignas(64) ThreadScratch {
     std::vector<CrossContribution> cross;  // this thread's contributions to other blocks
-    std::vector<TouchingPair> touching;    // the force pass's screened pairs, one chunk
-    ContactLanes lanes;                    // the same pairs in SIMD lanes
+    // Corrections to sleeping grains' kept loads from the grains this thread woke at the last
+    // step's end (dem/sleep.hpp), applied behind the next barrier.
+    std::vector<CrossContribution> wake_corrections;
+    std::vector<TouchingPair> touching;  // the force pass's screened pairs, one chunk
+    ContactLanes lanes;                  // the same pairs in SIMD lanes
     ForceTally tally;
     double moved2 = 0;      // largest squared displacement since the list build [m^2]
     std::int64_t bad = -1;  // lowest index of a grain with a bad state after the drift
     PhaseSeconds phases;
+};
+
+// Sleeping grains (dem/sleep.hpp; scene keys numerics.sleep, sleep_speed, sleep_load).
+struct SleepSettings {
+    bool enabled = false;
+    double speed = 0;   // v_s [m/s]
+    double load = 1.0;  // L: wake beyond L m g, sleep below L m g / 2 [-]
 };
 
 struct System {
@@ -104,6 +114,7 @@ struct System {
     int threads = 1;                  // requested; see worker_threads()
     int sort_every_builds = 10;       // re-sort grains by cell every this many list builds
     double max_overlap_ratio = 0.05;  // delta / min(r_i, r_j) beyond this stops the run
+    SleepSettings sleep;
     StepObservables last;
 
     // Far-field freezing (dem/far_field.hpp), by grain id: the load the active neighbours put on

@@ -87,6 +87,8 @@ void write_penetration(hid_t g, const dem::PenetrationState& p) {
     h5::write_attr(g, "overlap_since_sample", p.overlap_since_sample);
     h5::write_attr(g, "frozen_grains", p.frozen_grains);
     h5::write_attr(g, "released_grains", p.released_grains);
+    h5::write_attr(g, "sleep_checks", p.sleep_checks);
+    h5::write_attr(g, "asleep_share_sum", p.asleep_share_sum);
 }
 dem::PenetrationState read_penetration(hid_t g) {
     dem::PenetrationState p;
@@ -100,6 +102,8 @@ dem::PenetrationState read_penetration(hid_t g) {
     p.overlap_since_sample = h5::read_attr_double(g, "overlap_since_sample");
     p.frozen_grains = h5::read_attr_int(g, "frozen_grains");
     p.released_grains = h5::read_attr_int(g, "released_grains");
+    p.sleep_checks = h5::read_attr_int(g, "sleep_checks");
+    p.asleep_share_sum = h5::read_attr_double(g, "asleep_share_sum");
     return p;
 }
 

@@ -37,7 +37,9 @@ namespace conepen {
 //    the group /sandpile (the pour's state).
 // 5: the bed group keeps steps_loaded (settling steps that came from the bed cache).
 // 6: the bed group keeps the source_* of a given bed (scene key bed.grains).
-inline constexpr int kCheckpointFormatVersion = 6;
+// 7: the push state keeps the sleep checks and the sum of the shares asleep (dem/sleep.hpp);
+//    the engine state, the sleeping grains' arrays.
+inline constexpr int kCheckpointFormatVersion = 7;
 
 // Everything of a run in progress but the System (which travels beside it).
 struct Checkpoint {

@@ -55,6 +55,13 @@ void write_state(hid_t g, const dem::System& s, bool compress) {
     const std::string history_units = "m m m rad rad rad rad";
     h5::write_doubles(g, "floor_history", flat(p.floor_history), 7, history_units, compress);
     h5::write_doubles(g, "cone_history", flat(p.cone_history), 7, history_units, compress);
+    if (p.sleeping_on()) {  // sleeping grains (dem/sleep.hpp)
+        h5::write_ints(g, "sleep_state", widen(p.sleep_state), "1", compress);
+        h5::write_ints(g, "quiet_checks", widen(p.quiet_checks), "1", compress);
+        h5::write_doubles(g, "sleep_anchor", flat(p.sleep_anchor), 3, "m", compress);
+        h5::write_doubles(g, "kept_force", flat(p.kept_force), 3, "N", compress);
+        h5::write_doubles(g, "kept_torque", flat(p.kept_torque), 3, "N m", compress);
+    }
     const dem::NeighborList& nl = s.neighbors;
     h5::write_ints(g, "list_offset", widen(nl.offset), "1", compress);
     h5::write_ints(g, "list_partner", widen(nl.partner), "1", compress);
@@ -102,6 +109,22 @@ void read_state(hid_t g, dem::System& s) {
     unflat(h5::read_doubles(g, "floor_history"), p.floor_history);
     unflat(h5::read_doubles(g, "cone_history"), p.cone_history);
     p.refresh_wall_touching();
+    p.sleep_state.clear();
+    p.quiet_checks.clear();
+    p.sleep_anchor.clear();
+    p.kept_force.clear();
+    p.kept_torque.clear();
+    if (h5::exists(g, "sleep_state")) {
+        narrow(h5::read_ints(g, "sleep_state"), p.sleep_state);
+        narrow(h5::read_ints(g, "quiet_checks"), p.quiet_checks);
+        unflat(h5::read_doubles(g, "sleep_anchor"), p.sleep_anchor);
+        unflat(h5::read_doubles(g, "kept_force"), p.kept_force);
+        unflat(h5::read_doubles(g, "kept_torque"), p.kept_torque);
+        if (p.sleep_state.size() != p.id.size() || p.kept_force.size() != p.id.size() ||
+            p.quiet_checks.size() != p.id.size() || p.kept_torque.size() != p.id.size() ||
+            p.sleep_anchor.size() != p.id.size())
+            throw RuntimeFailure("state: sleep arrays differ in length from the grains");
+    }
     const std::size_t n = p.id.size();
     if (p.radius.size() != n || p.position.size() != n || p.force.size() != n ||
         p.cone_history.size() != n)

@@ -24,6 +24,7 @@
 #include "dem/integrator.hpp"
 #include "dem/memory_estimate.hpp"
 #include "dem/scene_setup.hpp"
+#include "dem/sleep.hpp"
 #include "study/bed_cache.hpp"
 #include "study/run_options.hpp"
 
@@ -110,6 +111,8 @@ double free_tip_height(const dem::System& s, double surface_z) {
     return hi;
 }
 
+constexpr int kSleepCheck = 100;  // steps between sleep checks, as in continue_penetration
+
 struct ScalingPoint {
     std::size_t grains = 0;
     double wall_s = 0;  // [s] for the fixed number of steps
@@ -164,7 +167,15 @@ int bench_scaling(const std::string& scene_path, int steps, const std::vector<do
             s.threads = counts[c];
             dem::initialize(s);
             const auto t0 = std::chrono::steady_clock::now();
-            dem::advance(s, steps);
+            // With sleeping grains (numerics.sleep), the push's sleep checks as
+            // continue_penetration makes them.
+            std::int64_t asleep = 0;
+            for (int done = 0; done < steps;) {
+                const int n = s.sleep.enabled ? std::min(steps - done, kSleepCheck) : steps;
+                dem::advance(s, n);
+                done += n;
+                if (s.sleep.enabled) asleep = dem::fall_asleep(s, n * s.dt);
+            }
             ScalingPoint pt;
             pt.wall_s = seconds_since(t0);
             pt.grains = s.particles.size();
@@ -188,6 +199,8 @@ int bench_scaling(const std::string& scene_path, int steps, const std::vector<do
                 static_cast<double>(pt.grains) * steps / pt.wall_s, speedup, pt.bytes_per_grain,
                 pt.contacts_per_grain, s.neighbors.builds, per * ph.drift, per * ph.forces,
                 per * (ph.drift_wait + ph.forces_wait), per * ph.finish);
+            if (s.sleep.enabled)
+                fmt::print("    sleeping grains: {} of {} asleep at the end\n", asleep, pt.grains);
             std::fflush(stdout);
         }
     }
@@ -299,6 +312,9 @@ int bench(const std::string& scene_path, int steps, double skin, const std::stri
             threads > 1 && rate1 > 0 ? fmt::format(" (speed-up {:.2f}x)", rate / rate1) : "",
             s.last.cone_force.z, s.neighbors.builds, s.neighbors.pairs(), s.last.contact_count,
             bytes_per_grain(s));
+        if (s.sleep.enabled)
+            fmt::print("    sleeping grains: {} of {} asleep at the end\n", dem::asleep_count(s),
+                       s.particles.size());
         if (phases) print_phases(s, dem::worker_threads(s), wall);
         std::fflush(stdout);
     }

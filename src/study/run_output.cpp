@@ -42,6 +42,9 @@ ScalarTable scene_scalars(const Scene& sc, double dt, double rayleigh_time) {
     put("numerics/max_overlap", sc.numerics.max_overlap, "1");
     put("numerics/freeze_beyond", sc.numerics.freeze_beyond, "1");
     put("numerics/freeze_release", sc.numerics.freeze_release, "1");
+    put("numerics/sleep", sc.numerics.sleep ? 1.0 : 0.0, "1");
+    put("numerics/sleep_speed", sc.numerics.sleep_speed, "m/s");
+    put("numerics/sleep_load", sc.numerics.sleep_load, "1");
     t["numerics/force_every"] = count_entry(sc.numerics.force_every);
     t["numerics/seed"] = count_entry(static_cast<std::int64_t>(sc.numerics.seed));
     return t;

@@ -80,6 +80,7 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
         r.has_scalar("bed", "frozen_grains") ? r.scalar("bed", "frozen_grains") : 0.0;
     j["released_grains"] =
         r.has_scalar("bed", "released_grains") ? r.scalar("bed", "released_grains") : 0.0;
+    j["asleep_share"] = r.has_scalar("bed", "asleep_share") ? r.scalar("bed", "asleep_share") : 0.0;
     // The steps this run simulated: its bed's settling (zero for the parts loaded from the
     // bed cache, which store no settling time) and its push. The engine's step counter also
     // counts the cached bed's steps, which would overstate the throughput.

@@ -64,6 +64,10 @@ void write_run_file(const std::string& out_path, const std::string& dir, const S
     }
     bed["frozen_grains"] = {static_cast<double>(ck.penetration.frozen_grains), "1"};
     bed["released_grains"] = {static_cast<double>(ck.penetration.released_grains), "1"};
+    if (ck.penetration.sleep_checks > 0)  // sleeping grains: the mean share asleep in the push
+        bed["asleep_share"] = {
+            ck.penetration.asleep_share_sum / static_cast<double>(ck.penetration.sleep_checks),
+            "1"};
     w.write_group_scalars("bed", bed);
     w.write_series(ck.series);
     std::int64_t last_step = -1;

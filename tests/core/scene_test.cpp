@@ -201,6 +201,21 @@ TEST(Scene, ContradictorySettings) {
     expect_contains(error_of(both), {"intruder.margin", "contradictory"});
 }
 
+TEST(Scene, SleepingGrainsTakeASpeedAndALoadAndNotFreezingBesideThem) {
+    const Scene plain = load(base_scene());
+    EXPECT_FALSE(plain.numerics.sleep);
+    const Scene sc = load(base_scene() + "sleep = true\nsleep_speed = \"2 mm/s\"\n");
+    EXPECT_TRUE(sc.numerics.sleep);
+    EXPECT_DOUBLE_EQ(sc.numerics.sleep_speed, 2e-3);
+    EXPECT_DOUBLE_EQ(sc.numerics.sleep_load, 1.0);
+    expect_contains(error_of(base_scene() + "sleep = true\nsleep_speed = \"2 mm\"\n"),
+                    {"numerics.sleep_speed"});
+    expect_contains(error_of(base_scene() + "sleep = true\nsleep_load = 0\n"),
+                    {"numerics.sleep_load", "(0, 10]"});
+    expect_contains(error_of(base_scene() + "sleep = true\nfreeze_beyond = 3\n"),
+                    {"numerics.sleep", "far-field freezing", "freeze_beyond = 0"});
+}
+
 TEST(Scene, FileNotFoundAndSyntaxErrors) {
     try {
         load_scene(kScenes + "no_such_scene.toml");

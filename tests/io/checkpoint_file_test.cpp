@@ -45,6 +45,8 @@ struct PenetrationStateFields {
     std::int64_t total_steps, steps_done, next_frame, next_time;
     double overlap_since_sample;
     std::int64_t frozen_grains, released_grains;
+    std::int64_t sleep_checks;
+    double asleep_share_sum;
 };
 struct SandpileReportFields {
     std::int64_t base_grains, poured, steps, moving_particle_steps;
@@ -128,8 +130,8 @@ Checkpoint distinctive_checkpoint() {
     c.bed.source = GrainsSource{"beds/given.txt", "liggghts-dump", count(), "lookup3:0badf00d",
                                 count(),          false,           true};
     c.bed_steps_loaded = count();
-    c.penetration = {next(),  next(),  next(), count(), count(),
-                     count(), count(), next(), count(), count()};
+    c.penetration = {next(),  next(), next(),  count(), count(), count(),
+                     count(), next(), count(), count(), count(), next()};
     Series& s = c.series;
     s.step = {count(), count()};
     for (auto* v : {&s.time, &s.tip_z, &s.tip_depth, &s.force_x, &s.force_y, &s.force_z,
@@ -215,6 +217,8 @@ TEST(CheckpointFile, EveryFieldOfTheCheckpointRoundTrips) {
     EXPECT_EQ(u.overlap_since_sample, v.overlap_since_sample);
     EXPECT_EQ(u.frozen_grains, v.frozen_grains);
     EXPECT_EQ(u.released_grains, v.released_grains);
+    EXPECT_EQ(u.sleep_checks, v.sleep_checks);
+    EXPECT_EQ(u.asleep_share_sum, v.asleep_share_sum);
     const Series &s = a.series, &t = b.series;
     EXPECT_EQ(s.step, t.step);
     EXPECT_EQ(s.time, t.time);

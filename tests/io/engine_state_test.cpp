@@ -30,6 +30,9 @@ struct ParticlesFields {
     Vec<Vec3> position, velocity, omega, force, torque;  // written
     Vec<ContactHistory> floor_history, cone_history;     // written
     Vec<std::uint8_t> wall_touching;                     // derived from the histories on read
+    Vec<std::uint8_t> sleep_state, quiet_checks;         // written
+    Vec<Vec3> sleep_anchor;                              // written
+    Vec<Vec3> kept_force, kept_torque;                   // written
 };
 struct NeighborListFields {
     double skin, cutoff;                                      // written
@@ -37,6 +40,7 @@ struct NeighborListFields {
     Vec<ContactHistory> history;                              // written
     Vec<std::uint8_t> maybe_active;                           // derived from history on read
     Vec<Vec3> reference_position;                             // written
+    Vec<std::int32_t> partner_offset, partner_entry;          // derived from partner
     std::int64_t builds;                                      // written
 };
 struct BoxFields {
@@ -67,6 +71,7 @@ struct SystemFields {
     std::int64_t step;                // written
     int threads, sort_every_builds;   // run options
     double max_overlap_ratio;         // scene
+    dem::SleepSettings sleep;         // scene
     dem::StepObservables last;        // see ObservablesFields
     Vec<Vec3> frozen_load;            // written
     Vec<std::uint8_t> frozen_rebase;  // written
@@ -110,6 +115,11 @@ dem::System distinctive_system() {
         p.cone_history[i] = history();
         p.id[i] = 10 + i;
     }
+    p.sleep_state = {0, 1, 3};
+    p.quiet_checks = {2, 0, 1};
+    p.sleep_anchor = {vec3(), vec3(), vec3()};
+    p.kept_force = {vec3(), vec3(), vec3()};
+    p.kept_torque = {vec3(), vec3(), vec3()};
     dem::NeighborList& nl = s.neighbors;
     nl.skin = next();
     nl.cutoff = next();
@@ -153,6 +163,11 @@ TEST(EngineState, EveryCarriedFieldRoundTripsBitForBit) {
     EXPECT_TRUE(same_bits(p.torque, q.torque));
     EXPECT_TRUE(same_bits(p.floor_history, q.floor_history));
     EXPECT_TRUE(same_bits(p.cone_history, q.cone_history));
+    EXPECT_TRUE(same_bits(p.sleep_state, q.sleep_state));
+    EXPECT_TRUE(same_bits(p.quiet_checks, q.quiet_checks));
+    EXPECT_TRUE(same_bits(p.sleep_anchor, q.sleep_anchor));
+    EXPECT_TRUE(same_bits(p.kept_force, q.kept_force));
+    EXPECT_TRUE(same_bits(p.kept_torque, q.kept_torque));
     EXPECT_EQ(q.wall_touching.size(), q.size());  // derived again on read
     for (std::size_t i = 0; i < q.size(); ++i)
         EXPECT_EQ(q.wall_touching[i] != 0,

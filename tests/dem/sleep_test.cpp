@@ -1,0 +1,185 @@
+// Sleeping grains (dem/sleep.hpp): the kept loads make a sleeping grain's net force the exact
+// one at any time, whatever woke and slept before; a sleeping bed stays where it is and skips
+// its pairs; a grain dropped onto it wakes it and lands as on an awake bed; and a team of
+// threads gives the bits of one step at a time, sleeping included.
+#include "dem/sleep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "dem/bed.hpp"
+#include "dem/forces.hpp"
+#include "dem_test_util.hpp"
+
+namespace conepen::dem {
+namespace {
+
+using testing::TestMaterial;
+
+// 2400 grains of 1.7 to 2.3 mm with friction and rolling resistance, poured onto the floor of a
+// 30 x 30 mm periodic box and settled: a bed about 8 grains deep.
+System settled_bed(int threads) {
+    TestMaterial m;
+    m.E = 1e7;
+    m.mu = 0.5;
+    m.chi = 0.3;
+    System s = testing::make_system(m, 0.03, 0.03);
+    s.gravity = {0, 0, -9.81};
+    s.threads = threads;
+    insert_lattice(s, {1.7e-3, 2.0e-3, 2.3e-3}, {0.25, 0.5, 0.25}, 2400, 11);
+    s.dt = 0.3 * testing::rayleigh(m, 0.85e-3);
+    s.max_overlap_ratio = 1.0;
+    prepare_neighbors(s, 0.4e-3);
+    initialize(s);
+    advance(s, 8000);
+    return s;
+}
+
+// Every grain asleep: thresholds no grain misses, and the checks a streak needs.
+void put_everything_to_sleep(System& s) {
+    s.sleep = {true, 10.0, 100.0};
+    for (int k = 0; k <= kQuietChecks; ++k) fall_asleep(s, s.dt);
+}
+
+// A grain of 2 mm above the bed's middle, falling at `speed` onto it.
+std::size_t drop_grain(System& s, double speed) {
+    double top = 0;
+    for (const Vec3& x : s.particles.position) top = std::max(top, x.z);
+    const std::size_t i =
+        s.particles.add(1e-3, s.materials.density, {0.015, 0.015, top + 3e-3}, {0, 0, -speed});
+    prepare_neighbors(s, s.neighbors.skin);
+    initialize(s);
+    return i;
+}
+
+struct ForceGap {
+    double force = 0, torque = 0;  // largest difference over the grains, over the largest value
+};
+
+// The forces of `s` with all grains held at rest, once with its sleepers (kept loads) and once
+// with every pair evaluated. Each kept load is a sum of at most ~12 frozen pair loads, and it
+// went through at most a few hundred additions and removals of such terms; each rounds at
+// 1.1e-16 of the largest, so the two agree to ~1e-13 of the largest force. A pair missing from
+// a kept load, or counted twice, is an error of the order of a contact force: 1e-3 or more of
+// the largest in this bed.
+ForceGap kept_load_gap(const System& s) {
+    System a = s;
+    flush_wake_corrections(a, false);
+    for (Vec3& v : a.particles.velocity) v = {};
+    for (Vec3& w : a.particles.omega) w = {};
+    System b = a;
+    b.sleep.enabled = false;
+    ensure_sleep_arrays(b);  // drops the sleep arrays: every pair evaluated
+    compute_forces(a, false);
+    compute_forces(b, false);
+    ForceGap g;
+    double fmax = 0, tmax = 0;
+    for (std::size_t i = 0; i < a.particles.size(); ++i) {
+        fmax = std::max(fmax, norm(b.particles.force[i]));
+        tmax = std::max(tmax, norm(b.particles.torque[i]));
+        g.force = std::max(g.force, norm(a.particles.force[i] - b.particles.force[i]));
+        g.torque = std::max(g.torque, norm(a.particles.torque[i] - b.particles.torque[i]));
+    }
+    g.force /= fmax;
+    g.torque /= tmax;
+    return g;
+}
+
+TEST(Sleep, ASleepingBedStaysPutSkipsItsPairsAndKeepsItsNetForces) {
+    System s = settled_bed(1);
+    put_everything_to_sleep(s);
+    ASSERT_EQ(asleep_count(s), static_cast<std::int64_t>(s.particles.size()));
+    const ForceGap g = kept_load_gap(s);
+    std::printf("kept loads against the full evaluation: force %.2e, torque %.2e\n", g.force,
+                g.torque);
+    EXPECT_LT(g.force, 1e-12);
+    EXPECT_LT(g.torque, 1e-12);
+    const std::vector<Vec3> before = s.particles.position;
+    advance(s, 500);
+    EXPECT_EQ(asleep_count(s), static_cast<std::int64_t>(s.particles.size()));  // none woke
+    EXPECT_TRUE(std::equal(before.begin(), before.end(), s.particles.position.begin(),
+                           [](const Vec3& a, const Vec3& b) { return a.x == b.x && a.z == b.z; }));
+    // Only the floor contacts were evaluated: no pair of two sleeping grains.
+    std::int64_t on_floor = 0;
+    for (std::size_t i = 0; i < s.particles.size(); ++i)
+        on_floor += s.particles.position[i].z < s.particles.radius[i];
+    EXPECT_EQ(s.last.contact_count, on_floor);
+}
+
+// A grain falling at 0.5 m/s onto the sleeping bed wakes the grains it strikes, the wave wakes
+// more, and the bed settles back to sleep in the checks that follow; through all of it, on two
+// threads (corrections across the blocks), the kept loads stay exact.
+TEST(Sleep, KeptLoadsStayExactThroughWakesSleepsAndRebuilds) {
+    System s = settled_bed(2);
+    put_everything_to_sleep(s);
+    drop_grain(s, 0.5);
+    s.sleep = {true, 1e-3, 1.0};
+    std::int64_t fewest = s.particles.size(), builds0 = s.neighbors.builds;
+    for (int check = 0; check < 40; ++check) {
+        advance(s, 100);
+        fewest = std::min(fewest, fall_asleep(s, 100 * s.dt));
+    }
+    const std::int64_t at_end = asleep_count(s);
+    std::printf("asleep: fewest %lld, at the end %lld of %zu; %lld list builds\n",
+                static_cast<long long>(fewest), static_cast<long long>(at_end), s.particles.size(),
+                static_cast<long long>(s.neighbors.builds - builds0));
+    EXPECT_LT(fewest, static_cast<std::int64_t>(s.particles.size()) - 20);  // the impact woke some
+    EXPECT_GT(at_end, fewest);                                              // and they slept again
+    EXPECT_GT(s.neighbors.builds, builds0);
+    const ForceGap g = kept_load_gap(s);
+    std::printf("kept loads against the full evaluation: force %.2e, torque %.2e\n", g.force,
+                g.torque);
+    EXPECT_LT(g.force, 1e-12);
+    EXPECT_LT(g.torque, 1e-12);
+}
+
+TEST(Sleep, ManyStepsInOneTeamGiveTheBitsOfOneStepAtATime) {
+    System base = settled_bed(2);
+    put_everything_to_sleep(base);
+    drop_grain(base, 0.5);
+    base.sleep = {true, 1e-3, 1.0};
+    advance(base, 150);  // the first grains woken
+    System whole = base, stepped = base;
+    advance(whole, 300);
+    for (int k = 0; k < 300; ++k) advance(stepped, 1);
+    std::size_t differ = 0;
+    auto same = [](const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+    for (std::size_t i = 0; i < whole.particles.size(); ++i)
+        differ += !same(whole.particles.position[i], stepped.particles.position[i]) ||
+                  !same(whole.particles.velocity[i], stepped.particles.velocity[i]) ||
+                  !same(whole.particles.kept_force[i], stepped.particles.kept_force[i]);
+    EXPECT_EQ(differ, 0u);
+    EXPECT_EQ(whole.particles.sleep_state, stepped.particles.sleep_state);
+    EXPECT_LT(asleep_count(whole), static_cast<std::int64_t>(whole.particles.size()));
+}
+
+// The dropped grain's impact: on the sleeping bed and on the same bed awake. The struck grains
+// wake within a step of being loaded beyond their weight; what differs is the awake bed's own
+// ringing (about 0.2 mm/s, against an impact at 500 mm/s) and the one step a woken grain is
+// held. Measured, the deepest points differ by under a micrometre; the band is 1 % of the
+// grain's radius. The grain barely rebounds (an inelastic
+// bed): its rebound speed is the bed's ringing and no test of the impact.
+TEST(Sleep, AGrainDroppedOnASleepingBedSinksAsIntoAnAwakeOne) {
+    auto deepest = [](bool sleeping) {
+        System s = settled_bed(1);
+        if (sleeping) put_everything_to_sleep(s);
+        const std::size_t i = drop_grain(s, 0.5);
+        if (sleeping) s.sleep = {true, 1e-3, 1.0};
+        double lowest = INFINITY;
+        for (int k = 0; k < 4000; ++k) {
+            advance(s, 1);
+            lowest = std::min(lowest, s.particles.position[i].z);
+        }
+        return lowest;
+    };
+    const double awake = deepest(false), asleep = deepest(true);
+    std::printf("deepest point of the dropped grain: %.6f mm awake, %.6f mm asleep\n", 1e3 * awake,
+                1e3 * asleep);
+    EXPECT_NEAR(asleep, awake, 0.01 * 1e-3);
+}
+
+}  // namespace
+}  // namespace conepen::dem
