@@ -176,6 +176,14 @@ BedSpec bed_from_table(const ConfigTable& t) {
                            b.preparation.kinetic_energy_per_grain);
         b.preparation.max_time =
             p->quantity_or("max_time", dim::time, Range::positive(), b.preparation.max_time);
+        if (p->has("tiles")) {
+            const auto k = p->quantity_array("tiles", dim::none, Range::closed(1.0, 64.0), 2, 2);
+            if (k[0] != std::floor(k[0]) || k[1] != std::floor(k[1]))
+                throw p->error("tiles", "a bed is made of whole tiles",
+                               "two whole numbers 1 .. 64: [tiles in x, tiles in y]");
+            b.preparation.tiles_x = static_cast<int>(k[0]);
+            b.preparation.tiles_y = static_cast<int>(k[1]);
+        }
         p->reject_unknown();
     }
     t.reject_unknown();
@@ -374,6 +382,20 @@ Scene scene_from_table(const ConfigTable& t) {
         if (s.bed.height < 2 * d_max)
             throw bed.error("height", "bed thinner than 2 grain diameters",
                             fmt::format(">= {:g} m", 2 * d_max));
+        const PreparationSpec& prep = s.bed.preparation;
+        const double tile_x = s.bed.width / prep.tiles_x, tile_y = s.bed.depth / prep.tiles_y;
+        if (tile_x < 4 * d_max || tile_y < 4 * d_max)
+            throw bed.table("preparation")
+                .error("tiles",
+                       fmt::format("a tile of {:g} m x {:g} m is narrower than 4 grain "
+                                   "diameters ({:g} m)",
+                                   tile_x, tile_y, 4 * d_max),
+                       fmt::format("at most [{}, {}] tiles for this box",
+                                   static_cast<int>(s.bed.width / (4 * d_max)),
+                                   static_cast<int>(s.bed.depth / (4 * d_max))));
+        if ((prep.tiles_x > 1 || prep.tiles_y > 1) && !s.bed.grains.empty())
+            throw bed.error("grains", "a given bed is not poured, so it is not tiled either",
+                            "bed.grains or bed.preparation.tiles, not both");
     }
     if (s.kind == "penetration") {
         const ConfigTable cone = t.table("intruder");

@@ -70,6 +70,9 @@ struct PreparationSpec {
     double rolling_chi = 0.0;                // temporary chi while the bed settles [-]
     double kinetic_energy_per_grain = 1e-9;  // settled when mean KE per grain below [J]
     double max_time = 2.0;                   // give up settling after this [s]
+    // Poured in one tile of W / tiles_x x D / tiles_y, settled, then copied side by side
+    // (dem/bed_tiling.hpp); 1 x 1: poured whole.
+    int tiles_x = 1, tiles_y = 1;
 };
 
 struct BedSpec {

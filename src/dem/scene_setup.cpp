@@ -9,6 +9,7 @@
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/time_step.hpp"
+#include "dem/bed_tiling.hpp"
 #include "dem/far_field.hpp"
 #include "dem/integrator.hpp"
 #include "dem/sleep.hpp"
@@ -98,6 +99,12 @@ SettleResult deposit_bed(System& s, const Scene& sc, const BedProgress& progress
     const PreparationSpec& prep = sc.bed.preparation;
     const SettleState* from = resumed_stage(resume, BedStage::deposition);
     s.materials = materials_for(sc.material, prep.friction, prep.rolling_chi, sc.contact);
+    // A tiled bed (dem/bed_tiling.hpp) is poured and settled in its tile's box, here and when a
+    // checkpoint of the deposition resumes.
+    const bool tiled = prep.tiles_x * prep.tiles_y > 1;
+    const double full_x = s.box.lx, full_y = s.box.ly;
+    s.box.lx = full_x / prep.tiles_x;
+    s.box.ly = full_y / prep.tiles_y;
     double min_time = 0;
     if (!from) {
         const auto d = sc.scaled_diameters();
@@ -114,8 +121,17 @@ SettleResult deposit_bed(System& s, const Scene& sc, const BedProgress& progress
         min_time = 1.5 * std::sqrt(2 * z_top / kGravity);
     }
     const SettleResult none;
-    return settle(s, prep.kinetic_energy_per_grain, prep.max_time, min_time,
-                  stage_hook(progress, BedStage::deposition, none), from);
+    SettleResult done = settle(s, prep.kinetic_energy_per_grain, prep.max_time, min_time,
+                               stage_hook(progress, BedStage::deposition, none), from);
+    if (tiled) {
+        s.particles = tiled_particles(s.particles, s.box, prep.tiles_x, prep.tiles_y);
+        s.box.lx = full_x;
+        s.box.ly = full_y;
+        s.neighbors.reference_position.clear();
+        s.block_start.clear();
+        initialize(s);
+    }
+    return done;
 }
 
 BedReport relax_bed(System& s, const Scene& sc, const SettleResult& deposition,

@@ -40,6 +40,8 @@ std::string deposit_key_text(const Scene& sc, double dt) {
     k += fmt::format("{:.17g}|{}|{:.17g}|", dt, sc.numerics.seed, sc.numerics.skin);
     k += fmt::format("{}|{}", rolling_name(sc.contact.rolling),
                      tangential_name(sc.contact.tangential));
+    if (b.preparation.tiles_x * b.preparation.tiles_y > 1)  // keys of untiled beds unchanged
+        k += fmt::format("|tiles {}x{}", b.preparation.tiles_x, b.preparation.tiles_y);
     return k;
 }
 

@@ -21,6 +21,7 @@
 
 #include "core/constants.hpp"
 #include "core/scene.hpp"
+#include "dem/bed_tiling.hpp"
 #include "dem/integrator.hpp"
 #include "dem/memory_estimate.hpp"
 #include "dem/scene_setup.hpp"
@@ -42,40 +43,19 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// kx x ky copies of a settled periodic bed side by side, ids dense in copy order.
+// kx x ky copies of a settled periodic bed side by side (dem/bed_tiling.hpp), the cone at the
+// centre of the large box.
 dem::System tiled_bed(const dem::System& tile, int kx, int ky) {
     dem::System s = tile;
-    s.particles = {};
+    s.particles = dem::tiled_particles(tile.particles, tile.box, kx, ky);
     s.neighbors = {};
     s.scratch.clear();
     s.box.lx = kx * tile.box.lx;
     s.box.ly = ky * tile.box.ly;
     s.cone.axis_x = 0.5 * s.box.lx;
     s.cone.axis_y = 0.5 * s.box.ly;
-    const dem::Particles& t = tile.particles;
-    dem::Particles& p = s.particles;
-    const std::size_t n = t.size() * static_cast<std::size_t>(kx * ky);
-    auto reserve = [n](auto&... v) { (v.reserve(n), ...); };
-    reserve(p.id, p.radius, p.inv_mass, p.inv_inertia, p.position, p.velocity, p.omega, p.force,
-            p.torque, p.floor_history, p.cone_history);
-    for (int a = 0; a < kx; ++a) {
-        for (int b = 0; b < ky; ++b) {
-            const dem::Vec3 shift{a * tile.box.lx, b * tile.box.ly, 0};
-            for (std::size_t i = 0; i < t.size(); ++i) {
-                p.id.push_back(static_cast<std::int32_t>(p.id.size()));
-                p.radius.push_back(t.radius[i]);
-                p.inv_mass.push_back(t.inv_mass[i]);
-                p.inv_inertia.push_back(t.inv_inertia[i]);
-                p.position.push_back(t.position[i] + shift);
-                p.velocity.push_back(t.velocity[i]);
-                p.omega.push_back(t.omega[i]);
-                p.force.push_back({});
-                p.torque.push_back({});
-                p.floor_history.push_back(t.floor_history[i]);
-                p.cone_history.push_back(t.cone_history[i]);
-            }
-        }
-    }
+    for (dem::Vec3& f : s.particles.force) f = {};
+    for (dem::Vec3& t : s.particles.torque) t = {};
     dem::prepare_neighbors(s, tile.neighbors.skin);
     return s;
 }

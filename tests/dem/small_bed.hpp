@@ -22,6 +22,7 @@ struct SmallBed {
     double grain_scale = 2.5;
     std::string bed_extra;                 // more [bed] lines
     std::string settled_below = "1e-8 J";  // bed.preparation.kinetic_energy_per_grain
+    std::string preparation_extra;         // more [bed.preparation] lines (tiles, ...)
     std::string cone = "cone60";           // data/cones/<cone>.toml
     std::string radius = "8 mm";
     std::string depth = "margin = \"2 mm\"";  // or stop_depth = "..."
@@ -34,11 +35,12 @@ struct SmallBed {
             "name = \"small\"\n"
             "[material]\nfrom = \"../materials/{}.toml\"\nyoungs_modulus = \"{}\"\n{}\n"
             "[bed]\nwidth = \"{}\"\nheight = \"{}\"\ngrain_scale = {}\n{}\n"
-            "[bed.preparation]\nkinetic_energy_per_grain = \"{}\"\n"
+            "[bed.preparation]\nkinetic_energy_per_grain = \"{}\"\n{}\n"
             "[intruder]\nfrom = \"../cones/{}.toml\"\nradius = \"{}\"\n{}\n{}\n"
             "[numerics]\ndt_rayleigh = {}\nforce_every = 20\nthreads = 1\n{}\n",
             material, youngs_modulus, material_extra, width, height, grain_scale, bed_extra,
-            settled_below, cone, radius, depth, intruder_extra, dt_rayleigh, numerics_extra);
+            settled_below, preparation_extra, cone, radius, depth, intruder_extra, dt_rayleigh,
+            numerics_extra);
     }
     // Loaded as if it were data/scenes/test.toml, so the `from` paths resolve.
     Scene scene() const {
