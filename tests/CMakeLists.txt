@@ -91,6 +91,13 @@ add_test(NAME Style.LineLength
                  ${CMAKE_SOURCE_DIR} length)
 set_tests_properties(Style.ClangFormat Style.LineLength PROPERTIES LABELS style)
 
+# The contact loops compile to SIMD code in every variant (a scalar loop gives the same bits, so
+# only this notices): GCC's own report for the build's compile command.
+find_program(PYTHON_FOR_CHECKS NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME Build.ContactLoopsAreVectorised
+         COMMAND ${PYTHON_FOR_CHECKS} ${CMAKE_CURRENT_SOURCE_DIR}/dem/contact_lanes_vectorised.py
+                 ${CMAKE_BINARY_DIR})
+
 foreach(extra reports fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra}/CMakeLists.txt)
     add_subdirectory(${extra})

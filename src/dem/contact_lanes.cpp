@@ -8,7 +8,7 @@ namespace conepen::dem {
 
 namespace {
 
-template <RollingLaw kLaw>
+template <RollingLaw kLaw, bool kLiggghtsTangential>
 [[gnu::always_inline]] inline void lanes_impl(ContactLanes& L, std::size_t n, const PairMaterial& m,
                                               double dt) {
     using F = ContactLanes;
@@ -50,6 +50,7 @@ template <RollingLaw kLaw>
     double* __restrict tjy = L[F::t_jy];
     double* __restrict tjz = L[F::t_jz];
     double* __restrict ov = L[F::overlap_ratio];
+    const PairMaterial& mat = m;
     // No dependence between contacts; -fno-trapping-math (src/CMakeLists.txt) lets the compiler
     // evaluate both sides of the law's selects, which changes no value.
 #pragma GCC ivdep
@@ -71,7 +72,7 @@ template <RollingLaw kLaw>
         h.shear = {sx[c], sy[c], sz[c]};
         h.roll = {rx[c], ry[c], rz[c]};
         h.twist = tw[c];
-        const ContactResult r = evaluate_contact<kLaw>(g, mo, m, h, dt);
+        const ContactResult r = evaluate_contact<kLaw, kLiggghtsTangential>(g, mo, mat, h, dt);
         sx[c] = h.shear.x, sy[c] = h.shear.y, sz[c] = h.shear.z;
         rx[c] = h.roll.x, ry[c] = h.roll.y, rz[c] = h.roll.z;
         tw[c] = h.twist;
@@ -82,37 +83,38 @@ template <RollingLaw kLaw>
     }
 }
 
-// One body per rolling law, each compiled three times; the loader picks the widest the CPU
-// runs. Separate functions rather than the loops under one `if` on m: there GCC 12 left the
-// rolling loop scalar ("control flow in loop").
-[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void lanes_jiang(
-    ContactLanes& lanes, std::size_t n, const PairMaterial& m, double dt) {
-    lanes_impl<RollingLaw::jiang>(lanes, n, m, dt);
-}
-
-[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void lanes_epsd3(
-    ContactLanes& lanes, std::size_t n, const PairMaterial& m, double dt) {
-    lanes_impl<RollingLaw::epsd3>(lanes, n, m, dt);
-}
-
-[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void lanes_plain(
-    ContactLanes& lanes, std::size_t n, const PairMaterial& m, double dt) {
-    lanes_impl<RollingLaw::none>(lanes, n, m, dt);
-}
+// One body per rolling law and tangential integration, each compiled three times; the loader
+// picks the widest the CPU runs. Separate functions rather than the loops under one `if` on m:
+// there GCC 12 left the rolling loop scalar ("control flow in loop"), and a select on a flag of
+// m inside the loop left every loop scalar (tangential_history.hpp). GCC reports which loops it
+// vectorised with -fopt-info-vec; tests/dem/contact_lanes_vectorised.sh checks that all six do.
+#define CONEPEN_LANES(name, law, liggghts)                                           \
+    [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void name( \
+        ContactLanes& lanes, std::size_t n, const PairMaterial& m, double dt) {      \
+        lanes_impl<law, liggghts>(lanes, n, m, dt);                                  \
+    }
+CONEPEN_LANES(lanes_jiang, RollingLaw::jiang, false)
+CONEPEN_LANES(lanes_epsd3, RollingLaw::epsd3, false)
+CONEPEN_LANES(lanes_plain, RollingLaw::none, false)
+CONEPEN_LANES(lanes_jiang_liggghts, RollingLaw::jiang, true)
+CONEPEN_LANES(lanes_epsd3_liggghts, RollingLaw::epsd3, true)
+CONEPEN_LANES(lanes_plain_liggghts, RollingLaw::none, true)
+#undef CONEPEN_LANES
 
 }  // namespace
 
-// The row's law chooses the loop once: with none (chi = 0) the loop holds no rolling code.
+// The row's laws choose the loop once: with none (chi = 0) the loop holds no rolling code.
 void evaluate_contact_lanes(ContactLanes& lanes, std::size_t n, const PairMaterial& m, double dt) {
+    const bool liggghts = m.tangential.liggghts;
     switch (m.rolling_law) {
         case RollingLaw::jiang:
-            lanes_jiang(lanes, n, m, dt);
+            (liggghts ? lanes_jiang_liggghts : lanes_jiang)(lanes, n, m, dt);
             return;
         case RollingLaw::epsd3:
-            lanes_epsd3(lanes, n, m, dt);
+            (liggghts ? lanes_epsd3_liggghts : lanes_epsd3)(lanes, n, m, dt);
             return;
         case RollingLaw::none:
-            lanes_plain(lanes, n, m, dt);
+            (liggghts ? lanes_plain_liggghts : lanes_plain)(lanes, n, m, dt);
             return;
     }
 }

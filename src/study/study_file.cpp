@@ -87,6 +87,10 @@ StudySpec load_study(const std::string& path) {
                                              NumericsSpec{}.max_overlap);
     const double freeze = f.quantity_or("freeze_beyond", dim::none, Range::closed(0.0, 100.0), 0.0);
     const double release = f.quantity_or("freeze_release", dim::none, Range::closed(0.0, 1e6), 0.0);
+    const bool sleep = f.boolean_or("sleep", false);
+    const auto sleep_speed = f.optional_quantity("sleep_speed", dim::speed, Range::left_open(0, 1));
+    const auto sleep_load = f.optional_quantity("sleep_load", dim::none, Range::left_open(0, 10));
+    const auto tiles = f.optional_quantity_array("tiles", dim::none, Range::closed(1, 64), 2, 2);
     const auto force_every = f.integer_or("force_every", 1, 1000000, 25);
     const auto frames = f.integer_or("frames_per_run", 0, 1000, 3);
     const auto window_frames = f.integer_or("window_frames", 0, 1000, 0);
@@ -152,6 +156,7 @@ StudySpec load_study(const std::string& path) {
             s += fmt::format("\n[bed]\nwidth = {:.17g}\nheight = {:.17g}\ngrain_scale = {:.17g}\n",
                              box, height, grain_scale);
             s += fmt::format("\n[bed.preparation]\nfriction = {:.17g}\n", prep);
+            if (tiles) s += fmt::format("tiles = [{:.17g}, {:.17g}]\n", (*tiles)[0], (*tiles)[1]);
             s += fmt::format(
                 "\n[intruder]\nfrom = {}\nradius = {:.17g}\nspeed = {:.17g}\n"
                 "margin = {:.17g}\nshaft_height = {:.17g}\n",
@@ -161,6 +166,10 @@ StudySpec load_study(const std::string& path) {
                 "seed = {}\nmax_overlap = {:.17g}\nfreeze_beyond = {:.17g}\n"
                 "freeze_release = {:.17g}\n",
                 dt_r, force_every, skin, seed, max_overlap, freeze, release);
+            // Sleeping grains only when asked for (older studies' scenes stay as they were).
+            if (sleep) s += "sleep = true\n";
+            if (sleep_speed) s += fmt::format("sleep_speed = {:.17g}\n", *sleep_speed);
+            if (sleep_load) s += fmt::format("sleep_load = {:.17g}\n", *sleep_load);
             s += fmt::format("\n[outputs]\nframes_per_run = {}\n", frames);
             // Only when asked for, so that the scenes of older studies stay as they were.
             if (window_frames > 0) s += fmt::format("window_frames = {}\n", window_frames);

@@ -12,7 +12,8 @@
 //               preparation_friction,
 //               sandpile_grains (0, the default: no sandpiles), sandpile_grain_scale (default:
 //               grain_scale), sandpile_pour_rate (grains per sqrt(d/g), default 8),
-//               shaft_height, max_overlap, freeze_beyond, freeze_release
+//               shaft_height, max_overlap, freeze_beyond, freeze_release, sleep, sleep_speed,
+//               sleep_load (numerics.*), tiles (bed.preparation.tiles)
 //   [fidelity.by_material.<name>]  youngs_modulus: this material's E instead of the
 //               fidelity's (e.g. Table 1's for a material the softening overloads); applies
 //               to its pushes and its sandpile. A name the study does not run is an error.

@@ -84,7 +84,7 @@ TEST(ContactKernel, ChiZeroContactDoesNoRollingWorkAndRaisesNoNaN) {
         ASSERT_FALSE(std::fetestexcept(FE_INVALID | FE_DIVBYZERO))
             << "a NaN or a division by zero in a chi = 0 contact";
         const ContactResult plain =
-            evaluate_contact<RollingLaw::none>(k.g, k.mo, none, h_plain, 1e-6);
+            evaluate_contact<RollingLaw::none, false>(k.g, k.mo, none, h_plain, 1e-6);
         ASSERT_TRUE(same_bits(r.torque_i, plain.torque_i));
         ASSERT_TRUE(same_bits(r.torque_j, plain.torque_j));
         ASSERT_TRUE(same_bits(r.force_i, plain.force_i));

@@ -42,7 +42,8 @@ struct ContactResult {
 // kLaw: the row's rolling law, m.rolling_law (the overload below chooses). A loop over many
 // contacts of one row takes the template, so that the choice is made once, outside the loop
 // (contact_lanes.cpp).
-template <RollingLaw kLaw>
+// kLiggghtsTangential: the row's tangential integration, m.tangential.liggghts, likewise.
+template <RollingLaw kLaw, bool kLiggghtsTangential>
 [[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactGeometry& g,
                                                              const ContactMotion& v,
                                                              const PairMaterial& m,
@@ -61,7 +62,7 @@ template <RollingLaw kLaw>
     const NormalContact nc = normal_force(m.normal, patch, g.overlap, v_n);
     const double fn_abs = std::abs(nc.force);
     const TangentialContact tc =
-        tangential_force(m.tangential, patch, hist.shear, n, v_t, fn_abs, dt);
+        tangential_force<kLiggghtsTangential>(m.tangential, patch, hist.shear, n, v_t, fn_abs, dt);
     ContactResult r;
     r.normal_force = nc.force;
     r.force_i = nc.force * n + tc.force;
@@ -94,15 +95,26 @@ template <RollingLaw kLaw>
                                                              const ContactMotion& v,
                                                              const PairMaterial& m,
                                                              ContactHistory& hist, double dt) {
+    if (m.tangential.liggghts) {
+        switch (m.rolling_law) {
+            case RollingLaw::jiang:
+                return evaluate_contact<RollingLaw::jiang, true>(g, v, m, hist, dt);
+            case RollingLaw::epsd3:
+                return evaluate_contact<RollingLaw::epsd3, true>(g, v, m, hist, dt);
+            case RollingLaw::none:
+                break;
+        }
+        return evaluate_contact<RollingLaw::none, true>(g, v, m, hist, dt);
+    }
     switch (m.rolling_law) {
         case RollingLaw::jiang:
-            return evaluate_contact<RollingLaw::jiang>(g, v, m, hist, dt);
+            return evaluate_contact<RollingLaw::jiang, false>(g, v, m, hist, dt);
         case RollingLaw::epsd3:
-            return evaluate_contact<RollingLaw::epsd3>(g, v, m, hist, dt);
+            return evaluate_contact<RollingLaw::epsd3, false>(g, v, m, hist, dt);
         case RollingLaw::none:
             break;
     }
-    return evaluate_contact<RollingLaw::none>(g, v, m, hist, dt);
+    return evaluate_contact<RollingLaw::none, false>(g, v, m, hist, dt);
 }
 
 }  // namespace conepen::dem

@@ -76,7 +76,11 @@ struct Epsd3Load {
 // p.resists(). Branch-free (selects), like the other laws.
 inline Vec3 epsd3_moment(const Epsd3Params& p, double r_eff, ContactHistory& hist, const Vec3& n,
                          const Vec3& omega_rel, const Epsd3Load& in, double dt) {
-    const Vec3 w = p.torsion ? omega_rel : omega_rel - dot(omega_rel, n) * n;
+    // Without torsion (walls) the part along n is taken out. A factor 0 or 1 rather than a
+    // select on p.torsion: GCC 12 leaves a loop scalar rather than vectorise a select on a
+    // loop-invariant flag (contact_lanes.cpp). Same bits: x - 0 * y = x for finite y.
+    const double drop_twist = p.torsion ? 0.0 : 1.0;
+    const Vec3 w = omega_rel - (drop_twist * dot(omega_rel, n)) * n;
     const double kr = p.stiffness * in.kn * p.rolling_friction * p.rolling_friction * r_eff * r_eff;
     Vec3 spring = hist.roll - (dt * kr) * w;
     const double cap = in.fn_abs * r_eff * p.rolling_friction;

@@ -69,24 +69,45 @@ struct TangentialContact {
 // add v_t, which lies in that plane, after the projection); n: unit normal; v_t: tangential
 // relative velocity of i's contact point [m/s]; fn_abs: |F_n| [N]; dt [s]. Branch-free like
 // rotate_into_tangent_plane.
+// kLiggghts: the integration, fixed at compile time (p.liggghts must agree), so that a loop over
+// contacts holds one of them and no select on a flag: GCC 12 leaves a loop scalar rather than
+// vectorise a select on a loop-invariant bool ("relevant stmt not supported"), and with it the
+// force pass ran 1.8x slower. The overload below chooses from p.liggghts.
+template <bool kLiggghts>
 inline TangentialContact tangential_force(const TangentialHistoryParams& p,
                                           const ContactPatch& patch, Vec3& shear, const Vec3& n,
                                           const Vec3& v_t, double fn_abs, double dt) {
     const double kt = 8.0 * p.effective_shear * patch.radius;
     const double gamma_t = p.damping * patch.damping_scale;
-    rotate_into_tangent_plane(shear, n, !p.liggghts);
+    rotate_into_tangent_plane(shear, n, !kLiggghts);
     shear += dt * v_t;
     // The capped part: spring and dashpot (conepen), or the spring alone (LIGGGHTS).
-    const double gamma_capped = p.liggghts ? 0.0 : gamma_t;
+    const double gamma_capped = kLiggghts ? 0.0 : gamma_t;
     const Vec3 capped = -kt * shear - gamma_capped * v_t;
     const double cap = p.friction * fn_abs;
     const double c2 = norm2(capped);
     const bool sliding = c2 > cap * cap;  // implies c2 > 0
     const Vec3 sticking = -kt * shear - gamma_t * v_t;
-    const Vec3 ft = select(sliding, (sliding ? cap / std::sqrt(c2) : 1.0) * capped, sticking);
-    const Vec3 at_cap = (-1.0 / kt) * (ft + gamma_capped * v_t);
+    const double scale = sliding ? cap / std::sqrt(c2) : 1.0;
+    // Component by component into the result: built as one Vec3 and copied into it, the
+    // force kept GCC 12 from turning the contact loops into SIMD code (contact_lanes.cpp:
+    // "more than one data ref in stmt"), which made the force pass 1.8x slower.
+    TangentialContact tc;
+    tc.force.x = sliding ? scale * capped.x : sticking.x;
+    tc.force.y = sliding ? scale * capped.y : sticking.y;
+    tc.force.z = sliding ? scale * capped.z : sticking.z;
+    tc.stiffness = kt;
+    tc.damping = gamma_t;
+    const Vec3 at_cap = (-1.0 / kt) * (tc.force + gamma_capped * v_t);
     shear = select(sliding, at_cap, shear);
-    return {ft, kt, gamma_t};
+    return tc;
+}
+
+inline TangentialContact tangential_force(const TangentialHistoryParams& p,
+                                          const ContactPatch& patch, Vec3& shear, const Vec3& n,
+                                          const Vec3& v_t, double fn_abs, double dt) {
+    return p.liggghts ? tangential_force<true>(p, patch, shear, n, v_t, fn_abs, dt)
+                      : tangential_force<false>(p, patch, shear, n, v_t, fn_abs, dt);
 }
 
 // The energy in the spring, 1/2 k_t |delta_t|^2 [J], on a patch of radius a [m].
