@@ -4,13 +4,13 @@
     /usr/bin/python3 data/reference/make_tiling.py [--build build] [--work out/tiling]
         [--seeds 2] [--threads 2]
 
-Prepares the same bed (Type B grains scaled 2x, 160 x 160 x 48 mm, about 22 000 grains) poured
-whole and poured in 2 x 2 tiles of 80 mm then copied (bed.preparation.tiles,
-src/dem/bed_tiling.hpp), with --seeds seeds each, and pushes the 60 deg cone (R = 20 mm) into
+Prepares the same bed (Type B grains scaled 2x, 120 x 120 x 40 mm, about 10 000 grains) poured
+whole and poured in 2 x 2 tiles of 60 mm (15 mean diameters) then copied (bed.preparation.tiles,
+src/dem/bed_tiling.hpp), with --seeds seeds each, and pushes the 60 deg cone (R = 15 mm) into
 each to 2 mm past burial. Stores per bed the grain count, psi_bulk, z_s, the packing fraction
 psi(z) in slabs one mean diameter thick (the frame at z_p = 0.1 mm, the whole box), F_z in 1 mm
 bins of z_p and the wall times; and the tiled beds' mean offsets from the poured beds' mean
-beside the scatter between the poured beds (their standard deviation). About 25 minutes on
+beside the scatter between the poured beds (their standard deviation). About 10 minutes on
 2 cores; run it alone on the machine.
 """
 
@@ -26,23 +26,23 @@ import numpy as np
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
-BIN_LO, BIN_HI, BIN_W = 1e-3, 13e-3, 1e-3
+BIN_LO, BIN_HI, BIN_W = 1e-3, 10e-3, 1e-3
 
 
 def scene_text(seed, tiles):
     tiles_line = f"tiles = [{tiles}, {tiles}]\n" if tiles > 1 else ""
     return f"""name = "tiling_s{seed}_t{tiles}"
-description = "tiled against poured: Type B x2, 160 x 160 x 48 mm, {tiles} x {tiles} tiles"
+description = "tiled against poured: Type B x2, 120 x 120 x 40 mm, {tiles} x {tiles} tiles"
 [material]
 from = "{ROOT}/data/materials/B.toml"
 [bed]
-width = "160 mm"
-height = "48 mm"
+width = "120 mm"
+height = "40 mm"
 grain_scale = 2.0
 [bed.preparation]
 {tiles_line}[intruder]
 from = "{ROOT}/data/cones/cone60.toml"
-radius = "20 mm"
+radius = "15 mm"
 margin = "2 mm"
 [numerics]
 seed = {seed}
@@ -96,7 +96,7 @@ def one_bed(conepen, work, seed, tiles, threads):
         bed = {k: float(h["bed"][k][()]) for k in ("grains", "psi_bulk", "surface_z",
                                                   "mean_diameter", "preparation_time",
                                                   "relaxation_time")}
-        lx = float(h["scene/bed/width"][()]) if "scene/bed/width" in h else 0.16
+        lx = 0.12  # the box of scene_text
         bed.update(seed=seed, tiles=tiles, wall_s=wall,
                    psi_profile=psi_profile(h, bed["mean_diameter"], lx, lx),
                    force_z_bins_N=binned_force(h))

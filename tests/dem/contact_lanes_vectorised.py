@@ -35,6 +35,7 @@ report = (out.stdout + out.stderr).splitlines()
 at_loop = [l for l in report if f"contact_lanes.cpp:{loop_line}:" in l]
 missed = [l for l in at_loop if "couldn't vectorize loop" in l]
 done = [l for l in at_loop if "loop vectorized" in l]
-print(f"contact_lanes.cpp:{loop_line}: {len(done)} vectorised loop bodies, {len(missed)} left scalar")
+print(f"contact_lanes.cpp:{loop_line}: {len(done)} vectorised loop bodies, "
+      f"{len(missed)} left scalar")
 if missed or not done:
     sys.exit("the contact loop is not vectorised in every variant; see -fopt-info-vec-missed")
