@@ -50,7 +50,6 @@ template <RollingLaw kLaw, bool kLiggghtsTangential>
     double* __restrict tjy = L[F::t_jy];
     double* __restrict tjz = L[F::t_jz];
     double* __restrict ov = L[F::overlap_ratio];
-    const PairMaterial& mat = m;
     // No dependence between contacts; -fno-trapping-math (src/CMakeLists.txt) lets the compiler
     // evaluate both sides of the law's selects, which changes no value.
 #pragma GCC ivdep
@@ -72,7 +71,7 @@ template <RollingLaw kLaw, bool kLiggghtsTangential>
         h.shear = {sx[c], sy[c], sz[c]};
         h.roll = {rx[c], ry[c], rz[c]};
         h.twist = tw[c];
-        const ContactResult r = evaluate_contact<kLaw, kLiggghtsTangential>(g, mo, mat, h, dt);
+        const ContactResult r = evaluate_contact<kLaw, kLiggghtsTangential>(g, mo, m, h, dt);
         sx[c] = h.shear.x, sy[c] = h.shear.y, sz[c] = h.shear.z;
         rx[c] = h.roll.x, ry[c] = h.roll.y, rz[c] = h.roll.z;
         tw[c] = h.twist;

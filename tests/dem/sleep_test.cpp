@@ -100,8 +100,9 @@ TEST(Sleep, ASleepingBedStaysPutSkipsItsPairsAndKeepsItsNetForces) {
     const std::vector<Vec3> before = s.particles.position;
     advance(s, 500);
     EXPECT_EQ(asleep_count(s), static_cast<std::int64_t>(s.particles.size()));  // none woke
-    EXPECT_TRUE(std::equal(before.begin(), before.end(), s.particles.position.begin(),
-                           [](const Vec3& a, const Vec3& b) { return a.x == b.x && a.z == b.z; }));
+    EXPECT_TRUE(std::equal(
+        before.begin(), before.end(), s.particles.position.begin(),
+        [](const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }));
     // Only the floor contacts were evaluated: no pair of two sleeping grains.
     std::int64_t on_floor = 0;
     for (std::size_t i = 0; i < s.particles.size(); ++i)
