@@ -81,6 +81,45 @@ json to_json(const StagnantZone& sz) {
     return j;
 }
 
+json to_json(const RigidZone& z) {
+    json j;
+    j["status"] = to_string(z.status);
+    const bool fitted = z.status == RigidZoneStatus::ok && z.beta.status == BetaFitStatus::ok;
+    j["beta_fit_status"] =
+        z.status == RigidZoneStatus::ok ? to_string(z.beta.status) : to_string(z.status);
+    j["beta_fit_points"] = z.status == RigidZoneStatus::ok ? z.beta.points : 0;
+    j["beta_meas_deg"] = fitted ? json(rad_to_deg(z.beta.beta)) : json(nullptr);
+    j["beta_ci_deg"] =
+        fitted ? json::array({rad_to_deg(z.beta.ci_lo), rad_to_deg(z.beta.ci_hi)}) : json(nullptr);
+    j["apex_depth_m"] = fitted ? json(-z.beta.apex_z) : json(nullptr);
+    j["zone"] = z.zone;
+    json boundary = json::array();
+    for (std::size_t k = 0; k < z.boundary_r.size(); ++k)
+        boundary.push_back({z.boundary_r[k], z.boundary_z[k]});
+    j["boundary_rz_m"] = boundary;
+    return j;
+}
+
+json to_json(const RigidZones& z, const GridSpec& grid, bool with_grid) {
+    json j;
+    j["top_z_m"] = z.top_z;
+    j["zone_velocity_m_per_s"] = {z.zone_v_r, z.zone_v_z};
+    j["slip"] = z.slip;
+    j[to_string(RigidZoneMethod::half_jump)] = to_json(z.half_jump);
+    j[to_string(RigidZoneMethod::shear_ridge)] = to_json(z.shear_ridge);
+    if (with_grid && z.shear_rate.size() == grid.cells()) {
+        j["grid"] = {{"origin_m", {grid.origin_u, grid.origin_z}},
+                     {"spacing_m", grid.spacing},
+                     {"shape", {grid.nu, grid.nz}},
+                     {"units", {{"v_r", "m/s"}, {"v_z", "m/s"}, {"shear_rate", "1/s"}}},
+                     {"values",
+                      {{"v_r", values(z.v_r)},
+                       {"v_z", values(z.v_z)},
+                       {"shear_rate", values(z.shear_rate)}}}};
+    }
+    return j;
+}
+
 json to_json(const AnalysisResult& r, bool with_grids) {
     json j = to_json(r.sz);
     j["theta_deg"] = rad_to_deg(r.theta);
@@ -106,6 +145,7 @@ json to_json(const AnalysisResult& r, bool with_grids) {
                    {"time_last_s", r.time_last},
                    {"tip_travel_m", r.tip_travel},
                    {"tip_depth_m", number_or_null(r.tip_depth)}};
+    j["rigid_zone"] = to_json(r.rigid, r.axisymmetric.grid, with_grids);
     if (with_grids)
         j["grids"] = {{"slab", to_json(r.slab)}, {"axisymmetric", to_json(r.axisymmetric)}};
     return j;

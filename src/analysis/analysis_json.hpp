@@ -10,6 +10,10 @@
 // without any; face_layer.hpp), window and, unless left out, grids {slab,
 // axisymmetric}. A grid gives its section, status, origin and spacing [m], shape, layout
 // (index = j nu + i, z' rows) and channels v_u, v_z, v_z_rel, speed_rel [m/s], empty cells null.
+// rigid_zone (rigid_zone.hpp): top_z_m, zone_velocity_m_per_s [v_r, v_z], slip, and per
+// definition (half_jump, shear_ridge) its status, beta_fit_status, beta_fit_points,
+// beta_meas_deg, beta_ci_deg, apex_depth_m, zone and boundary_rz_m; with the grids, also the
+// coarse-grained v_r, v_z and the shear rate [1/s] it was found on (grid as above).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -20,6 +24,8 @@ namespace conepen::analysis {
 
 nlohmann::json to_json(const GridField& field);
 nlohmann::json to_json(const StagnantZone& sz);
+nlohmann::json to_json(const RigidZone& zone);
+nlohmann::json to_json(const RigidZones& zones, const GridSpec& grid, bool with_grid);
 nlohmann::json to_json(const AnalysisResult& result, bool with_grids = true);
 
 }  // namespace conepen::analysis

@@ -69,6 +69,17 @@ AnalysisResult analyze_frames(std::span<const Frame> frames, const PlacedCone& c
     check_positive(options.max_edge_d, "analysis.max_edge_d");
     check_positive(options.slab_half_width_d, "analysis.slab_half_width_d");
     check_positive(options.alpha_radius_d, "analysis.alpha_radius_d");
+    check_positive(options.rigid_face_band_d, "analysis.rigid_face_band_d");
+    check_positive(options.rigid_ridge_window_d, "analysis.rigid_ridge_window_d");
+    check_positive(options.rigid_min_opening_d, "analysis.rigid_min_opening_d");
+    if (!(options.rigid_coarse_graining_d >= 0.0 && std::isfinite(options.rigid_coarse_graining_d)))
+        throw InputError({"", 0, "analysis.rigid_coarse_graining_d"},
+                         fmt::format("{}", options.rigid_coarse_graining_d),
+                         "coarse-graining width outside its range", ">= 0");
+    if (!(options.rigid_ridge_floor >= 0.0 && options.rigid_ridge_floor < 1.0))
+        throw InputError({"", 0, "analysis.rigid_ridge_floor"},
+                         fmt::format("{}", options.rigid_ridge_floor),
+                         "ridge floor outside its range", "[0, 1)");
     if (!(options.eps > 0.0 && options.eps < 1.0))
         throw InputError({"", 0, "analysis.eps"}, fmt::format("{}", options.eps),
                          "SZ threshold outside its range", "(0, 1)");
@@ -123,6 +134,18 @@ AnalysisResult analyze_frames(std::span<const Frame> frames, const PlacedCone& c
         res.slab = section_field(frames, SectionKind::slab, cone, box, slab_grid, fo);
         find_stagnant_zones(mean, cone, box, mean_diameter, options, res);
         res.axisymmetric = axisymmetric.get();
+        RigidZoneOptions ro;
+        ro.coarse_graining = options.rigid_coarse_graining_d * mean_diameter;
+        ro.face_band = options.rigid_face_band_d * mean_diameter;
+        ro.ridge_window = options.rigid_ridge_window_d * mean_diameter;
+        ro.ridge_floor = options.rigid_ridge_floor;
+        ro.min_opening = options.rigid_min_opening_d * mean_diameter;
+        ro.fit = sz_options(options, options.eps, mean_diameter).fit;
+        // The strain rate's hoop term needs cells at r > 0 (a default grid has them).
+        if (res.axisymmetric.v_u.size() == res.axisymmetric.grid.cells() &&
+            res.axisymmetric.grid.origin_u > 0.0)
+            res.rigid = find_rigid_zones(res.axisymmetric.v_u, res.axisymmetric.v_z,
+                                         res.axisymmetric.grid, cone, res.tip_depth, ro);
     } else {
         find_stagnant_zones(mean, cone, box, mean_diameter, options, res);
     }

@@ -1,7 +1,9 @@
 // One analysis of a window of frames: velocity fields on the slab and axisymmetric sections,
 // the stagnant zone at eps and its variants, the face layer's relative speeds (the eps* at which
-// an SZ first attaches, face_layer.hpp), and beta_meas against beta_pred = pi/4 - phi/2
-// (Iikawa & Katsuragi, Sec. 3.2). An SZ is expected when Theta > beta_pred (their Eq. 7).
+// an SZ first attaches, face_layer.hpp), with the fields the zone as the rigid region of the
+// axisymmetric field by two definitions free of eps (rigid_zone.hpp), and beta_meas against
+// beta_pred = pi/4 - phi/2 (Iikawa & Katsuragi, Sec. 3.2). An SZ is expected when
+// Theta > beta_pred (their Eq. 7).
 // Works on frames in memory, so conepen's and imported LIGGGHTS runs are treated alike.
 #pragma once
 
@@ -13,6 +15,7 @@
 #include "analysis/cone_frame.hpp"
 #include "analysis/face_layer.hpp"
 #include "analysis/grid.hpp"
+#include "analysis/rigid_zone.hpp"
 #include "analysis/stagnant_zone.hpp"
 #include "core/scene.hpp"
 #include "io/frame.hpp"
@@ -39,6 +42,12 @@ struct AnalysisOptions {
     int bootstrap_resamples = 200;
     std::uint64_t bootstrap_seed = 20240601;
     double confidence = 0.95;
+    // The zone as the rigid region of the axisymmetric field (rigid_zone.hpp), with fields.
+    double rigid_coarse_graining_d = 1.0;  // Gaussian width of the field it is found on [d]
+    double rigid_face_band_d = 1.0;        // cells this close to the face give v_zone [d]
+    double rigid_ridge_window_d = 1.5;     // ridge search about the last row's ridge [d]
+    double rigid_ridge_floor = 0.25;       // the ridge ends below this share of its median
+    double rigid_min_opening_d = 1.0;      // a zone's flank leaves the face by at least [d]
 
     std::optional<double> phi_measured;  // angle of repose measured for this material [rad]
     std::optional<double> phi_paper;     // the paper's angle of repose [rad]
@@ -67,6 +76,7 @@ struct AnalysisResult {
     StagnantZone sz;                        // at options.eps
     std::vector<StagnantZone> sz_variants;  // at options.eps_variants
     FaceLayer face;                         // the grains the SZ would be seeded from
+    RigidZones rigid;                       // half-jump and shear-ridge zones (with fields)
     BetaPrediction measured_phi, paper_phi;
     // The settings in SI that the sections and the SZ were found with, for the renders.
     double slab_half_width = 0.0;  // w of the slab |y - y_axis| < w [m]

@@ -2,12 +2,15 @@
 // lattice (touching neighbours, cubic cell a = sqrt(2) d, packing fraction 0.74), a cone of
 // half-angle Theta pushed in at v_cone, and an optional stagnant zone: the grains inside a cone of
 // half-angle beta that shares the cone's waterline circle (radius r_s = z_p tan Theta at the free
-// surface, as in Iikawa & Katsuragi, Fig. 1(b)) move with the cone; every other grain is at rest.
+// surface, as in Iikawa & Katsuragi, Fig. 1(b)) move with the cone, or slide up its face at
+// sz_slip |v_cone| relative to it (the radial part fading within one grain of the axis); every
+// other grain is at rest.
 // Gaussian noise of `noise` per component is added to every velocity. Random numbers come from
 // std::mt19937_64 (its output is fixed by the standard) through Box-Muller, so the frames are the
 // same everywhere.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -28,6 +31,7 @@ struct BedSpec {
     double velocity_z = -0.05;          // [m/s]
     double tip_depth = 0.02;            // z_p [m]
     double sz_beta = deg_to_rad(30.0);  // stagnant-zone half-angle; 0: no SZ [rad]
+    double sz_slip = 0.0;               // the SZ's speed up the face, relative to the cone [1]
     double noise = 0.5e-3;              // velocity noise per component [m/s]
     std::uint64_t seed = 7;
 };
@@ -90,10 +94,15 @@ inline Bed make_bed(const BedSpec& s) {
                     b.frame.id.push_back(id++);
                     b.frame.radius.push_back(0.5 * s.d);
                     b.frame.position.insert(b.frame.position.end(), {x, y, z});
+                    // Up the face, relative to the cone: (sin Theta r_hat, cos Theta) s |v_cone|.
+                    const double slide = in_sz ? s.sz_slip * std::abs(s.velocity_z) : 0.0;
+                    const double v_r = slide * std::sin(s.theta) * std::min(1.0, r / s.d);
+                    const double ex = r > 0.0 ? o.dx / r : 0.0, ey = r > 0.0 ? o.dy / r : 0.0;
                     b.frame.velocity.insert(
                         b.frame.velocity.end(),
-                        {s.noise * rng.normal(), s.noise * rng.normal(),
-                         (in_sz ? s.velocity_z : 0.0) + s.noise * rng.normal()});
+                        {v_r * ex + s.noise * rng.normal(), v_r * ey + s.noise * rng.normal(),
+                         (in_sz ? s.velocity_z + slide * std::cos(s.theta) : 0.0) +
+                             s.noise * rng.normal()});
                     b.frame.angular_velocity.insert(b.frame.angular_velocity.end(),
                                                     {0.0, 0.0, 0.0});
                 }
