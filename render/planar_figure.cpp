@@ -42,6 +42,7 @@ constexpr double kBlack[3] = {0.0, 0.0, 0.0};
 constexpr double kSurfaceGrey[3] = {0.45, 0.45, 0.45};
 constexpr double kMeasuredSz[3] = {0.0, 0.62, 0.0};
 constexpr double kConeFill[3] = {0.72, 0.72, 0.72};
+constexpr double kFieldZone[2][3] = {{0.90, 0.45, 0.0}, {0.55, 0.20, 0.75}};
 
 // Line segments (pairs of plane points [m]) as one actor at depth z_mm.
 vtkSmartPointer<vtkActor> segments_actor(const std::vector<std::array<PlanePoint, 2>>& segments,
@@ -193,6 +194,13 @@ void PlanarFigure::add_overlays(const SectionOverlays& overlays, double front_mm
                 ? fmt::format("measured SZ boundary, eps = {:g}", overlays.measured_sz_eps)
                 : std::string("measured SZ boundary"),
             kMeasuredSz, false);
+    }
+    for (std::size_t k = 0; k < overlays.field_zones.size() && k < 2; ++k) {
+        const FieldZoneOverlay& z = overlays.field_zones[k];
+        if (z.line.size() < 2) continue;
+        data_->AddActor(
+            segments_actor(polyline_segments(z.line), front_mm + 0.35, kFieldZone[k], width_px));
+        add_legend_entry(z.label, kFieldZone[k], false);
     }
     if (std::isfinite(overlays.beta)) {
         const auto& sz = overlays.predicted_sz;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <utility>
 
 #include "analysed_section.hpp"
 #include "core/cone_geometry.hpp"
@@ -144,6 +145,18 @@ RunForceDepth load_force_depth(const RunReader& run, std::optional<double> phi_f
     return v;
 }
 
+std::vector<render::PlanePoint> field_zone_outline(const std::vector<double>& boundary_r,
+                                                   const std::vector<double>& boundary_z,
+                                                   double tip_z) {
+    const std::size_t n = std::min(boundary_r.size(), boundary_z.size());
+    std::vector<render::PlanePoint> line;
+    if (n < 2) return line;
+    line.reserve(2 * n);
+    for (std::size_t k = 0; k < n; ++k) line.push_back({-boundary_r[k], boundary_z[k] + tip_z});
+    for (std::size_t k = n; k-- > 0;) line.push_back({boundary_r[k], boundary_z[k] + tip_z});
+    return line;
+}
+
 std::vector<render::PlanePoint> sz_outline(const std::vector<double>& boundary_r,
                                            const std::vector<double>& boundary_z, double tip_z,
                                            double max_edge) {
@@ -269,6 +282,19 @@ RunViews load_run_views(const std::string& run_path) {
             v.overlays.measured_sz_eps = a.sz.eps;
         }
         v.axisymmetric = axisymmetric_field(a.axisymmetric, a.tip_z);
+        if (a.last_frame == v.frame_name && a.rigid_zone) {
+            for (const auto& [name, b] : {std::pair{"half jump", &a.rigid_zone->half_jump},
+                                          std::pair{"shear ridge", &a.rigid_zone->shear_ridge}}) {
+                if (b->status != "ok") continue;
+                const std::string beta =
+                    std::isfinite(b->beta_meas)
+                        ? fmt::format("beta = {:.1f} deg", rad_to_deg(b->beta_meas))
+                        : std::string("beta not fitted");
+                v.overlays.field_zones.push_back(
+                    {fmt::format("zone by the {}, {}{}", name, beta, b->zone ? "" : " (no zone)"),
+                     field_zone_outline(b->boundary_r, b->boundary_z, a.tip_z)});
+            }
+        }
     }
 
     return v;

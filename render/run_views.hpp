@@ -81,6 +81,13 @@ std::vector<render::PlanePoint> sz_outline(const std::vector<double>& boundary_r
                                            const std::vector<double>& boundary_z, double tip_z,
                                            double max_edge);
 
+// A boundary of the field's zone (r >= 0, z' [m], one point per row from the top down) as one
+// polyline of the section plane in absolute z: its mirror image from the top down to the
+// apex, then the boundary itself back up.
+std::vector<render::PlanePoint> field_zone_outline(const std::vector<double>& boundary_r,
+                                                   const std::vector<double>& boundary_z,
+                                                   double tip_z);
+
 // The axisymmetric grid's v_z as bins in absolute z; columns whose cells reach r < 0 are
 // dropped. Nothing when the grid has no finite value.
 std::optional<render::AxisymmetricField> axisymmetric_field(const AnalysisGridRecord& grid,

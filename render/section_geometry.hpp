@@ -20,6 +20,13 @@ namespace conepen::render {
 
 using PlanePoint = std::array<double, 2>;  // (x - x_axis, z) [m]
 
+// A zone found on the velocity field (the analysis' rigid_zone: half jump, shear ridge), one
+// polyline left top -> apex -> right top in the section plane [m], with its legend text.
+struct FieldZoneOverlay {
+    std::string label;
+    std::vector<PlanePoint> line;
+};
+
 struct SectionOverlays {
     PlacedCone cone;
     double surface_z = std::nan("");  // z_s, initial free surface [m]; NaN: not drawn
@@ -27,8 +34,9 @@ struct SectionOverlays {
     // Right rim -> apex -> left rim (predicted_sz_outline); empty with a finite β: Θ <= β, no
     // SZ predicted (the legend says so).
     std::vector<PlanePoint> predicted_sz;
-    std::vector<PlanePoint> measured_sz;    // measured SZ boundary polyline; may be empty
-    double measured_sz_eps = std::nan("");  // the epsilon it was measured at [-]; NaN: unknown
+    std::vector<PlanePoint> measured_sz;        // measured SZ boundary polyline; may be empty
+    double measured_sz_eps = std::nan("");      // the epsilon it was measured at [-]; NaN: unknown
+    std::vector<FieldZoneOverlay> field_zones;  // at most two: half jump, shear ridge
 };
 
 // Closed polygon tip -> right rim -> left rim (three points) of the cone in the section.

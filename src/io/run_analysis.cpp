@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <utility>
 
 #include "core/error.hpp"
 #include "core/machine_info.hpp"
@@ -58,6 +59,45 @@ void write_sz(hid_t loc, const std::string& path, const StagnantZoneRecord& s,
     h5::write_attr(id, "status", s.status);
     h5::write_attr(id, "region_status", s.region_status);
     h5::write_attr(id, "beta_fit_status", s.beta_fit_status);
+}
+
+void write_boundary(hid_t loc, const std::string& path, const std::vector<double>& r,
+                    const std::vector<double>& z, const std::string& file) {
+    if (r.size() != z.size())
+        throw InputError({file, 0, "/analysis/" + path + "/boundary"},
+                         fmt::format("{} r and {} z values", r.size(), z.size()),
+                         "a boundary's r and z' differ in length", "equal lengths");
+    std::vector<double> rz;
+    rz.reserve(2 * r.size());
+    for (std::size_t k = 0; k < r.size(); ++k) rz.insert(rz.end(), {r[k], z[k]});
+    h5::write_doubles(loc, "boundary", rz, 2, "m");
+}
+
+void write_rigid(hid_t loc, const RigidZoneRecord& z, const AnalysisGridRecord& grid,
+                 const std::string& file) {
+    h5::Handle g = h5::create_group(loc, "rigid_zone");
+    const hid_t id = g.get();
+    h5::write_scalar(id, "top_z", z.top_z, "m");
+    h5::write_doubles(id, "zone_velocity", {z.zone_v_r, z.zone_v_z}, 1, "m/s");
+    h5::write_scalar(id, "slip", z.slip, "1");
+    if (z.shear_rate.size() != grid.cells())
+        throw InputError({file, 0, "/analysis/rigid_zone/shear_rate"},
+                         fmt::format("{} values", z.shear_rate.size()),
+                         fmt::format("the axisymmetric grid is {} x {} cells", grid.nu, grid.nz),
+                         "nu x nz values");
+    h5::write_doubles(id, "shear_rate", z.shear_rate, grid.nu > 0 ? grid.nu : 1, "1/s", true);
+    for (const auto& [name, b] :
+         {std::pair{"half_jump", &z.half_jump}, std::pair{"shear_ridge", &z.shear_ridge}}) {
+        h5::Handle d = h5::create_group(id, name);
+        h5::write_scalar(d.get(), "beta_meas", b->beta_meas, "rad");
+        h5::write_doubles(d.get(), "beta_ci", {b->beta_ci_lo, b->beta_ci_hi}, 1, "rad");
+        write_count(d.get(), "beta_points", b->beta_points);
+        write_count(d.get(), "zone", b->zone ? 1 : 0);
+        write_boundary(d.get(), std::string("rigid_zone/") + name, b->boundary_r, b->boundary_z,
+                       file);
+        h5::write_attr(d.get(), "status", b->status);
+        h5::write_attr(d.get(), "beta_fit_status", b->beta_fit_status);
+    }
 }
 
 void write_grid(hid_t loc, const std::string& path, const AnalysisGridRecord& grid,
@@ -138,6 +178,7 @@ void write_analysis_group(hid_t file, const RunAnalysis& a, const std::string& p
         h5::write_scalar(f.get(), "speed_q25", a.face_layer->speed_q25, "1");
         h5::write_scalar(f.get(), "speed_median", a.face_layer->speed_median, "1");
     }
+    if (a.rigid_zone) write_rigid(id, *a.rigid_zone, a.axisymmetric, path);
     write_grid(id, "grids/slab", a.slab, path);
     write_grid(id, "grids/axisymmetric", a.axisymmetric, path);
 }
@@ -177,6 +218,49 @@ StagnantZoneRecord read_sz(hid_t loc, const std::string& path) {
     s.region_status = h5::read_attr_string(id, "region_status");
     s.beta_fit_status = h5::read_attr_string(id, "beta_fit_status");
     return s;
+}
+
+void read_boundary(hid_t loc, std::vector<double>& r, std::vector<double>& z) {
+    const std::vector<double> rz = h5::read_doubles(loc, "boundary");
+    for (std::size_t k = 0; k + 1 < rz.size(); k += 2) {
+        r.push_back(rz[k]);
+        z.push_back(rz[k + 1]);
+    }
+}
+
+RigidZoneRecord read_rigid(hid_t loc, std::size_t cells, const std::string& file) {
+    h5::Handle g = h5::open_group(loc, "rigid_zone");
+    const hid_t id = g.get();
+    RigidZoneRecord z;
+    z.top_z = scalar(id, "top_z");
+    const std::vector<double> v = h5::read_doubles(id, "zone_velocity");
+    if (v.size() != 2)
+        throw InputError({file, 0, "/analysis/rigid_zone/zone_velocity"},
+                         fmt::format("{} values", v.size()), "v_r and v_z", "2 values");
+    z.zone_v_r = v[0];
+    z.zone_v_z = v[1];
+    z.slip = scalar(id, "slip");
+    z.shear_rate = h5::read_doubles(id, "shear_rate");
+    if (z.shear_rate.size() != cells)
+        throw InputError({file, 0, "/analysis/rigid_zone/shear_rate"},
+                         fmt::format("{} values", z.shear_rate.size()),
+                         "one per cell of grids/axisymmetric", fmt::format("{} values", cells));
+    for (const auto& [name, b] :
+         {std::pair{"half_jump", &z.half_jump}, std::pair{"shear_ridge", &z.shear_ridge}}) {
+        h5::Handle d = h5::open_group(id, name);
+        b->beta_meas = scalar(d.get(), "beta_meas");
+        const std::vector<double> ci = h5::read_doubles(d.get(), "beta_ci");
+        if (ci.size() == 2) {
+            b->beta_ci_lo = ci[0];
+            b->beta_ci_hi = ci[1];
+        }
+        b->beta_points = scalar(d.get(), "beta_points");
+        b->zone = scalar(d.get(), "zone") != 0.0;
+        read_boundary(d.get(), b->boundary_r, b->boundary_z);
+        b->status = h5::read_attr_string(d.get(), "status");
+        b->beta_fit_status = h5::read_attr_string(d.get(), "beta_fit_status");
+    }
+    return z;
 }
 
 AnalysisGridRecord read_grid(hid_t loc, const std::string& path, const std::string& file) {
@@ -307,6 +391,8 @@ std::optional<RunAnalysis> read_run_analysis(const std::string& run_path) {
     }
     a.slab = read_grid(id, "grids/slab", run_path);
     a.axisymmetric = read_grid(id, "grids/axisymmetric", run_path);
+    if (h5::exists(id, "rigid_zone"))
+        a.rigid_zone = read_rigid(id, a.axisymmetric.cells(), run_path);
     return a;
 }
 

@@ -32,6 +32,16 @@
 //                             speed_min [1] (eps*, the threshold at which an SZ first
 //                             attaches), speed_q25, speed_median [1] of their |v - v_cone| /
 //                             |v_cone| (NaN without grains); absent in files analysed before it
+//     rigid_zone/             the zone as the rigid region of the axisymmetric field
+//                             (analysis/rigid_zone.hpp; absent in files analysed before it):
+//                             top_z [m] (top of the wetted face, z'), zone_velocity [m/s]
+//                             (v_r, v_z of the face layer), slip [1] (|v_zone - v_cone| /
+//                             |v_cone|), shear_rate [1/s] (nz x nu on grids/axisymmetric's
+//                             cells, NaN: empty), and per definition half_jump/ and
+//                             shear_ridge/: beta_meas [rad] (NaN without a fit), beta_ci
+//                             [rad] (lo, hi), beta_points [1], zone [1] (0 or 1), boundary [m]
+//                             (N x 2: r, z', one point per row, top down); attrs status,
+//                             beta_fit_status
 //     grids/slab/, grids/axisymmetric/
 //                             origin [m] (u, z' of the centre of cell (0, 0)), spacing [m],
 //                             shape [1] (nu, nz), v_u, v_z, v_z_rel, speed_rel [m/s] and
@@ -96,6 +106,24 @@ struct StagnantZoneRecord {
     std::vector<double> boundary_r, boundary_z;                   // r >= 0, z' [m]
 };
 
+// One boundary of the zone as the rigid region of the field (half jump or shear ridge).
+struct RigidBoundaryRecord {
+    std::string status, beta_fit_status;
+    double beta_meas = std::nan("");                              // [rad], NaN without a fit
+    double beta_ci_lo = std::nan(""), beta_ci_hi = std::nan("");  // [rad]
+    double beta_points = 0.0;                                     // flank points fitted [1]
+    bool zone = false;                           // the fitted flank leaves the face
+    std::vector<double> boundary_r, boundary_z;  // one point per row, top down [m]
+};
+
+struct RigidZoneRecord {
+    double top_z = 0.0;                     // top of the wetted face, z' [m]
+    double zone_v_r = 0.0, zone_v_z = 0.0;  // the face layer's velocity [m/s]
+    double slip = 0.0;                      // |v_zone - v_cone| / |v_cone| [1]
+    std::vector<double> shear_rate;         // on the axisymmetric grid's cells [1/s]
+    RigidBoundaryRecord half_jump, shear_ridge;
+};
+
 // The settings of an analysis, in SI.
 struct AnalysisSettingsRecord {
     double slab_half_width = 0.0;  // [m]
@@ -130,6 +158,7 @@ struct RunAnalysis {
     std::optional<FaceLayerRecord> face_layer;                  // absent in older files
     std::optional<AnalysisSettingsRecord> settings;             // absent in older files
     std::optional<PredictedSzRecord> sz_pred;                   // with phi_paper and settings
+    std::optional<RigidZoneRecord> rigid_zone;                  // absent in older files
     AnalysisGridRecord slab, axisymmetric;
 };
 

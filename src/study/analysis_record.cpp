@@ -2,6 +2,7 @@
 
 #ifdef CONEPEN_HAVE_ANALYSIS
 #include <cmath>
+#include <utility>
 
 namespace conepen::study {
 
@@ -54,6 +55,23 @@ static AnalysisGridRecord record_of(const analysis::GridField& f) {
     return g;
 }
 
+static RigidBoundaryRecord record_of(const analysis::RigidZone& z) {
+    RigidBoundaryRecord b;
+    const bool looked = z.status == analysis::RigidZoneStatus::ok;
+    b.status = analysis::to_string(z.status);
+    b.beta_fit_status = looked ? analysis::to_string(z.beta.status) : b.status;
+    if (looked && z.beta.status == analysis::BetaFitStatus::ok) {
+        b.beta_meas = z.beta.beta;
+        b.beta_ci_lo = z.beta.ci_lo;
+        b.beta_ci_hi = z.beta.ci_hi;
+        b.beta_points = static_cast<double>(z.beta.points);
+    }
+    b.zone = z.zone;
+    b.boundary_r = z.boundary_r;
+    b.boundary_z = z.boundary_z;
+    return b;
+}
+
 RunAnalysis record_of(const analysis::AnalysisResult& r, const FrameStamp& last) {
     RunAnalysis a;
     a.last_frame = last.name;
@@ -82,6 +100,17 @@ RunAnalysis record_of(const analysis::AnalysisResult& r, const FrameStamp& last)
                                    r.face.speed_q25, r.face.speed_median};
     a.slab = record_of(r.slab);
     a.axisymmetric = record_of(r.axisymmetric);
+    if (r.rigid.shear_rate.size() == a.axisymmetric.cells()) {
+        RigidZoneRecord z;
+        z.top_z = r.rigid.top_z;
+        z.zone_v_r = r.rigid.zone_v_r;
+        z.zone_v_z = r.rigid.zone_v_z;
+        z.slip = r.rigid.slip;
+        z.shear_rate = r.rigid.shear_rate;
+        z.half_jump = record_of(r.rigid.half_jump);
+        z.shear_ridge = record_of(r.rigid.shear_ridge);
+        a.rigid_zone = std::move(z);
+    }
     return a;
 }
 

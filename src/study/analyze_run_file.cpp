@@ -13,6 +13,7 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -84,6 +85,17 @@ json summary_of(const analysis::AnalysisResult& r, double radius, double psi, do
     s["face_speed_q25"] = face["speed_q25"];
     s["face_speed_median"] = face["speed_median"];
     s["analysis_window"] = j["window"];
+    // The zone as the rigid region of the field, by both definitions (rigid_zone.hpp).
+    const json& rz = j["rigid_zone"];
+    s["zone_slip"] = rz["slip"];
+    for (const auto& [key, name] :
+         {std::pair{"half_jump", "half_jump"}, std::pair{"shear_ridge", "ridge"}}) {
+        const json& z = rz[key];
+        s[fmt::format("beta_{}_deg", name)] = z["beta_meas_deg"];
+        s[fmt::format("beta_{}_ci_deg", name)] = z["beta_ci_deg"];
+        s[fmt::format("beta_{}_status", name)] = z["beta_fit_status"];
+        s[fmt::format("zone_{}", name)] = z["zone"];
+    }
     s["analysis_wall_s"] = wall_s;
     return s;
 }
@@ -109,6 +121,16 @@ std::string sz_line(const analysis::StagnantZone& sz) {
     return fmt::format("attached SZ, {} grains, reaching {:.2f} mm {} the tip, volume {:.3g} m^3",
                        sz.grains, 1e3 * std::abs(sz.depth), sz.depth >= 0.0 ? "below" : "above",
                        sz.volume);
+}
+
+std::string field_zone_line(const analysis::RigidZone& z, double confidence) {
+    if (z.status != analysis::RigidZoneStatus::ok) return analysis::to_string(z.status);
+    if (z.beta.status != analysis::BetaFitStatus::ok)
+        return fmt::format("beta not fitted ({})", analysis::to_string(z.beta.status));
+    return fmt::format("beta = {:.1f} deg, {:.0f} % CI [{:.1f}, {:.1f}] deg, {} points{}",
+                       rad_to_deg(z.beta.beta), 100 * confidence, rad_to_deg(z.beta.ci_lo),
+                       rad_to_deg(z.beta.ci_hi), z.beta.points,
+                       z.zone ? "" : ": no zone (the flank does not leave the face)");
 }
 
 void print_prediction(const char* which, const analysis::BetaPrediction& p, double theta) {
@@ -208,6 +230,13 @@ int analyze(const AnalyzeArgs& args, const RunOptions& g) {
             r.face.grains, r.face.speed_min, r.face.speed_q25, r.face.speed_median);
     else
         fmt::print("face       no grain on the face\n");
+    if (!r.rigid.shear_rate.empty())
+        fmt::print(
+            "field zone half jump:  {}\n"
+            "           shear ridge: {}\n"
+            "           (the face layer slips at {:.2f} of |v_cone| relative to the cone)\n",
+            field_zone_line(r.rigid.half_jump, o.confidence),
+            field_zone_line(r.rigid.shear_ridge, o.confidence), r.rigid.slip);
     print_prediction("paper's", r.paper_phi, r.theta);
     print_prediction("measured", r.measured_phi, r.theta);
     if (!r.sz.found &&

@@ -152,9 +152,10 @@ TEST_F(AnalyzeRender, AnalyzeWritesAnalysisWithUnitsAndMergesSummary) {
     EXPECT_FALSE(fs::exists(run_file.string() + ".partial"));
     const UnitsCheck units = check_units(run_file);
     // 7 top-level scalars (both phi and both beta_pred), 6 of the window, 3 settings, 5 of the
-    // predicted SZ, 11 per SZ record (sz and three eps variants), 4 of the face layer, 8 per
-    // grid (slab, axisymmetric).
-    EXPECT_EQ(units.datasets, 7 + 6 + 3 + 5 + 11 * 4 + 4 + 8 * 2);
+    // predicted SZ, 11 per SZ record (sz and three eps variants), 4 of the face layer, 4 of the
+    // field's rigid zone and 5 per definition (half jump, shear ridge), 8 per grid (slab,
+    // axisymmetric).
+    EXPECT_EQ(units.datasets, 7 + 6 + 3 + 5 + 11 * 4 + 4 + 4 + 5 * 2 + 8 * 2);
     EXPECT_TRUE(units.missing.empty()) << units.missing.front();
     const auto a = read_run_analysis(run_file.string());
     ASSERT_TRUE(a.has_value());
@@ -205,7 +206,7 @@ TEST_F(AnalyzeRender, AnalyzeWritesAnalysisWithUnitsAndMergesSummary) {
     s = read_json(summary);
     EXPECT_FALSE(s.contains("beta_pred_measured_phi_deg"));
     EXPECT_EQ(s["run"], "tiny");
-    EXPECT_EQ(check_units(run_file).datasets, 5 + 6 + 3 + 5 + 11 * 4 + 4 + 8 * 2);
+    EXPECT_EQ(check_units(run_file).datasets, 5 + 6 + 3 + 5 + 11 * 4 + 4 + 4 + 5 * 2 + 8 * 2);
 }
 
 TEST_F(AnalyzeRender, AnalyzeRefusesAnIncompleteRunWithExitTwo) {

@@ -134,6 +134,24 @@ RunAnalysis analysis_record(double beta, std::vector<double> eps_list, int nu, i
     a.face_layer = FaceLayerRecord{42.0, 0.27, 0.41, 0.63};
     a.settings = AnalysisSettingsRecord{0.003, 0.1, 0.0031};
     a.sz_pred = PredictedSzRecord{true, *a.beta_pred_paper, 0.0429, 0.0248, -0.0425};
+    RigidZoneRecord z;
+    z.top_z = 0.0248;
+    z.zone_v_r = 0.004;
+    z.zone_v_z = -0.049;
+    z.slip = 0.08;
+    z.shear_rate.assign(a.axisymmetric.cells(), std::nan(""));
+    for (std::size_t k = 1; k < z.shear_rate.size(); k += 2) z.shear_rate[k] = 0.5 * k;
+    z.half_jump = {"ok", "ok", 0.52, 0.50, 0.54, 17, true, {0.04, 0.03, 0.02}, {0.02, 0.0, -0.02}};
+    z.shear_ridge = {"the boundary stays on the face",
+                     "the boundary stays on the face",
+                     std::nan(""),
+                     std::nan(""),
+                     std::nan(""),
+                     0,
+                     false,
+                     {0.04},
+                     {0.02}};
+    a.rigid_zone = z;
     return a;
 }
 
@@ -214,11 +232,30 @@ TEST(RunAnalysis, RoundTripsEveryRecordWithUnitsOnEveryDataset) {
     EXPECT_DOUBLE_EQ(b->sz_pred->base_radius, 0.0429);
     EXPECT_DOUBLE_EQ(b->sz_pred->base_z, 0.0248);
     EXPECT_DOUBLE_EQ(b->sz_pred->apex_z, -0.0425);
+    ASSERT_TRUE(b->rigid_zone.has_value());
+    const RigidZoneRecord& z = *b->rigid_zone;
+    EXPECT_DOUBLE_EQ(z.top_z, 0.0248);
+    EXPECT_DOUBLE_EQ(z.zone_v_r, 0.004);
+    EXPECT_DOUBLE_EQ(z.zone_v_z, -0.049);
+    EXPECT_DOUBLE_EQ(z.slip, 0.08);
+    ASSERT_EQ(z.shear_rate.size(), b->axisymmetric.cells());
+    EXPECT_TRUE(std::isnan(z.shear_rate[0]));
+    EXPECT_DOUBLE_EQ(z.shear_rate[299], 149.5);
+    EXPECT_DOUBLE_EQ(z.half_jump.beta_meas, 0.52);
+    EXPECT_DOUBLE_EQ(z.half_jump.beta_ci_hi, 0.54);
+    EXPECT_DOUBLE_EQ(z.half_jump.beta_points, 17.0);
+    EXPECT_TRUE(z.half_jump.zone);
+    EXPECT_EQ(z.half_jump.boundary_z, a.rigid_zone->half_jump.boundary_z);
+    EXPECT_EQ(z.shear_ridge.status, "the boundary stays on the face");
+    EXPECT_TRUE(std::isnan(z.shear_ridge.beta_meas));
+    EXPECT_FALSE(z.shear_ridge.zone);
+    EXPECT_EQ(z.shear_ridge.boundary_r.size(), 1u);
 
     // 5 top-level scalars (no measured phi) + 6 of the window + 3 settings + 5 of the predicted
-    // SZ + 11 per SZ record (sz and three by_eps) + 4 of the face layer + 8 per grid (two).
+    // SZ + 11 per SZ record (sz and three by_eps) + 4 of the face layer + 4 of the rigid zone and
+    // 5 per definition (two) + 8 per grid (two).
     const UnitsCheck units = check_units(run);
-    EXPECT_EQ(units.datasets, 5 + 6 + 3 + 5 + 11 * 4 + 4 + 8 * 2);
+    EXPECT_EQ(units.datasets, 5 + 6 + 3 + 5 + 11 * 4 + 4 + 4 + 5 * 2 + 8 * 2);
     EXPECT_TRUE(units.missing.empty()) << units.missing.front();
 
     const auto stamps = frame_stamps(run.string());
@@ -255,11 +292,13 @@ TEST(RunAnalysis, FileAnalysedBeforeSettingsReadsWithoutThem) {
     RunAnalysis old = analysis_record(0.55, {0.1}, 4, 4);
     old.settings.reset();
     old.sz_pred.reset();
+    old.rigid_zone.reset();
     write_run_analysis(run.string(), old);
     const auto a = read_run_analysis(run.string());
     ASSERT_TRUE(a.has_value());
     EXPECT_FALSE(a->settings.has_value());
     EXPECT_FALSE(a->sz_pred.has_value());
+    EXPECT_FALSE(a->rigid_zone.has_value());
     fs::remove_all(dir);
 }
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -75,6 +77,37 @@ TEST(AxisymmetricMapRender, MirroredRedCoreBlueRimEmptyBinsWhite) {
     // 1:1 aspect: 120 mm across the data area, 100 mm up it, at one scale.
     EXPECT_NEAR((m.viewport[2] - m.viewport[0]) / m.px_per_m, 0.120, 1.0 / m.px_per_m);
     EXPECT_NEAR((m.viewport[3] - m.viewport[1]) / m.px_per_m, 0.100, 1.0 / m.px_per_m);
+}
+
+// The zones found on the velocity field (half jump, shear ridge) are drawn in their own colours:
+// here two horizontal lines across the empty (white) band, at z = 93 and 97 mm.
+TEST(AxisymmetricMapRender, FieldZonesAreDrawnInTheirOwnColours) {
+    const auto dir = make_test_dir("axisymmetric_zones");
+    SectionOverlays o = overlays_at_origin();
+    o.field_zones.push_back({"zone by the half jump", {{-0.05, 0.093}, {0.05, 0.093}}});
+    o.field_zones.push_back({"zone by the shear ridge", {{-0.05, 0.097}, {0.05, 0.097}}});
+    AxisymmetricFigure figure;
+    figure.width = 1200;
+    figure.height = 900;
+    const AxisymmetricImage out =
+        render_axisymmetric_map(synthetic_field(), o, figure, dir / "z.png");
+    const RgbImage image = read_png(dir / "z.png");
+    const PlaneMapping& m = out.mapping;
+    // The pixel of each line nearest (30 mm, z), within 3 px of it: orange (230, 115, 0) and
+    // purple (140, 51, 191), give or take anti-aliasing.
+    auto nearest = [&](double z, std::array<int, 3> rgb) {
+        int best = 1 << 30;
+        const int c = static_cast<int>(m.column(0.03)), r = static_cast<int>(m.row(z));
+        for (int y = r - 3; y <= r + 3; ++y) {
+            const auto p = image.at(c, y);
+            int d = 0;
+            for (int k = 0; k < 3; ++k) d += std::abs(int(p[k]) - rgb[k]);
+            best = std::min(best, d);
+        }
+        return best;
+    };
+    EXPECT_LT(nearest(0.093, {230, 115, 0}), 60);
+    EXPECT_LT(nearest(0.097, {140, 51, 191}), 60);
 }
 
 TEST(AxisymmetricMapRender, InconsistentGridIsAnInputError) {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "run_views.hpp"
 
 namespace conepen::render {
 namespace {
@@ -61,6 +62,20 @@ TEST(SectionGeometry, BadConeIsAnInputErrorNamingTheKey) {
     } catch (const InputError& e) {
         EXPECT_EQ(e.where().key, "section.cone.half_angle");
     }
+}
+
+// A field zone's boundary (one point per row, top down, r >= 0, z' from the tip) becomes one
+// polyline left top -> apex -> right top in absolute z; fewer than two points draw nothing.
+TEST(SectionGeometry, FieldZoneOutlineRunsMirrorThenBoundaryThroughTheApex) {
+    const auto line = field_zone_outline({0.04, 0.02, 0.0}, {0.02, 0.0, -0.02}, 0.10);
+    ASSERT_EQ(line.size(), 6u);
+    EXPECT_DOUBLE_EQ(line[0][0], -0.04);
+    EXPECT_DOUBLE_EQ(line[0][1], 0.12);
+    EXPECT_DOUBLE_EQ(line[2][1], 0.08);  // the apex, mirrored
+    EXPECT_DOUBLE_EQ(line[3][0], 0.0);   // and itself
+    EXPECT_DOUBLE_EQ(line[5][0], 0.04);
+    EXPECT_DOUBLE_EQ(line[5][1], 0.12);
+    EXPECT_TRUE(field_zone_outline({0.04}, {0.02}, 0.10).empty());
 }
 
 }  // namespace
