@@ -4,7 +4,7 @@ data/reference/paper_push/results.json.
 
     /usr/bin/python3 data/reference/make_paper_push.py [--build build] [--work out/paper_push]
         [--seed 1] [--width 300] [--height 80] [--tiles 4] [--modes awake,sleep]
-        [--checkpoint-every 600]
+        [--checkpoint-every 600] [--refresh]
 
 Type B exactly as Table 1 (1.7/2.0/2.3 mm at 1:2:1, E = 1 GPa, dt = 0.55 T_R = 4 us), the
 75 deg cone at its own size (R = 42.9 mm, R/d = 21.5) pushed at 50 mm/s from the surface to
@@ -16,7 +16,10 @@ bed's preparation and of the push (timed from the run's own progress lines), the
 particle-steps per second, the share of grains asleep, F_z in 1 mm bins of z_p, D_MALT, D_TS,
 the log-log slope and beta_meas; and the sleeping push's offsets from the awake one. Each push
 is written into the results as soon as it ends; a killed run resumes from its checkpoint when
-the command is given again. About 2 hours on 2 cores for both modes; run it alone.
+the command is given again (its push's wall time is then the run file's, which adds the
+sessions), and --refresh rebuilds the records of the finished pushes from their folders and
+logs (after a `conepen analyze` of their run files, say). The awake push takes about 100
+minutes on 2 cores; run it alone.
 """
 
 import argparse
@@ -30,6 +33,9 @@ import time
 
 import h5py
 import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import export_paper_scale  # noqa: E402  (the folder of this script)
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
@@ -62,12 +68,12 @@ sleep = {'true' if mode == 'sleep' else 'false'}
 
 
 def timed_study(cmd, log_path):
-    """Runs a study, stamping its progress lines: returns (wall to the bed's done line, wall to
-    the run file's line, wall of the whole command)."""
+    """Runs a study, stamping its progress lines: the wall time to the bed's done line and to
+    the run file's line, of the whole command, and whether the run resumed a checkpoint."""
     print("+", " ".join(str(c) for c in cmd), flush=True)
     t0 = time.monotonic()
-    bed_done = run_done = None
-    with open(log_path, "w") as log:
+    stamps = {"bed_done": None, "run_done": None, "resumed": False}
+    with open(log_path, "a") as log:
         proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                 text=True, bufsize=1)
         for line in proc.stdout:
@@ -75,18 +81,39 @@ def timed_study(cmd, log_path):
             log.write(f"{t:10.1f} {line}")
             log.flush()
             if line.startswith("bed:") and "psi_bulk" in line:
-                bed_done = t
+                stamps["bed_done"] = t
             elif line.startswith("conepen: wrote") and "run.h5" in line:
-                run_done = t
+                stamps["run_done"] = t
             elif "resuming from the checkpoint" in line:
-                print("  resumed: the wall times of this push span sessions", flush=True)
+                stamps["resumed"] = True
         rc = proc.wait()
     if rc != 0:
-        sys.exit(f"{cmd[0]} exited {rc}; see {log_path}")
-    return bed_done, run_done, time.monotonic() - t0
+        sys.exit(f"{cmd[0]} exited {rc}; see {log_path} (the command resumes it)")
+    stamps["command_wall_s"] = time.monotonic() - t0
+    return stamps
 
 
-def push_record(folder, bed_done, run_done):
+def stamps_from_log(log_path):
+    """The stamps of timed_study read back from its log (a --refresh of the records)."""
+    stamps = {"bed_done": None, "run_done": None, "resumed": False, "command_wall_s": None}
+    sessions = 0
+    for raw in pathlib.Path(log_path).read_text().splitlines():
+        t_text, _, line = raw.strip().partition(" ")
+        t = float(t_text)
+        if "conepen study: run 1/1" in line:
+            sessions += 1
+        if line.startswith("bed:") and "psi_bulk" in line:
+            stamps["bed_done"] = t
+        elif line.startswith("conepen: wrote") and "run.h5" in line:
+            stamps["run_done"] = t
+        elif "resuming from the checkpoint" in line:
+            stamps["resumed"] = True
+        stamps["command_wall_s"] = t
+    stamps["resumed"] = stamps["resumed"] or sessions > 1
+    return stamps
+
+
+def push_record(folder, stamps):
     summary = json.loads((folder / RUN / "summary.json").read_text())
     with h5py.File(folder / RUN / "run.h5", "r") as h:
         z, fz = h["series/tip_depth"][:], h["series/force_z"][:]
@@ -98,17 +125,26 @@ def push_record(folder, bed_done, run_done):
     edges = np.arange(0.0, float(z.max()) + 1e-12, BIN_W)
     bins = [float(fz[(z > lo) & (z <= hi)].mean()) for lo, hi in zip(edges[:-1], edges[1:])]
     push_steps = int(step[-1] - step[0])
-    push_wall = None if bed_done is None or run_done is None else run_done - bed_done
+    # One session: from the bed's done line to the run file's. A run resumed from a checkpoint
+    # spans sessions: its run file's wall time adds them (a bed from the cache costs seconds).
+    bed_done, run_done = stamps["bed_done"], stamps["run_done"]
+    if stamps["resumed"] or bed_done is None or run_done is None:
+        push_wall, how = summary["wall_s"], "the run file's wall time over all its sessions"
+    else:
+        push_wall, how = run_done - bed_done, "from the bed's done line to the run file's"
     n = summary["n_particles"]
     keep = ("D_MALT", "D_MALT_se", "D_TS", "loglog_slope", "loglog_slope_se", "beta_meas_deg",
-            "beta_ci_deg", "beta_pred_deg", "sz_found", "peak_overlap", "analysis_wall_s",
-            "n_steps", "n_particles", "wall_s")
+            "beta_ci_deg", "beta_half_jump_deg", "beta_half_jump_ci_deg", "beta_ridge_deg",
+            "beta_ridge_ci_deg", "zone_half_jump", "zone_ridge", "zone_slip", "beta_pred_deg",
+            "sz_found", "peak_overlap", "analysis_wall_s", "n_steps", "n_particles", "wall_s")
     return {
         "grains": int(n), "psi_bulk": psi, "surface_z_m": z_s, "threads": threads,
-        "bed_wall_s": bed_done, "push_wall_s": push_wall, "push_steps": push_steps,
-        "push_particle_steps_per_s": n * push_steps / push_wall if push_wall else None,
-        "push_s_per_particle_step": push_wall / (n * push_steps) if push_wall else None,
+        "bed_wall_s": None if stamps["resumed"] else bed_done, "push_wall_s": push_wall,
+        "push_wall_measured": how, "push_steps": push_steps,
+        "push_particle_steps_per_s": n * push_steps / push_wall,
+        "push_s_per_particle_step": push_wall / (n * push_steps),
         "asleep_share": asleep, "final_depth_m": float(z.max()),
+        "command_wall_s": stamps["command_wall_s"],
         "force_z_bins_N": bins, **{k: summary.get(k) for k in keep}}
 
 
@@ -148,6 +184,8 @@ def main():
     ap.add_argument("--cone-scale", type=float, default=1.0, help="a quick check: not 1")
     ap.add_argument("--checkpoint-every", type=float, default=600.0)
     ap.add_argument("--out", default=str(HERE / "paper_push" / "results.json"))
+    ap.add_argument("--refresh", action="store_true",
+                    help="rebuild the records of finished pushes from their folders and logs")
     a = ap.parse_args()
     conepen = pathlib.Path(a.build) / "conepen"
     work = pathlib.Path(a.work) / f"s{a.seed}"
@@ -160,9 +198,9 @@ def main():
         key += f"_grains{a.grain_scale:g}_cone{a.cone_scale:g}"
     entry = result.setdefault(key, {})
     entry["command"] = (f"/usr/bin/python3 data/reference/make_paper_push.py --seed {a.seed} "
-                        f"--width {a.width:g} --height {a.height:g} --tiles {a.tiles} "
-                        f"--modes {a.modes} --grain-scale {a.grain_scale:g} "
-                        f"--cone-scale {a.cone_scale:g}")
+                        f"--width {a.width:g} --height {a.height:g} --tiles {a.tiles}"
+                        + ("" if a.grain_scale == 1.0 and a.cone_scale == 1.0 else
+                           f" --grain-scale {a.grain_scale:g} --cone-scale {a.cone_scale:g}"))
     entry["machine"] = {"cpu": platform.processor() or platform.machine(),
                         "cores": os.cpu_count()}
     try:
@@ -180,11 +218,18 @@ def main():
         out.mkdir(exist_ok=True)
         if not (out / "beds").exists():
             (out / "beds").symlink_to(beds.resolve(), target_is_directory=True)
-        bed_done, run_done, total = timed_study(
-            [conepen, "--checkpoint-every", str(a.checkpoint_every), "study", study, "-o", out],
-            work / f"{mode}.log")
-        pushes[mode] = push_record(out, bed_done, run_done)
-        pushes[mode]["command_wall_s"] = total
+        if a.refresh:
+            if not (out / RUN / "summary.json").exists():
+                continue
+            stamps = stamps_from_log(work / f"{mode}.log")
+        else:
+            stamps = timed_study([conepen, "--checkpoint-every", str(a.checkpoint_every),
+                                  "study", study, "-o", out], work / f"{mode}.log")
+        pushes[mode] = push_record(out, stamps)
+        if a.grain_scale == 1.0 and a.cone_scale == 1.0:  # the paper's scale: kept whole
+            name = f"B_cone75_{a.width:g}x{a.height:g}mm_{mode}_s{a.seed}"
+            export_paper_scale.export(out / RUN, name, entry["command"] + f" --modes {mode}")
+            pushes[mode]["paper_scale_folder"] = f"data/reference/paper_scale/{name}"
         if "awake" in pushes and "sleep" in pushes:
             entry["sleep_against_awake"] = compare(pushes["awake"], pushes["sleep"])
         target.parent.mkdir(parents=True, exist_ok=True)

@@ -1,0 +1,171 @@
+#!/usr/bin/env python3
+"""How wide and how deep a bed must be: data/reference/box_series/results.json.
+
+    /usr/bin/python3 data/reference/make_box_series.py [--build build] [--work out/box_series]
+        [--cone cone75] [--grain-scale 2] [--widths 2.5,3,4] [--heights 50,70,90]
+        [--seeds 2] [--tiles-mm 75]
+
+The paper's cone at its own size (R = 42.9 mm for cone45-75, 28.6 mm for cone15-30) in Type B
+grains scaled by --grain-scale (2: d = 4 mm, R/d = 10.7 for R = 42.9 mm), pushed at 50 mm/s
+from the surface to burial, in periodic beds of width W = k 2R for each k of --widths (at the
+largest height) and of each height of --heights in mm (at the largest width), each poured in
+tiles of about --tiles-mm and relaxed whole, with --seeds beds each. Stores per run F_z in 1 mm
+bins of z_p, D_MALT, D_TS, the log-log slope, beta_meas at eps = 0.1 and by the field's half
+jump and shear ridge (src/analysis/rigid_zone.hpp), and the wall time; per setting the mean
+and the spread between its beds, and each setting's offset from the widest and deepest one
+beside that spread. Each run is stored as soon as it ends, and a killed study resumes from its
+checkpoint when the command is given again. Run it alone on the machine.
+"""
+
+import argparse
+import json
+import pathlib
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+HERE = pathlib.Path(__file__).resolve().parent
+ROOT = HERE.parent.parent
+BIN_W = 1e-3
+RADIUS_MM = {"cone15": 28.6, "cone30": 28.6, "cone45": 42.9, "cone60": 42.9, "cone75": 42.9}
+
+
+def study_text(a, width_mm, height_mm, seed):
+    tiles = max(1, round(width_mm / a.tiles_mm))
+    return f"""name = "box_w{width_mm:g}_h{height_mm:g}_s{seed}"
+description = "box series: Type B x{a.grain_scale:g}, {a.cone}, {width_mm:g} x {height_mm:g} mm"
+materials = ["B"]
+cones = ["{a.cone}"]
+
+[fidelity]
+name = "box_w{width_mm:g}_h{height_mm:g}"
+grain_scale = {a.grain_scale:g}
+cone_scale = 1.0
+width = "{width_mm:g} mm"
+height = "{height_mm:g} mm"
+tiles = [{tiles}, {tiles}]
+speed = "50 mm/s"
+dt_rayleigh = 0.55
+margin = "0 mm"
+force_every = 100
+frames_per_run = 3
+window_frames = 4
+seed = {seed}
+"""
+
+
+def run(cmd):
+    print("+", " ".join(str(c) for c in cmd), flush=True)
+    out = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if out.returncode != 0:
+        sys.stdout.write(out.stdout)
+        sys.exit(f"{cmd[0]} exited {out.returncode}")
+
+
+def run_record(folder, cone):
+    name = f"B_{cone}"
+    s = json.loads((folder / name / "summary.json").read_text())
+    with h5py.File(folder / name / "run.h5", "r") as h:
+        z, fz = h["series/tip_depth"][:], h["series/force_z"][:]
+    edges = np.arange(0.0, float(z.max()) + 1e-12, BIN_W)
+    bins = [float(fz[(z > lo) & (z <= hi)].mean()) for lo, hi in zip(edges[:-1], edges[1:])]
+    keep = ("D_MALT", "D_TS", "loglog_slope", "beta_meas_deg", "beta_ci_deg",
+            "beta_half_jump_deg", "beta_half_jump_ci_deg", "beta_ridge_deg", "beta_ridge_ci_deg",
+            "zone_slip", "n_particles", "n_steps", "wall_s", "psi_bulk", "peak_overlap")
+    return {"force_z_bins_N": bins, **{k: s.get(k) for k in keep}}
+
+
+def mean_sd(values):
+    v = [x for x in values if x is not None]
+    if not v:
+        return None, None
+    return float(np.mean(v)), (float(np.std(v, ddof=1)) if len(v) > 1 else None)
+
+
+def setting_summary(runs):
+    n = min(len(r["force_z_bins_N"]) for r in runs)
+    f = np.array([r["force_z_bins_N"][1:n] for r in runs])
+    out = {"force_z_mean_bins_N": f.mean(axis=0).tolist()}
+    if len(runs) > 1:
+        out["force_between_beds_mean_abs_rel"] = float(np.mean(np.abs(f[1] / f[0] - 1.0)))
+    for key in ("D_MALT", "D_TS", "loglog_slope", "beta_meas_deg", "beta_half_jump_deg",
+                "beta_ridge_deg"):
+        m, sd = mean_sd([r[key] for r in runs])
+        out[key] = {"mean": m, "sd_between_beds": sd}
+    return out
+
+
+def offset(setting, reference):
+    n = min(len(setting["force_z_mean_bins_N"]), len(reference["force_z_mean_bins_N"]))
+    a = np.array(setting["force_z_mean_bins_N"][:n])
+    b = np.array(reference["force_z_mean_bins_N"][:n])
+    out = {"force_mean_abs_rel": float(np.mean(np.abs(a / b - 1.0)))}
+    for key in ("D_MALT", "D_TS", "beta_meas_deg", "beta_half_jump_deg", "beta_ridge_deg"):
+        x, y = setting[key]["mean"], reference[key]["mean"]
+        out[key] = None if x is None or y is None else (
+            x / y - 1.0 if key.startswith("D_") else x - y)
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--build", default=str(ROOT / "build"))
+    ap.add_argument("--work", default=str(ROOT / "out" / "box_series"))
+    ap.add_argument("--cone", default="cone75", choices=sorted(RADIUS_MM))
+    ap.add_argument("--grain-scale", type=float, default=2.0)
+    ap.add_argument("--widths", default="2.5,3,4", help="box widths in units of 2R")
+    ap.add_argument("--heights", default="50,70,90", help="bed heights, mm")
+    ap.add_argument("--seeds", type=int, default=2)
+    ap.add_argument("--tiles-mm", type=float, default=75.0)
+    ap.add_argument("--out", default=str(HERE / "box_series" / "results.json"))
+    a = ap.parse_args()
+    conepen = pathlib.Path(a.build) / "conepen"
+    two_r = 2.0 * RADIUS_MM[a.cone]
+    widths = [round(float(k) * two_r, 1) for k in a.widths.split(",")]
+    heights = [float(h) for h in a.heights.split(",")]
+    settings = sorted({(w, max(heights)) for w in widths} | {(max(widths), h) for h in heights})
+    target = pathlib.Path(a.out)
+    result = json.loads(target.read_text()) if target.exists() else {}
+    key = f"{a.cone}_grains{a.grain_scale:g}"
+    entry = result.setdefault(key, {})
+    entry["command"] = (f"/usr/bin/python3 data/reference/make_box_series.py --cone {a.cone} "
+                        f"--grain-scale {a.grain_scale:g} --widths {a.widths} "
+                        f"--heights {a.heights} --seeds {a.seeds} --tiles-mm {a.tiles_mm:g}")
+    entry["r_over_d"] = RADIUS_MM[a.cone] / (2.0 * a.grain_scale)
+    runs = entry.setdefault("runs", {})
+    work = pathlib.Path(a.work) / key
+    for width, height in settings:
+        for seed in range(1, a.seeds + 1):
+            name = f"w{width:g}_h{height:g}_s{seed}"
+            if name in runs:
+                continue
+            study = work / f"{name}.toml"
+            study.parent.mkdir(parents=True, exist_ok=True)
+            study.write_text(study_text(a, width, height, seed))
+            out = work / name
+            run([conepen, "--quiet", "study", study, "-o", out])
+            runs[name] = {"width_mm": width, "height_mm": height, "seed": seed,
+                          "box_over_2R": width / two_r, **run_record(out, a.cone)}
+            target.parent.mkdir(parents=True, exist_ok=True)
+            target.write_text(json.dumps(result, indent=1) + "\n")
+    summaries = {}
+    for width, height in settings:
+        group = [r for r in runs.values() if r["width_mm"] == width and r["height_mm"] == height]
+        if group:
+            summaries[f"w{width:g}_h{height:g}"] = {"width_mm": width, "height_mm": height,
+                                                    **setting_summary(group)}
+    ref = summaries.get(f"w{max(widths):g}_h{max(heights):g}")
+    if ref:
+        for s in summaries.values():
+            s["offset_from_largest"] = offset(s, ref)
+    entry["settings"] = summaries
+    target.write_text(json.dumps(result, indent=1) + "\n")
+    print(json.dumps({k: v.get("offset_from_largest") for k, v in summaries.items()}, indent=1))
+    print(f"wrote {target}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
