@@ -36,6 +36,12 @@ def deg(rad):
     return None if rad is None or not math.isfinite(float(rad)) else math.degrees(float(rad))
 
 
+def force_bins(z, fz, width=BIN_W):
+    """Mean F_z [N] in bins of z_p [m] of the given width, from 0 to the deepest sample."""
+    edges = np.arange(0.0, float(np.max(z)) + 1e-12, width)
+    return [float(fz[(z > lo) & (z <= hi)].mean()) for lo, hi in zip(edges[:-1], edges[1:])]
+
+
 def boundary(group):
     rz = group["boundary"][()] if "boundary" in group else np.zeros((0, 2))
     return np.asarray(rz).reshape(-1, 2).tolist()
@@ -78,10 +84,8 @@ def export(folder, name, command=None, target_root=HERE / "paper_scale"):
                               "status": g.attrs["status"].decode()
                               if isinstance(g.attrs["status"], bytes) else str(g.attrs["status"]),
                               "boundary_rz_m": boundary(g)}
-    edges = np.arange(0.0, float(z.max()) + 1e-12, BIN_W)
-    bins = [float(fz[(z > lo) & (z <= hi)].mean()) for lo, hi in zip(edges[:-1], edges[1:])]
     force = {"tip_depth_m": finite_or_none(z), "force_z_N": finite_or_none(fz),
-             "bin_width_m": BIN_W, "force_z_bins_N": bins}
+             "bin_width_m": BIN_W, "force_z_bins_N": force_bins(z, fz)}
     radius = summary.get("R_m")
     out = dict(summary)
     out["r_over_d"] = radius / d_mean if radius else None

@@ -26,9 +26,11 @@ import sys
 import h5py
 import numpy as np
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import export_paper_scale  # noqa: E402  (the folder of this script)
+
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
-BIN_W = 1e-3
 RADIUS_MM = {"cone15": 28.6, "cone30": 28.6, "cone45": 42.9, "cone60": 42.9, "cone75": 42.9}
 
 
@@ -69,8 +71,7 @@ def run_record(folder, cone):
     s = json.loads((folder / name / "summary.json").read_text())
     with h5py.File(folder / name / "run.h5", "r") as h:
         z, fz = h["series/tip_depth"][:], h["series/force_z"][:]
-    edges = np.arange(0.0, float(z.max()) + 1e-12, BIN_W)
-    bins = [float(fz[(z > lo) & (z <= hi)].mean()) for lo, hi in zip(edges[:-1], edges[1:])]
+    bins = export_paper_scale.force_bins(z, fz)
     keep = ("D_MALT", "D_TS", "loglog_slope", "beta_meas_deg", "beta_ci_deg",
             "beta_half_jump_deg", "beta_half_jump_ci_deg", "beta_ridge_deg", "beta_ridge_ci_deg",
             "zone_slip", "n_particles", "n_steps", "wall_s", "psi_bulk", "peak_overlap")

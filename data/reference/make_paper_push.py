@@ -39,7 +39,6 @@ import export_paper_scale  # noqa: E402  (the folder of this script)
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
-BIN_W = 1e-3
 RUN = "B_cone75"
 
 
@@ -67,6 +66,17 @@ sleep = {'true' if mode == 'sleep' else 'false'}
 """
 
 
+def note_line(stamps, t, line):
+    """Stamps a progress line of the study at t [s]: the bed's done line, the run file's line,
+    a resume."""
+    if line.startswith("bed:") and "psi_bulk" in line:
+        stamps["bed_done"] = t
+    elif line.startswith("conepen: wrote") and "run.h5" in line:
+        stamps["run_done"] = t
+    elif "resuming from the checkpoint" in line:
+        stamps["resumed"] = True
+
+
 def timed_study(cmd, log_path):
     """Runs a study, stamping its progress lines: the wall time to the bed's done line and to
     the run file's line, of the whole command, and whether the run resumed a checkpoint."""
@@ -80,12 +90,7 @@ def timed_study(cmd, log_path):
             t = time.monotonic() - t0
             log.write(f"{t:10.1f} {line}")
             log.flush()
-            if line.startswith("bed:") and "psi_bulk" in line:
-                stamps["bed_done"] = t
-            elif line.startswith("conepen: wrote") and "run.h5" in line:
-                stamps["run_done"] = t
-            elif "resuming from the checkpoint" in line:
-                stamps["resumed"] = True
+            note_line(stamps, t, line)
         rc = proc.wait()
     if rc != 0:
         sys.exit(f"{cmd[0]} exited {rc}; see {log_path} (the command resumes it)")
@@ -100,14 +105,8 @@ def stamps_from_log(log_path):
     for raw in pathlib.Path(log_path).read_text().splitlines():
         t_text, _, line = raw.strip().partition(" ")
         t = float(t_text)
-        if "conepen study: run 1/1" in line:
-            sessions += 1
-        if line.startswith("bed:") and "psi_bulk" in line:
-            stamps["bed_done"] = t
-        elif line.startswith("conepen: wrote") and "run.h5" in line:
-            stamps["run_done"] = t
-        elif "resuming from the checkpoint" in line:
-            stamps["resumed"] = True
+        sessions += "conepen study: run 1/1" in line
+        note_line(stamps, t, line)
         stamps["command_wall_s"] = t
     stamps["resumed"] = stamps["resumed"] or sessions > 1
     return stamps
@@ -122,8 +121,7 @@ def push_record(folder, stamps):
         asleep = float(bed["asleep_share"][()]) if "asleep_share" in bed else 0.0
         psi, z_s = float(bed["psi_bulk"][()]), float(bed["surface_z"][()])
         threads = int(h["provenance"].attrs.get("threads", 0)) if "provenance" in h else None
-    edges = np.arange(0.0, float(z.max()) + 1e-12, BIN_W)
-    bins = [float(fz[(z > lo) & (z <= hi)].mean()) for lo, hi in zip(edges[:-1], edges[1:])]
+    bins = export_paper_scale.force_bins(z, fz)
     push_steps = int(step[-1] - step[0])
     # One session: from the bed's done line to the run file's. A run resumed from a checkpoint
     # spans sessions: its run file's wall time adds them (a bed from the cache costs seconds).

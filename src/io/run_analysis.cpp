@@ -32,6 +32,18 @@ void write_count(hid_t g, const std::string& name, double n) {
     h5::write_scalar(g, name, static_cast<std::int64_t>(std::llround(n)), "1");
 }
 
+void write_boundary(hid_t loc, const std::string& path, const std::vector<double>& r,
+                    const std::vector<double>& z, const std::string& file) {
+    if (r.size() != z.size())
+        throw InputError({file, 0, "/analysis/" + path + "/boundary"},
+                         fmt::format("{} r and {} z values", r.size(), z.size()),
+                         "a boundary's r and z' differ in length", "equal lengths");
+    std::vector<double> rz;
+    rz.reserve(2 * r.size());
+    for (std::size_t k = 0; k < r.size(); ++k) rz.insert(rz.end(), {r[k], z[k]});
+    h5::write_doubles(loc, "boundary", rz, 2, "m");
+}
+
 void write_sz(hid_t loc, const std::string& path, const StagnantZoneRecord& s,
               const std::string& file) {
     if (s.boundary_r.size() != s.boundary_z.size())
@@ -51,26 +63,10 @@ void write_sz(hid_t loc, const std::string& path, const StagnantZoneRecord& s,
     h5::write_scalar(id, "beta_meas", s.beta_meas, "rad");
     h5::write_doubles(id, "beta_ci", {s.beta_ci_lo, s.beta_ci_hi}, 1, "rad");
     write_count(id, "beta_points", s.beta_points);
-    std::vector<double> rz;
-    rz.reserve(2 * s.boundary_r.size());
-    for (std::size_t k = 0; k < s.boundary_r.size(); ++k)
-        rz.insert(rz.end(), {s.boundary_r[k], s.boundary_z[k]});
-    h5::write_doubles(id, "boundary", rz, 2, "m");
+    write_boundary(id, path, s.boundary_r, s.boundary_z, file);
     h5::write_attr(id, "status", s.status);
     h5::write_attr(id, "region_status", s.region_status);
     h5::write_attr(id, "beta_fit_status", s.beta_fit_status);
-}
-
-void write_boundary(hid_t loc, const std::string& path, const std::vector<double>& r,
-                    const std::vector<double>& z, const std::string& file) {
-    if (r.size() != z.size())
-        throw InputError({file, 0, "/analysis/" + path + "/boundary"},
-                         fmt::format("{} r and {} z values", r.size(), z.size()),
-                         "a boundary's r and z' differ in length", "equal lengths");
-    std::vector<double> rz;
-    rz.reserve(2 * r.size());
-    for (std::size_t k = 0; k < r.size(); ++k) rz.insert(rz.end(), {r[k], z[k]});
-    h5::write_doubles(loc, "boundary", rz, 2, "m");
 }
 
 void write_rigid(hid_t loc, const RigidZoneRecord& z, const AnalysisGridRecord& grid,
@@ -191,6 +187,14 @@ std::optional<double> optional_scalar(hid_t g, const std::string& name) {
     return scalar(g, name);
 }
 
+void read_boundary(hid_t loc, std::vector<double>& r, std::vector<double>& z) {
+    const std::vector<double> rz = h5::read_doubles(loc, "boundary");
+    for (std::size_t k = 0; k + 1 < rz.size(); k += 2) {
+        r.push_back(rz[k]);
+        z.push_back(rz[k + 1]);
+    }
+}
+
 StagnantZoneRecord read_sz(hid_t loc, const std::string& path) {
     h5::Handle g = h5::open_group(loc, path);
     const hid_t id = g.get();
@@ -209,23 +213,11 @@ StagnantZoneRecord read_sz(hid_t loc, const std::string& path) {
         s.beta_ci_hi = ci[1];
     }
     s.beta_points = scalar(id, "beta_points");
-    const std::vector<double> rz = h5::read_doubles(id, "boundary");
-    for (std::size_t k = 0; k + 1 < rz.size(); k += 2) {
-        s.boundary_r.push_back(rz[k]);
-        s.boundary_z.push_back(rz[k + 1]);
-    }
+    read_boundary(id, s.boundary_r, s.boundary_z);
     s.status = h5::read_attr_string(id, "status");
     s.region_status = h5::read_attr_string(id, "region_status");
     s.beta_fit_status = h5::read_attr_string(id, "beta_fit_status");
     return s;
-}
-
-void read_boundary(hid_t loc, std::vector<double>& r, std::vector<double>& z) {
-    const std::vector<double> rz = h5::read_doubles(loc, "boundary");
-    for (std::size_t k = 0; k + 1 < rz.size(); k += 2) {
-        r.push_back(rz[k]);
-        z.push_back(rz[k + 1]);
-    }
 }
 
 RigidZoneRecord read_rigid(hid_t loc, std::size_t cells, const std::string& file) {
