@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "dem/contact/contact_kernel.hpp"
 #include "dem/contact_lanes.hpp"
+#include "dem/dormant.hpp"
 
 namespace conepen::dem {
 
@@ -37,8 +38,9 @@ std::size_t screen_pairs(const System& s, NeighborList& nl, std::size_t lo, std:
     const Vec3* const t = p.torque.data();
     std::uint8_t* const maybe = nl.maybe_active.data();
     const std::uint8_t* const state = p.sleeping_on() ? p.sleep_state.data() : nullptr;
+    const std::uint8_t* const dormant = dormant_flags(s);  // every pair of theirs is asleep
     std::size_t n = 0;
-    for (std::size_t i = lo; i < hi; ++i) {
+    for (std::size_t i = next_live(dormant, lo, hi); i < hi; i = next_live(dormant, i + 1, hi)) {
         const Vec3 xi = x[i];
         const double ri = radius[i];
         const bool i_asleep = state && state[i] == kAsleep;
@@ -103,9 +105,20 @@ void gather_lanes(const System& s, const TouchingPair* tp, std::size_t n, Contac
     }
 }
 
+// The end of the screening chunk that starts at grain a: kScreenChunk grains on, or just past
+// the kScreenChunk-th grain that is not dormant (dem/dormant.hpp), or hi.
+std::size_t chunk_end(const std::uint8_t* dormant, std::size_t a, std::size_t hi) {
+    if (!dormant) return std::min(hi, a + kScreenChunk);
+    std::size_t b = a;
+    for (std::size_t live = 0; live < kScreenChunk && b < hi; ++live)
+        b = next_live(dormant, b, hi) + 1;
+    return std::min(b, hi);
+}
+
 // The pairs listed under the grains [lo, hi), a screened chunk at a time: gathered into SIMD
 // lanes, evaluated together, and scattered back in pair order (so the sums are those of a
-// pair-by-pair loop). Partners inside the block are written directly, the others go to `cross`.
+// pair-by-pair loop, whatever the chunks). Partners inside the block are written directly,
+// the others go to `cross`.
 void pair_forces(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me, double dt) {
     using F = ContactLanes;
     Particles& p = s.particles;
@@ -116,8 +129,9 @@ void pair_forces(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me, d
     ContactLanes& L = me.lanes;
     std::int64_t contacts = 0;
     OverlapRecord worst = me.tally.worst;
-    for (std::size_t a = lo; a < hi; a += kScreenChunk) {
-        const std::size_t b = std::min(hi, a + kScreenChunk);
+    const std::uint8_t* const dormant = dormant_flags(s);
+    for (std::size_t a = next_live(dormant, lo, hi), b = 0; a < hi; a = next_live(dormant, b, hi)) {
+        b = chunk_end(dormant, a, hi);
         const auto listed = static_cast<std::size_t>(nl.offset[b] - nl.offset[a]);
         if (buffer.size() < listed) buffer.resize(listed);
         const std::size_t touching = screen_pairs(s, nl, a, b, buffer.data());
@@ -165,7 +179,8 @@ void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally, d
     const ConeShapeCache shape(s.cone);
     std::uint8_t* const touching = p.wall_touching.data();
     const std::uint8_t* const state = p.sleeping_on() ? p.sleep_state.data() : nullptr;
-    for (std::size_t i = lo; i < hi; ++i) {
+    const std::uint8_t* const dormant = dormant_flags(s);  // off the floor, out of the cone's reach
+    for (std::size_t i = next_live(dormant, lo, hi); i < hi; i = next_live(dormant, i + 1, hi)) {
         const Vec3& x = p.position[i];
         const double r = p.radius[i];
         // A sleeping grain's floor contact is evaluated at rest, on a copy of its spring.

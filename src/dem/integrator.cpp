@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "dem/dormant.hpp"
 #include "dem/forces.hpp"
 #include "dem/grain_order.hpp"
 
@@ -68,6 +69,10 @@ void rebuild(System& s) {
     // The sleepers' kept loads are complete before the grains move in memory (the drift has
     // written the initial loads).
     flush_wake_corrections(s, /*to_forces=*/true);
+    // The dormant marks follow the grains' indices and the list: marked again after the build,
+    // for the steps left to their horizon.
+    const bool marked = dormant_flags(s) != nullptr;
+    drop_dormant(s);
     // The sort grid depends on the grains only (not on the skin), so the order of the grains,
     // and with it every floating-point sum, is the same for any skin.
     if (nl.builds % std::max(1, s.sort_every_builds) == 0)
@@ -75,6 +80,7 @@ void rebuild(System& s) {
     build_neighbor_list(nl, s.particles, s.box, worker_threads(s));
     if (s.sleep.enabled) build_partner_index(nl, s.particles.size());
     balance_blocks(s);
+    if (marked) mark_dormant(s, s.dormant.horizon_step - s.step);
 }
 
 [[noreturn]] void report_bad_grain(const System& s, std::size_t i) {
@@ -104,7 +110,8 @@ void kick_drift_impl(System& s, std::size_t lo, std::size_t hi, ThreadScratch& m
     double worst = track ? 0.0 : INFINITY;
     std::int64_t bad = -1;
     std::uint8_t* const state = p.sleeping_on() ? p.sleep_state.data() : nullptr;
-    for (std::size_t i = lo; i < hi; ++i) {
+    const std::uint8_t* const dormant = dormant_flags(s);  // their initial loads are in place
+    for (std::size_t i = next_live(dormant, lo, hi); i < hi; i = next_live(dormant, i + 1, hi)) {
         // Sleeping grains (dem/sleep.hpp) stay where they are; a grain starting from rest takes
         // the opening half kick only.
         bool starting = false;
@@ -230,6 +237,10 @@ bool force_phase(System& s, int t, int nt, PhaseTimer& timer, bool closing_kick 
     force_pass_apply_cross(s, t, nt);
     if (force_pass_failed(s, nt)) return false;
     wake_disturbed(s, t, nt);
+    if (dormant_flags(s)) {  // the same answer on every thread: the marks exist for the whole call
+        team_barrier(nt);
+        rouse_dormant(s, t, nt);
+    }
     if (closing_kick) {
         const BlockRange b = drift_range(s, t, nt);
         kick(s, b.first, b.last);
@@ -392,6 +403,12 @@ void advance(System& s, std::int64_t steps, const StepHook& hook) {
     ensure_scratch(s, nt);
     ensure_sleep_arrays(s);
     ensure_blocks(s);
+    mark_dormant(s, steps);
+    // The marks live inside this call only, also when a step fails and throws.
+    struct DropMarks {
+        System& s;
+        ~DropMarks() { drop_dormant(s); }
+    } drop{s};
     if (nt == 1)
         advance_one_thread(s, steps, lim2, hook);
     else

@@ -52,9 +52,10 @@ std::size_t engine_heap_bytes(const System& s) {
     b += bytes(nl.offset) + bytes(nl.partner) + bytes(nl.partner_id) + bytes(nl.owner_id) +
          bytes(nl.history) + bytes(nl.reference_position) + bytes(nl.maybe_active) +
          bytes(nl.partner_offset) + bytes(nl.partner_entry);
-    b += bytes(s.scratch);
+    b += bytes(s.scratch) + bytes(s.dormant.flag);
     for (const auto& t : s.scratch)
-        b += bytes(t.cross) + bytes(t.wake_corrections) + bytes(t.touching) + t.lanes.heap_bytes();
+        b += bytes(t.cross) + bytes(t.wake_corrections) + bytes(t.roused) + bytes(t.touching) +
+             t.lanes.heap_bytes();
     return b;
 }
 

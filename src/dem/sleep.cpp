@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "dem/contact/contact_kernel.hpp"
+#include "dem/dormant.hpp"
 #include "dem/forces.hpp"
 
 namespace conepen::dem {
@@ -128,24 +129,30 @@ std::int64_t fall_asleep(System& s, double interval) {
     return asleep_count(s);
 }
 
+bool pushed_awake(const System& s, std::size_t j, const Vec3& force, const Vec3& torque) {
+    const Particles& p = s.particles;
+    const double r = p.radius[j], w = s.sleep.load * weight(s, j);
+    return (p.wall_touching[j] & Particles::kConeTouching) || norm2(force) > w * w ||
+           norm2(torque) > w * w * r * r;
+}
+
 void wake_disturbed(System& s, int t, int nt) {
     ThreadScratch& me = s.scratch[static_cast<std::size_t>(t)];
     me.wake_corrections.clear();
+    me.roused.clear();
     if (!s.sleep.enabled) return;
     Particles& p = s.particles;
     const BlockRange b = drift_range(s, t, nt);
-    const double load = s.sleep.load;
-    for (std::size_t j = b.first; j < b.last; ++j) {
+    // A dormant grain's load is its constant initial load, below the threshold (dem/dormant.hpp).
+    const std::uint8_t* const dormant = dormant_flags(s);
+    for (std::size_t j = next_live(dormant, b.first, b.last); j < b.last;
+         j = next_live(dormant, j + 1, b.last)) {
         const std::uint8_t st = p.sleep_state[j];
         if (st == kWokenHeld) {
             store_state(p.sleep_state[j], kWokenStarting);
             continue;
         }
-        if (st != kAsleep) continue;
-        const double r = p.radius[j], w = load * weight(s, j);
-        const bool pushed = (p.wall_touching[j] & Particles::kConeTouching) ||
-                            norm2(p.force[j]) > w * w || norm2(p.torque[j]) > w * w * r * r;
-        if (!pushed) continue;
+        if (st != kAsleep || !pushed_awake(s, j, p.force[j], p.torque[j])) continue;
         store_state(p.sleep_state[j], kWokenHeld);
         p.kept_force[j] = p.kept_torque[j] = {};
         // Take j's share out of its sleeping partners' kept loads. A partner read asleep stays
@@ -153,6 +160,7 @@ void wake_disturbed(System& s, int t, int nt) {
         // no spring changes outside the force pass, so the frozen load is the one it holds.
         for_each_pair_of(s, j, [&](std::size_t k, std::size_t other, bool j_owns) {
             if (other == j || load_state(p.sleep_state[other]) != kAsleep) return;
+            if (dormant && dormant[other]) me.roused.push_back(static_cast<std::int32_t>(other));
             const std::size_t o = j_owns ? j : other, q = j_owns ? other : j;
             const PairLoad l = frozen_pair_load(s, k, o, q);
             if (j_owns)

@@ -29,6 +29,9 @@
 // L m g. With several threads, the corrections a waking grain makes to other blocks' sleepers
 // go through per-thread buffers, applied by each block's owner behind the next barrier, in
 // thread order: the runs stay bitwise reproducible for a given thread count.
+//
+// Most sleepers of a bed have only sleeping partners: those, off the floor and out of the
+// cone's reach, are dormant (dem/dormant.hpp), and no pass of a step visits them at all.
 #pragma once
 
 #include <cstdint>
@@ -58,6 +61,10 @@ void ensure_sleep_arrays(System& s);
 // time since the last check [s]). Call between steps, with the last step's forces in place.
 // Returns the number of grains asleep afterwards.
 std::int64_t fall_asleep(System& s, double interval);
+
+// Whether sleeping grain j, under the net force and torque given, wakes: beyond L m g or
+// L m g r, or touched by the cone.
+bool pushed_awake(const System& s, std::size_t j, const Vec3& force, const Vec3& torque);
 
 // Thread t of nt, after its drift range's force sums are complete: wakes the disturbed sleeping
 // grains of that range and moves the grains woken a step ago on to their first step.

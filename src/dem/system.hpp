@@ -86,6 +86,9 @@ struct alignas(64) ThreadScratch {
     // Corrections to sleeping grains' kept loads from the grains this thread woke at the last
     // step's end (dem/sleep.hpp), applied behind the next barrier.
     std::vector<CrossContribution> wake_corrections;
+    // Dormant grains with a listed partner this thread woke at the step's end (dem/dormant.hpp),
+    // no longer dormant from the next step on.
+    std::vector<std::int32_t> roused;
     std::vector<TouchingPair> touching;  // the force pass's screened pairs, one chunk
     ContactLanes lanes;                  // the same pairs in SIMD lanes
     ForceTally tally;
@@ -99,6 +102,15 @@ struct SleepSettings {
     bool enabled = false;
     double speed = 0;   // v_s [m/s]
     double load = 1.0;  // L: wake beyond L m g, sleep below L m g / 2 [-]
+};
+
+// Dormant grains (dem/dormant.hpp): marks that live only inside one advance() call.
+struct DormantGrains {
+    bool enabled = true;             // skip the dormant grains while sleeping is on
+    std::vector<std::uint8_t> flag;  // per grain, 1 where dormant; empty: no marks
+    std::int64_t horizon_step = 0;   // the cone cannot reach a marked grain through this step
+    std::int64_t marked = 0;         // grains marked dormant by the last marking
+    std::int64_t markings = 0;       // markings so far
 };
 
 struct System {
@@ -115,6 +127,7 @@ struct System {
     int sort_every_builds = 10;       // re-sort grains by cell every this many list builds
     double max_overlap_ratio = 0.05;  // delta / min(r_i, r_j) beyond this stops the run
     SleepSettings sleep;
+    DormantGrains dormant;
     StepObservables last;
 
     // Far-field freezing (dem/far_field.hpp), by grain id: the load the active neighbours put on

@@ -1,7 +1,8 @@
 // Sleeping grains (dem/sleep.hpp): the kept loads make a sleeping grain's net force the exact
 // one at any time, whatever woke and slept before; a sleeping bed stays where it is and skips
 // its pairs; a grain dropped onto it wakes it and lands as on an awake bed; and a team of
-// threads gives the bits of one step at a time, sleeping included.
+// threads gives the bits of one step at a time, sleeping included; skipping the dormant sleepers
+// changes no bit.
 #include "dem/sleep.hpp"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <cstdio>
 
 #include "dem/bed.hpp"
+#include "dem/dormant.hpp"
 #include "dem/forces.hpp"
 #include "dem_test_util.hpp"
 
@@ -155,6 +157,69 @@ TEST(Sleep, ManyStepsInOneTeamGiveTheBitsOfOneStepAtATime) {
     EXPECT_EQ(differ, 0u);
     EXPECT_EQ(whole.particles.sleep_state, stepped.particles.sleep_state);
     EXPECT_LT(asleep_count(whole), static_cast<std::int64_t>(whole.particles.size()));
+}
+
+// Dormant grains (dem/dormant.hpp): a cone pushed at 0.2 m/s into a sleeping bed, 100 steps
+// between sleep checks as in a push, once with the dormant grains skipped and once visiting
+// every grain. The skipped passes would only have rewritten the dormant grains' initial loads,
+// so every state array and every observable must agree bit for bit, on one thread and on two
+// (rousing across the blocks), through wakes, sleeps and list rebuilds.
+TEST(Sleep, SkippingTheDormantGrainsChangesNoBit) {
+    for (const int threads : {1, 2}) {
+        System base = settled_bed(threads);
+        put_everything_to_sleep(base);
+        base.sleep = {true, 1e-3, 1.0};
+        double top = 0;
+        for (const Vec3& x : base.particles.position) top = std::max(top, x.z);
+        Cone& c = base.cone;
+        c.active = true;
+        c.shape.half_angle = 30.0 * kPi / 180.0;
+        c.shape.radius = 6e-3;
+        c.axis_x = c.axis_y = 0.015;
+        c.tip_z = top + 1e-3;
+        c.velocity = {0, 0, -0.2};
+        System skipping = base, visiting = base;
+        visiting.dormant.enabled = false;
+        const std::int64_t n = static_cast<std::int64_t>(base.particles.size());
+        const std::int64_t builds0 = base.neighbors.builds;
+        std::int64_t most_marked = 0, fewest_asleep = n, differ = 0;
+        auto same = [](const Vec3& a, const Vec3& b) {
+            return a.x == b.x && a.y == b.y && a.z == b.z;
+        };
+        for (int check = 0; check < 12; ++check) {
+            for (System* s : {&skipping, &visiting}) {
+                advance(*s, 100);
+                fall_asleep(*s, 100 * s->dt);
+            }
+            most_marked = std::max(most_marked, skipping.dormant.marked);
+            fewest_asleep = std::min(fewest_asleep, asleep_count(skipping));
+            const Particles &a = skipping.particles, &b = visiting.particles;
+            for (std::size_t i = 0; i < a.size(); ++i)
+                differ += !same(a.position[i], b.position[i]) ||
+                          !same(a.velocity[i], b.velocity[i]) || !same(a.omega[i], b.omega[i]) ||
+                          !same(a.force[i], b.force[i]) || !same(a.torque[i], b.torque[i]) ||
+                          !same(a.kept_force[i], b.kept_force[i]) ||
+                          !same(a.kept_torque[i], b.kept_torque[i]);
+            differ += a.sleep_state != b.sleep_state;
+            differ += !same(skipping.last.cone_force, visiting.last.cone_force) ||
+                      !same(skipping.last.floor_force, visiting.last.floor_force) ||
+                      skipping.last.contact_count != visiting.last.contact_count ||
+                      skipping.last.max_overlap_ratio != visiting.last.max_overlap_ratio;
+        }
+        std::printf(
+            "%d thread(s): %lld of %lld grains dormant at most, %lld asleep at fewest, "
+            "%lld list builds, cone force %.4g N\n",
+            threads, static_cast<long long>(most_marked), static_cast<long long>(n),
+            static_cast<long long>(fewest_asleep),
+            static_cast<long long>(skipping.neighbors.builds - builds0),
+            skipping.last.cone_force.z);
+        EXPECT_EQ(differ, 0) << threads << " thread(s)";
+        EXPECT_GT(most_marked, n / 2);     // the skipping was real
+        EXPECT_LT(fewest_asleep, n - 50);  // the cone woke grains
+        EXPECT_GT(skipping.neighbors.builds, builds0 + 1);
+        EXPECT_GT(skipping.last.cone_force.z, 0);    // and was still pushing at the end
+        EXPECT_TRUE(skipping.dormant.flag.empty());  // no marks outside advance()
+    }
 }
 
 // The dropped grain's impact: on the sleeping bed and on the same bed awake. The struck grains

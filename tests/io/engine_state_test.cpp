@@ -72,6 +72,7 @@ struct SystemFields {
     int threads, sort_every_builds;   // run options
     double max_overlap_ratio;         // scene
     dem::SleepSettings sleep;         // scene
+    dem::DormantGrains dormant;       // inside advance() only (dem/dormant.hpp)
     dem::StepObservables last;        // see ObservablesFields
     Vec<Vec3> frozen_load;            // written
     Vec<std::uint8_t> frozen_rebase;  // written
