@@ -1,5 +1,5 @@
-// `conepen bench [--scaling]`: the engine's throughput on the reference scene
-// (study/bench.hpp).
+// `conepen bench [--scaling | --checkpoint DIR]`: the engine's throughput on the reference
+// scene, or on a saved push (study/bench.hpp).
 #include <CLI/CLI.hpp>
 #include <memory>
 
@@ -12,6 +12,7 @@ namespace conepen::app {
 void register_bench(CLI::App& cli, const GlobalOptions& g, CommandAction& action) {
     struct Args {
         std::string scene, cache;  // scene empty: data/scenes/bench_reference.toml
+        std::string checkpoint;
         int steps = 0;
         double skin = 0;
         bool scaling = false, phases = false;
@@ -34,6 +35,10 @@ void register_bench(CLI::App& cli, const GlobalOptions& g, CommandAction& action
                   "unless --threads");
     sub->add_flag("--phases", a->phases,
                   "also the wall time of each thread in each phase of the step");
+    sub->add_option("--checkpoint", a->checkpoint,
+                    "a push's checkpoint folder (RUN.h5.checkpoint): its next steps with the "
+                    "dormant sleeping grains skipped and visited in turn")
+        ->check(CLI::ExistingDirectory);
     sub->add_option("--sizes", a->sizes, "grain counts for --scaling")
         ->capture_default_str()
         ->check(CLI::Range(1.0, 1e8));
@@ -41,6 +46,7 @@ void register_bench(CLI::App& cli, const GlobalOptions& g, CommandAction& action
         action = [a, &g] {
             const std::string scene =
                 a->scene.empty() ? data_path("scenes/bench_reference.toml") : a->scene;
+            if (!a->checkpoint.empty()) return study::bench_checkpoint(a->checkpoint, a->steps, g);
             return a->scaling ? study::bench_scaling(scene, a->steps, a->sizes, a->cache, g)
                               : study::bench(scene, a->steps, a->skin, a->cache, a->phases, g);
         };

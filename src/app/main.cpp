@@ -2,12 +2,14 @@
 // A thin driver: register the subcommands, parse the command line, run the chosen one, and
 // map errors to exit codes (0 success, 2 bad input, 1 runtime failure, 130 stopped by
 // SIGINT/SIGTERM after saving a checkpoint).
+#include <malloc.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <limits>
 #include <memory>
 
 #include "app/commands.hpp"
@@ -41,6 +43,12 @@ int main(int argc, char** argv) {
         setenv("GOMP_SPINCOUNT", "2000", 1);
         execv("/proc/self/exe", argv);  // returns only on failure: then run as we are
     }
+    // Freed memory stays with the process for the next allocation. Each list build at 10^6
+    // grains allocates its arrays afresh (hundreds of MB, the contact histories most), and
+    // glibc hands blocks that large to the kernel and back: every page of them then faults and
+    // is zeroed again at every build.
+    mallopt(M_MMAP_MAX, 0);
+    mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
     CLI::App cli{"conepen: DEM studies of cone penetration into dry granular beds"};
     cli.set_version_flag("--version", std::string("conepen ") + kVersion + " (" + kGitCommit + ")");
     cli.require_subcommand(1);

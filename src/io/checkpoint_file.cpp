@@ -259,11 +259,16 @@ Checkpoint read_checkpoint_header(const std::string& dir) {
     return read_header(f.get(), path);
 }
 
-Checkpoint load_checkpoint(const std::string& dir, dem::System& s) {
+Checkpoint load_checkpoint_state(const std::string& dir, dem::System& s) {
     const std::string path = (fs::path(dir) / kStateName).string();
     h5::Handle f = open_checked(path);
     Checkpoint c = read_header(f.get(), path);
     read_state(h5::open_group(f.get(), "state").get(), s);
+    return c;
+}
+
+Checkpoint load_checkpoint(const std::string& dir, dem::System& s) {
+    Checkpoint c = load_checkpoint_state(dir, s);
     for (std::int64_t k = 0; k < c.frames; ++k)
         if (!fs::exists(frame_path(dir, k)))
             throw InputError({frame_path(dir, k), 0, ""}, "",

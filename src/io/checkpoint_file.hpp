@@ -72,6 +72,8 @@ void save_checkpoint(const std::string& dir, const Checkpoint& c, const dem::Sys
 Checkpoint read_checkpoint_header(const std::string& dir);
 // The whole checkpoint; `s` must come from system_for_scene of the same scene.
 Checkpoint load_checkpoint(const std::string& dir, dem::System& s);
+// The same without its frames, which need not be there (a copy of state.h5 alone, to bench).
+Checkpoint load_checkpoint_state(const std::string& dir, dem::System& s);
 
 void save_checkpoint_frame(const std::string& dir, std::int64_t index, const Frame& f);
 Frame load_checkpoint_frame(const std::string& dir, std::int64_t index);
