@@ -3,7 +3,7 @@
 data/reference/paper_push/results.json.
 
     /usr/bin/python3 data/reference/make_paper_push.py [--build build] [--work out/paper_push]
-        [--seed 1] [--width 300] [--height 80] [--tiles 4] [--modes awake,sleep]
+        [--seed 1] [--width 300] [--height 80] [--tiles 4] [--axis X,Y] [--modes awake,sleep]
         [--checkpoint-every 600] [--refresh]
 
 Type B exactly as Table 1 (1.7/2.0/2.3 mm at 1:2:1, E = 1 GPa, dt = 0.55 T_R = 4 us), the
@@ -15,11 +15,12 @@ bed cache); the others push into the same cached bed. Stores, per push, the wall
 bed's preparation and of the push (timed from the run's own progress lines), the push's
 particle-steps per second, the share of grains asleep, F_z in 1 mm bins of z_p, D_MALT, D_TS,
 the log-log slope and beta_meas; and the sleeping push's offsets from the awake one. Each push
-is written into the results as soon as it ends; a killed run resumes from its checkpoint when
-the command is given again (its push's wall time is then the run file's, which adds the
-sessions), and --refresh rebuilds the records of the finished pushes from their folders and
-logs (after a `conepen analyze` of their run files, say). The awake push takes about 100
-minutes on 2 cores; run it alone.
+is written into the results as soon as it ends. --axis X,Y (mm) pushes elsewhere in the same
+bed (its bed cache is the seed's): a second pair of pushes, for the scatter between pushes. A
+killed run resumes from its checkpoint when the command is given again (its push's wall time
+is then the run file's, which adds the sessions), and --refresh rebuilds the records of the
+finished pushes from their folders and logs (after a `conepen analyze` of their run files,
+say). The awake push takes about 100 minutes on 2 cores; run it alone.
 """
 
 import argparse
@@ -63,7 +64,7 @@ frames_per_run = 5
 window_frames = 4
 seed = {a.seed}
 sleep = {'true' if mode == 'sleep' else 'false'}
-"""
+""" + (f'axis = ["{a.axis[0]:g} mm", "{a.axis[1]:g} mm"]\n' if a.axis else "")
 
 
 def note_line(stamps, t, line):
@@ -177,6 +178,8 @@ def main():
     ap.add_argument("--width", type=float, default=300.0, help="box width, mm")
     ap.add_argument("--height", type=float, default=80.0, help="bed height, mm")
     ap.add_argument("--tiles", type=int, default=4)
+    ap.add_argument("--axis", default=None,
+                    help="the cone's axis x,y in mm (default: the box's centre)")
     ap.add_argument("--modes", default="awake,sleep")
     ap.add_argument("--grain-scale", type=float, default=1.0, help="a quick check: not 1")
     ap.add_argument("--cone-scale", type=float, default=1.0, help="a quick check: not 1")
@@ -185,18 +188,22 @@ def main():
     ap.add_argument("--refresh", action="store_true",
                     help="rebuild the records of finished pushes from their folders and logs")
     a = ap.parse_args()
+    a.axis = [float(v) for v in a.axis.split(",")] if a.axis else None
+    at = f"_axis{a.axis[0]:g}x{a.axis[1]:g}" if a.axis else ""
     conepen = pathlib.Path(a.build) / "conepen"
-    work = pathlib.Path(a.work) / f"s{a.seed}"
-    beds = work / "beds"
+    beds = pathlib.Path(a.work) / f"s{a.seed}" / "beds"
+    work = pathlib.Path(a.work) / f"s{a.seed}" / at[1:] if a.axis else beds.parent
     beds.mkdir(parents=True, exist_ok=True)
+    work.mkdir(parents=True, exist_ok=True)
     target = pathlib.Path(a.out)
     result = json.loads(target.read_text()) if target.exists() else {}
-    key = f"seed{a.seed}_{a.width:g}x{a.height:g}mm_tiles{a.tiles}"
+    key = f"seed{a.seed}_{a.width:g}x{a.height:g}mm_tiles{a.tiles}{at}"
     if a.grain_scale != 1.0 or a.cone_scale != 1.0:
         key += f"_grains{a.grain_scale:g}_cone{a.cone_scale:g}"
     entry = result.setdefault(key, {})
     entry["command"] = (f"/usr/bin/python3 data/reference/make_paper_push.py --seed {a.seed} "
                         f"--width {a.width:g} --height {a.height:g} --tiles {a.tiles}"
+                        + (f" --axis {a.axis[0]:g},{a.axis[1]:g}" if a.axis else "")
                         + ("" if a.grain_scale == 1.0 and a.cone_scale == 1.0 else
                            f" --grain-scale {a.grain_scale:g} --cone-scale {a.cone_scale:g}"))
     entry["machine"] = {"cpu": platform.processor() or platform.machine(),
@@ -225,7 +232,7 @@ def main():
                                   "study", study, "-o", out], work / f"{mode}.log")
         pushes[mode] = push_record(out, stamps)
         if a.grain_scale == 1.0 and a.cone_scale == 1.0:  # the paper's scale: kept whole
-            name = f"B_cone75_{a.width:g}x{a.height:g}mm_{mode}_s{a.seed}"
+            name = f"B_cone75_{a.width:g}x{a.height:g}mm_{mode}_s{a.seed}{at}"
             export_paper_scale.export(out / RUN, name, entry["command"] + f" --modes {mode}")
             pushes[mode]["paper_scale_folder"] = f"data/reference/paper_scale/{name}"
         if "awake" in pushes and "sleep" in pushes:

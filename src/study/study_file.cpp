@@ -91,6 +91,9 @@ StudySpec load_study(const std::string& path) {
     const auto sleep_speed = f.optional_quantity("sleep_speed", dim::speed, Range::left_open(0, 1));
     const auto sleep_load = f.optional_quantity("sleep_load", dim::none, Range::left_open(0, 10));
     const auto tiles = f.optional_quantity_array("tiles", dim::none, Range::closed(1, 64), 2, 2);
+    // The cone's axis in the box (a second push into the same bed elsewhere); the scene checks
+    // that it lies inside the box.
+    const auto axis = f.optional_quantity_array("axis", dim::length, Range::non_negative(), 2, 2);
     const auto force_every = f.integer_or("force_every", 1, 1000000, 25);
     const auto frames = f.integer_or("frames_per_run", 0, 1000, 3);
     const auto window_frames = f.integer_or("window_frames", 0, 1000, 0);
@@ -161,6 +164,7 @@ StudySpec load_study(const std::string& path) {
                 "\n[intruder]\nfrom = {}\nradius = {:.17g}\nspeed = {:.17g}\n"
                 "margin = {:.17g}\nshaft_height = {:.17g}\n",
                 toml_string(cfile), radius, speed, margin, shaft);
+            if (axis) s += fmt::format("axis = [{:.17g}, {:.17g}]\n", (*axis)[0], (*axis)[1]);
             s += fmt::format(
                 "\n[numerics]\ndt_rayleigh = {:.17g}\nforce_every = {}\nskin = {:.17g}\n"
                 "seed = {}\nmax_overlap = {:.17g}\nfreeze_beyond = {:.17g}\n"

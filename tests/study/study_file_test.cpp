@@ -13,6 +13,7 @@
 #include "core/data_path.hpp"
 #include "core/error.hpp"
 #include "core/scene.hpp"
+#include "study/bed_cache.hpp"
 
 namespace conepen::study {
 
@@ -119,6 +120,31 @@ TEST(StudyFile, ByMaterialEntriesThatCannotApplyAreErrors) {
         std::string(kHead) + "[fidelity.by_material.D]\nyoungs_modulus = \"-1 GPa\"\n", "neg");
     EXPECT_NE(negative.find("fidelity.by_material.D.youngs_modulus"), std::string::npos)
         << negative;
+}
+
+// The fidelity's `axis` moves the cone in the box and leaves the bed as it was: a second push
+// into the same cached bed. An axis outside the box is the scene's error, naming the key.
+TEST(StudyFile, AxisMovesTheConeAndKeepsTheBed) {
+    const StudySpec centre = load_text(kHead, "axis_centre");
+    const StudySpec moved =
+        load_text(std::string(kHead) + "axis = [\"10 mm\", \"20 mm\"]\n", "axis_moved");
+    ASSERT_EQ(moved.runs.size(), centre.runs.size());
+    for (std::size_t k = 0; k < moved.runs.size(); ++k) {
+        const Scene a = load_scene_string(centre.runs[k].scene_toml, "centre.toml");
+        const Scene b = load_scene_string(moved.runs[k].scene_toml, "moved.toml");
+        EXPECT_DOUBLE_EQ(a.cone_axis()[0], 0.5 * a.bed.width);
+        EXPECT_DOUBLE_EQ(b.cone_axis()[0], 0.010);
+        EXPECT_DOUBLE_EQ(b.cone_axis()[1], 0.020);
+        EXPECT_EQ(bed_cache_key(a, 1e-5), bed_cache_key(b, 1e-5)) << moved.runs[k].name;
+    }
+    const StudySpec outside =
+        load_text(std::string(kHead) + "axis = [\"70 mm\", \"20 mm\"]\n", "axis_outside");
+    try {
+        load_scene_string(outside.runs.front().scene_toml, "outside.toml");
+        ADD_FAILURE() << "an axis outside the 64 mm box was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("intruder.axis"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace
