@@ -49,6 +49,7 @@ json force_depth_json(const ForceDepthPlot& plot) {
         json entry = curve(c);
         entry["theta_deg"] = number(rad_to_deg(c.theta));
         entry["run"] = k < plot.runs.size() ? json(plot.runs[k]) : json();
+        if (k < plot.labels.size()) entry["label"] = plot.labels[k];
         entry["malt"] = model_of(plot.malt, c.theta);
         entry["modified"] = model_of(plot.modified, c.theta);
         curves.push_back(std::move(entry));

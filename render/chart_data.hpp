@@ -41,6 +41,7 @@ struct ForceDepthPlot {
     std::string title;                 // e.g. "Type B: phi = 25.0 deg (paper), ..."
     std::string material;              // "B", or empty
     std::vector<std::string> runs;     // one per DEM curve; may be empty
+    std::vector<std::string> labels;   // one per DEM curve, in place of its Θ; may be empty
     std::vector<ForceCurve> dem;       // one per cone
     std::vector<ForceCurve> malt;      // Eq. (1), one per cone; may be empty
     std::vector<ForceCurve> modified;  // Eq. (7), one per cone; may be empty

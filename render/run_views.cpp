@@ -130,19 +130,32 @@ RunForceDepth load_force_depth(const RunReader& run, std::optional<double> phi_f
     v.plot.k_phi = v.k_phi;
     v.plot.k_phi_label = v.k_phi_label;
     const Series s = run.series();
+    add_force_depth(v, s.tip_depth, s.force_z, shape, bed);
+    return v;
+}
+
+void add_force_depth(RunForceDepth& v, const std::vector<double>& depth,
+                     const std::vector<double>& force, const ConeGeometry& cone,
+                     const models::BedProperties& bed) {
+    if (depth.size() != force.size())
+        throw InputError({v.run_name, 0, "z_p, F_z"},
+                         fmt::format("{} against {}", depth.size(), force.size()),
+                         "arrays of different lengths");
+    Series s;
+    s.tip_depth = depth;
+    s.force_z = force;
     // The DEM curve from a quarter of the fit window's shallowest depth: above it lie the first
     // grain contacts, whose forces at depths of microns would stretch the log axis over decades
     // that show nothing of the penetration (the paper's Fig. 3 starts near one grain radius).
     const models::FitWindow window = models::select_fit_window(s.tip_depth, s.force_z);
-    render::ForceCurve dem{v.theta, {}, {}};
-    for (std::size_t k = 0; k < s.size(); ++k)
-        if (window.indices.empty() || s.tip_depth[k] >= kDemFromWindowStart * window.z_from) {
-            dem.depth.push_back(s.tip_depth[k]);
-            dem.force.push_back(s.force_z[k]);
+    render::ForceCurve dem{cone.half_angle, {}, {}};
+    for (std::size_t k = 0; k < depth.size(); ++k)
+        if (window.indices.empty() || depth[k] >= kDemFromWindowStart * window.z_from) {
+            dem.depth.push_back(depth[k]);
+            dem.force.push_back(force[k]);
         }
     v.plot.dem.push_back(std::move(dem));
-    add_model_curves(v, s, shape, bed);
-    return v;
+    add_model_curves(v, s, cone, bed);
 }
 
 std::vector<render::PlanePoint> field_zone_outline(const std::vector<double>& boundary_r,

@@ -29,6 +29,7 @@
 #include "chart_data.hpp"
 #include "io/frame.hpp"
 #include "io/run_analysis.hpp"
+#include "models/resistive_force.hpp"
 #include "section_geometry.hpp"
 
 namespace conepen {
@@ -52,6 +53,14 @@ struct RunForceDepth {
 // stands in where the scene gives no phi (an imported run analysed with one).
 RunForceDepth load_force_depth(const RunReader& run,
                                std::optional<double> phi_fallback = std::nullopt);
+
+// Adds to v.plot the DEM curve of F_z(z_p) (from a quarter of the fit window's shallowest
+// depth) and, when v.phi_paper is set, Eqs. 1 and 7 over the fit window with v.k_phi: what
+// load_force_depth draws of a run file's series, for depths and forces from elsewhere (the
+// stored paper-scale runs). InputError when the two lengths differ.
+void add_force_depth(RunForceDepth& v, const std::vector<double>& depth,
+                     const std::vector<double>& force, const ConeGeometry& cone,
+                     const models::BedProperties& bed);
 
 struct RunViews {
     std::string run_name;       // the scene's name, else the run file's folder

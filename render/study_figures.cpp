@@ -14,6 +14,7 @@
 #include <set>
 
 #include "chart_data.hpp"
+#include "core/cone_geometry.hpp"
 #include "core/path_inside.hpp"
 #include "core/units.hpp"
 #include "io/run_file.hpp"
@@ -124,6 +125,49 @@ render::ForceDepthPlot material_force_depth(const fs::path& dir, const json& all
         }
     }
     plot.title = type_label(material) + models;
+    return plot;
+}
+
+// Fig. 3 at the paper's own scale (study.json's paper_scale, data/reference/paper_scale/):
+// every stored push's F_z against z_p, with Eqs. 1 and 7 for its cone, grains and bed, as a
+// study run's force chart draws them. Labelled by Theta and the push's name after its box
+// ("awake_s1": awake grains, bed seed 1; "_axis..": a second position in the same bed).
+render::ForceDepthPlot paper_scale_force_depth(const json& ps) {
+    render::ForceDepthPlot plot;
+    plot.title = "At the paper's scale: Type B, the cones at their own size";
+    for (const json& r : ps.value("runs", json::array())) {
+        render::RunForceDepth v;
+        v.run_name = text_or(r, "name", "");
+        v.theta = deg_to_rad(number_or_nan(r, "theta_deg"));
+        const double phi = number_or_nan(r, "phi_paper_deg"), k = number_or_nan(r, "K_phi");
+        if (std::isfinite(phi) && std::isfinite(k)) {
+            v.phi_paper = deg_to_rad(phi);
+            v.k_phi = k;
+            v.k_phi_label = text_or(r, "K_phi_label", "");
+        }
+        const ConeGeometry cone{v.theta, number_or_nan(r, "R_m"), r.value("shaft_height_m", 0.0)};
+        models::BedProperties bed;
+        bed.grain_density = number_or_nan(r, "grain_density_kg_m3");
+        bed.packing_fraction = number_or_nan(r, "psi_bulk");
+        const json force = r.value("force", json::object());
+        render::add_force_depth(v, numbers_of(force, "tip_depth_m"), numbers_of(force, "force_z_N"),
+                                cone, bed);
+        const std::string name = v.run_name;
+        const auto box_end = name.find("mm_");
+        plot.labels.push_back(
+            fmt::format("\u0398 = {:.0f}\u00b0, {}", number_or_nan(r, "theta_deg"),
+                        box_end == std::string::npos ? name : name.substr(box_end + 3)));
+        plot.runs.push_back(name);
+        for (auto part : {&render::ForceDepthPlot::dem, &render::ForceDepthPlot::malt,
+                          &render::ForceDepthPlot::modified})
+            for (auto& c : v.plot.*part) (plot.*part).push_back(std::move(c));
+        if (v.phi_paper) {
+            plot.phi_paper = v.phi_paper;
+            plot.k_phi = v.k_phi;
+            plot.k_phi_label = v.k_phi_label;
+        }
+        plot.material = text_or(r, "material", plot.material);
+    }
     return plot;
 }
 
@@ -290,6 +334,15 @@ std::vector<std::string> render_study_figures(const json& index, const std::stri
         attempt("equivalence.json", [&] { return equivalence_plot(eq); });
     } else {
         skip("equivalence.json", "the study has no engine comparison");
+    }
+
+    // The runs at the paper's own scale (data/reference/paper_scale/index.json).
+    const json ps = index.value("paper_scale", json());
+    if (ps.is_object() && !ps.value("runs", json::array()).empty()) {
+        attempt("paper_scale.json",
+                [&] { return render::force_depth_json(paper_scale_force_depth(ps)); });
+    } else {
+        skip("paper_scale.json", "no run at the paper's scale is stored");
     }
     return failures;
 }

@@ -125,16 +125,21 @@ def _force_depth(fig, ax, data):
     base = material_colour(material)
     drawn = 0
     malt_drawn = modified_drawn = False
-    for c in sorted(curves, key=lambda c: c.get("theta_deg") or 0.0):
+    # Curves with labels of their own (several pushes of one cone) differ by colour, in order.
+    own = [c for c in curves if c.get("label")]
+    for k, c in enumerate(sorted(curves, key=lambda c: c.get("theta_deg") or 0.0)):
         theta = c.get("theta_deg")
         t = (theta - lo) / (hi - lo) if theta is not None and hi > lo else 1.0
         z, f = _finite_pairs(c["z_p"], c["F_z"], positive=True)
         if not z:
             continue
         label = f"DEM, \u0398 = {theta:.0f}\u00b0" if theta is not None else "DEM"
-        line, = ax.plot([1e3 * v for v in z], f, color=theta_shade(base, t), lw=1.4,
-                        label=label)
-        line.set_gid(f"series-dem-{slug(theta)}")
+        colour = theta_shade(base, t)
+        if c.get("label"):
+            label = c["label"]
+            colour = plt.cm.tab10(k % 10) if len(own) > 1 else colour
+        line, = ax.plot([1e3 * v for v in z], f, color=colour, lw=1.4, label=label)
+        line.set_gid(f"series-dem-{slug(c['label'] if c.get('label') else theta)}")
         drawn += 1
         for key, style in (("malt", dict(color=MALT_RED, ls="--", lw=1.0)),
                            ("modified", dict(color="black", ls="-", lw=0.9))):
@@ -147,7 +152,7 @@ def _force_depth(fig, ax, data):
             first = not (malt_drawn if key == "malt" else modified_drawn)
             name = "MALT, Eq. (1)" if key == "malt" else "modified model, Eq. (7)"
             line, = ax.plot([1e3 * v for v in mz], mf, label=name if first else "_", **style)
-            line.set_gid(f"series-{key}-{slug(theta)}")
+            line.set_gid(f"series-{key}-{slug(c['label'] if c.get('label') else theta)}")
             if key == "malt":
                 malt_drawn = True
             else:

@@ -115,7 +115,7 @@ def _check_paths(study_dir, study, study_file):
     for group in ("force_depth", "run_force_depth", "sections", "axisymmetric", "bed_view"):
         listed += [(pointer("figures", group, name), value)
                    for name, value in figures.get(group, {}).items()]
-    for key in ("speed_error", "equivalence"):
+    for key in ("speed_error", "equivalence", "paper_scale"):
         if study.get(key) is not None:
             listed.append((pointer(key, "figure"), study[key]["figure"]))
     for key, value in listed:
@@ -155,4 +155,8 @@ def resolve_figures(study_dir, study, study_file):
         "equivalence": None if study.get("equivalence") is None else resolve_chart(
             study_dir, study["equivalence"]["figure"], pointer("equivalence", "figure"),
             study_file, "equivalence"),
+        # The stored pushes at the paper's scale: a force chart like a material's.
+        "paper_scale": None if study.get("paper_scale") is None else resolve_chart(
+            study_dir, study["paper_scale"].get("figure"), pointer("paper_scale", "figure"),
+            study_file, "force_depth"),
     }

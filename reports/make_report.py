@@ -50,6 +50,7 @@ SECTIONS = [
     ("resistive-force", "Resistive force"),
     ("d-malt-and-d-ts", "D<sub>MALT</sub> and D<sub>TS</sub>"),
     ("stagnant-zone", "Stagnant zone"),
+    ("paper-scale", "At the paper\u2019s scale"),
     ("speed-against-error", "Speed against error"),
     ("engine-equivalence", "conepen against LIGGGHTS"),
     ("run-costs", "Run costs"),

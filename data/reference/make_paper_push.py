@@ -233,7 +233,9 @@ def main():
         pushes[mode] = push_record(out, stamps)
         if a.grain_scale == 1.0 and a.cone_scale == 1.0:  # the paper's scale: kept whole
             name = f"B_cone75_{a.width:g}x{a.height:g}mm_{mode}_s{a.seed}{at}"
-            export_paper_scale.export(out / RUN, name, entry["command"] + f" --modes {mode}")
+            export_paper_scale.export(
+                out / RUN, name, entry["command"] + f" --modes {mode}",
+                extra={k: pushes[mode][k] for k in ("push_wall_s", "push_steps")})
             pushes[mode]["paper_scale_folder"] = f"data/reference/paper_scale/{name}"
         if "awake" in pushes and "sleep" in pushes:
             entry["sleep_against_awake"] = compare(pushes["awake"], pushes["sleep"])

@@ -290,6 +290,8 @@ json study_index(const StudyIndexSource& s) {
     j["sz_ladder"] = reference_object("sz/results.json");
     j["equivalence"] = reference_object("equivalence/results.json");
     if (j["equivalence"].is_object()) j["equivalence"]["figure"] = nullptr;
+    j["paper_scale"] = reference_object("paper_scale/index.json");
+    if (j["paper_scale"].is_object()) j["paper_scale"]["figure"] = nullptr;
     return j;
 }
 
@@ -339,7 +341,7 @@ StudyIndexSource study_index_of_folder(const std::string& dir) {
 
 void attach_figures_on_disk(const std::string& dir, json& index) {
     index["figures"] = figures_on_disk(dir, index);
-    for (const char* key : {"speed_error", "equivalence"}) {
+    for (const char* key : {"speed_error", "equivalence", "paper_scale"}) {
         const std::string chart = std::string("figures/") + key + ".json";
         if (index.contains(key) && index[key].is_object())
             index[key]["figure"] =

@@ -35,6 +35,7 @@ SECTIONS = [
     ("resistive-force", "Resistive force"),
     ("d-malt-and-d-ts", "DMALT and DTS"),
     ("stagnant-zone", "Stagnant zone"),
+    ("paper-scale", "At the paper\u2019s scale"),
     ("speed-against-error", "Speed against error"),
     ("engine-equivalence", "conepen against LIGGGHTS"),
     ("run-costs", "Run costs"),
@@ -104,6 +105,22 @@ class HtmlReport(ReportFixture):
         self.assertEqual(self.sections["run-costs"].row("Run", "B-75")["Box [mm]"], "—")
         force = self.sections["resistive-force"].row("Run", "A-45")
         self.assertEqual(force["KDEM [–]"], "13.51")
+
+    def test_paper_scale_pushes_have_a_row_each(self):
+        # synthetic_study.paper_scale_entry: the awake push's D_MALT 3.338, its push 6218.3 s,
+        # beta by eps 63.75 (46.53 - 68.36); the sleeping push's eps fit found none.
+        section = self.sections["paper-scale"]
+        awake = section.row("Push", "B_cone75_300x80mm_awake_s1")
+        self.assertEqual((awake["DMALT [–]"], awake["Push [min]"], awake["Asleep [%]"]),
+                         ("3.34", "104", "0"))
+        zone = section.row("Push, zone", "B_cone75_300x80mm_awake_s1")
+        self.assertEqual(zone["β, ε = 0.1 [deg]"], "63.8 (46.5 – 68.4)")
+        self.assertEqual(zone["β, half jump [deg]"], "33.7 (30.5 – 36.8)")
+        self.assertEqual(section.row("Push", "B_cone75_300x80mm_sleep_s1")["Asleep [%]"], "63.8")
+        self.assertEqual(
+            section.row("Push, zone", "B_cone75_300x80mm_sleep_s1")["β, ε = 0.1 [deg]"],
+            "— (too few flank points)")
+        self.assertIn("export_paper_scale.py --index", section.text)
 
     def test_null_values_show_a_dash(self):
         self.assertEqual(self.sections["d-malt-and-d-ts"].row("Run", "B-75")["DTS [–]"], "—")

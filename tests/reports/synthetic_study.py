@@ -161,6 +161,7 @@ def study_document():
             "failed": {"D_jam": "unstable at step 100641: overlap of grain 16589 is 15 % of the "
                                 "smaller radius (limit 15 %)"}},
         "equivalence": equivalence_entry(),
+        "paper_scale": paper_scale_entry(),
     }
 
 
@@ -170,7 +171,7 @@ DRAWN = ["A-15/section.png", "A-45/section.png", "A-75/section.png", "B-15/secti
          "A-45/axisymmetric.png", "A-45/bed_view.png"]
 MISSING = ["figures/force_depth_B.json"]
 CHARTS = ["figures/force_depth_A.json", "figures/deviation.json", "figures/speed_error.json",
-          "figures/equivalence.json",
+          "figures/equivalence.json", "figures/paper_scale.json",
           "A-15/force_depth.json", "A-45/force_depth.json", "A-75/force_depth.json"]
 
 
@@ -191,6 +192,35 @@ def _force_depth_chart(title, material, runs, phi, k_phi):
     return {"chart": "force_depth", "title": title, "material": material, "phi_paper_deg": phi,
             "K_phi": k_phi, "K_phi_label": "calibration",
             "units": {"z_p": "m", "F_z": "N", "theta_deg": "deg"}, "curves": curves}
+
+
+def paper_scale_entry():
+    """data/reference/paper_scale/index.json as study.json copies it: one cone awake and with
+    sleeping grains; the sleeping push's eps fit found too few flank points."""
+    z, f = _cubic(75.0, 4.0e5 * math.tan(math.radians(75.0)) ** 2)
+
+    def run(name, asleep, wall, d_malt, eps_beta):
+        return {"name": name, "folder": f"data/reference/paper_scale/{name}",
+                "material": "B", "cone": "cone75", "theta_deg": 75.0, "R_m": 0.0429,
+                "shaft_height_m": 0.0, "r_over_d": 21.45, "box_width_m": 0.3,
+                "n_particles": 997648, "asleep_share": asleep, "grain_density_kg_m3": 2500.0,
+                "psi_bulk": 0.602, "phi_paper_deg": 25.0, "K_phi": 20.02,
+                "K_phi_label": "calibration", "f_theta": 5.858, "D_MALT": d_malt,
+                "D_MALT_se": 0.03, "D_TS": d_malt / 5.858, "loglog_slope": 2.48,
+                "loglog_slope_se": 0.01, "beta_pred_deg": 32.5, "zone_slip": 0.45,
+                "wall_s": wall + 800.0, "push_wall_s": wall, "push_steps": 66335,
+                "command": "make_paper_push.py",
+                "beta": {"eps_0.1": eps_beta,
+                         "half_jump": {"deg": 33.67, "ci_deg": [30.5, 36.8], "status": "ok"},
+                         "shear_ridge": {"deg": 56.39, "ci_deg": [49.5, 61.1], "status": "ok"}},
+                "force": {"tip_depth_m": z, "force_z_N": f}}
+
+    return {"command": "export_paper_scale.py --index", "units": {"R_m": "m"},
+            "figure": "figures/paper_scale.json",
+            "runs": [run("B_cone75_300x80mm_awake_s1", 0.0, 6218.3, 3.338,
+                         {"deg": 63.75, "ci_deg": [46.53, 68.36], "status": "ok"}),
+                     run("B_cone75_300x80mm_sleep_s1", 0.638, 3857.9, 3.353,
+                         {"deg": None, "ci_deg": None, "status": "too few flank points"})]}
 
 
 def equivalence_entry():
@@ -242,6 +272,13 @@ def chart_documents(document):
         out["figures/equivalence.json"] = {
             "chart": "equivalence", "title": "F_z by depth bin (bar: 1 SE)",
             "units": {"z_p": "m", "mean": "N", "se": "N"}, "z_p": z, "panels": panels}
+    ps = document.get("paper_scale")
+    if ps is not None:
+        chart = _force_depth_chart("At the paper's scale", "B",
+                                   [(r["name"], r["theta_deg"]) for r in ps["runs"]], 25.0, 20.02)
+        for curve, r in zip(chart["curves"], ps["runs"]):
+            curve["label"] = f"\u0398 = 75\u00b0, {r['name'].split('mm_')[1]}"
+        out["figures/paper_scale.json"] = chart
     speed = document["speed_error"]
     if speed is None:
         return out
