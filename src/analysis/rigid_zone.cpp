@@ -62,7 +62,7 @@ void fit_boundary(RigidZone& zone, const PlacedCone& cone, const BetaFitOptions&
     zone.beta = fit_flank_angle(flank.r, flank.z, fit);
     const BetaFit& b = zone.beta;
     const double theta = cone.shape.half_angle;
-    zone.zone = b.status == BetaFitStatus::ok && b.ci_hi < theta &&
+    zone.zone = b.status == BetaFitStatus::ok && b.ci_lo > 0.0 && b.ci_hi < theta &&
                 (b.z_hi - b.z_lo) * (std::tan(theta) - std::tan(b.beta)) >= min_opening;
 }
 

@@ -26,10 +26,11 @@
 // Both fields are coarse-grained first (coarse_graining.hpp, width coarse_graining). beta is
 // fitted to the boundary points as for the grain SZ (beta_fit.hpp: flank selection, weighted
 // orthogonal fit, block bootstrap). A zone needs a flank that leaves the face: `zone` is true
-// when the fit succeeded, its interval lies below Theta and, over the flank's height H, the
-// fitted line opens away from the face by H (tan Theta - tan beta) >= min_opening. A layer
-// sheared along the face gives beta = Theta (a boundary parallel to the face), and a band that
-// never leaves the face no flank points at all.
+// when the fit succeeded, its interval lies inside (0, Theta) and, over the flank's height H,
+// the fitted line opens away from the face by H (tan Theta - tan beta) >= min_opening. A layer
+// sheared along the face gives beta = Theta (a boundary parallel to the face), a band that
+// never leaves the face no flank points at all, and a trace that runs outward below the rim
+// (beta <= 0: the boundary widens downward, which bounds no wedge) is no zone either.
 #pragma once
 
 #include <vector>

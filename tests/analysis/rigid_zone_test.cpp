@@ -201,6 +201,26 @@ TEST(RigidZone, LayerShearedAlongASharpConesFaceIsNoZone) {
     EXPECT_NE(z.half_jump.status, RigidZoneStatus::no_jump);  // it looked, and found none
 }
 
+// A boundary that widens downward from the rim (beta = -15 deg: the shape a ridge trace takes
+// when it runs off outward) opens away from the face and has a tight interval below Theta, and
+// still bounds no wedge ahead of the cone: both definitions fit it and neither calls it a zone.
+TEST(RigidZone, BoundaryWideningBelowTheRimIsNoZone) {
+    Wedge w;
+    w.beta = deg_to_rad(-15.0);
+    const Field f = make_field(w);
+    const RigidZones z =
+        find_rigid_zones(f.v_r, f.v_z, f.grid, f.cone, f.cone.shape.height(), options());
+    for (const RigidZone* r : {&z.half_jump, &z.shear_ridge}) {
+        if (r->beta.status == BetaFitStatus::ok)
+            std::printf("%s: beta = %.3f deg, CI [%.3f, %.3f]\n", to_string(r->method),
+                        rad_to_deg(r->beta.beta), rad_to_deg(r->beta.ci_lo),
+                        rad_to_deg(r->beta.ci_hi));
+        EXPECT_FALSE(r->zone) << to_string(r->method);
+    }
+    ASSERT_EQ(z.half_jump.beta.status, BetaFitStatus::ok);
+    EXPECT_LT(z.half_jump.beta.ci_hi, 0.0);  // the fit itself sees the outward boundary
+}
+
 TEST(RigidZone, EmptyOrStillFieldsGiveStatusesNotZones) {
     const Field f = make_field(Wedge{});
     const std::vector<double> empty(f.grid.cells(), kNaN);
