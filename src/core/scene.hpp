@@ -151,7 +151,8 @@ struct NumericsSpec {
     // Release a frozen grain once its neighbours' load on it changed by more than this many
     // times its weight; 0: the zone stays as it was frozen.
     double freeze_release = 0.0;
-    // Sleeping grains during the push (dem/sleep.hpp): grains that drift by less than
+    // Sleeping grains during the push and a sandpile's pour (dem/sleep.hpp, dem/sandpile.hpp;
+    // not while a bed is prepared): grains that drift by less than
     // sleep_speed [m/s] under a net load below sleep_load / 2 times their weight fall asleep,
     // and wake beyond sleep_load times their weight. Off by default.
     bool sleep = false;

@@ -12,6 +12,7 @@
 #include "core/time_step.hpp"
 #include "dem/integrator.hpp"
 #include "dem/scene_setup.hpp"
+#include "dem/sleep.hpp"
 
 namespace conepen::dem {
 
@@ -130,6 +131,9 @@ SandpileSpec sandpile_spec_for_scene(const Scene& sc, int threads) {
     spec.skin = sc.numerics.skin;
     spec.seed = sc.numerics.seed;
     spec.threads = threads;
+    spec.sleep = sc.numerics.sleep;
+    spec.sleep_speed = sc.numerics.sleep_speed;
+    spec.sleep_load = sc.numerics.sleep_load;
     return spec;
 }
 
@@ -173,6 +177,7 @@ System sandpile_system(const SandpileSpec& spec) {
     const double r_min = 0.5 * *std::min_element(d.begin(), d.end());
     s.dt = spec.dt_rayleigh * rayleigh_time(m, r_min);
     s.threads = spec.threads;
+    s.sleep = {spec.sleep, spec.sleep_speed, spec.sleep_load};
 
     // The rough base: a square lattice of spacing d_max, sizes drawn from the mix.
     const double d_max = d_max_of(spec);
@@ -190,6 +195,7 @@ System sandpile_system(const SandpileSpec& spec) {
                           conepen::mean_grain_volume(spec.material, spec.grain_scale) / 0.5;
     s.box.z_max = 4 * std::cbrt(3 * volume * std::pow(std::tan(1.4), 2) / kPi) + 20 * d_max;
     prepare_neighbors(s, spec.skin * spec.mean_diameter());
+    ensure_sleep_arrays(s);  // grains added later extend them (Particles::add)
     return s;
 }
 
@@ -280,10 +286,18 @@ SandpileReport pour_sandpile(System& s, const SandpileSpec& spec, const Sandpile
     auto ke_per_poured = [&] {
         return kinetic_energy(s) / static_cast<double>(std::max<std::int64_t>(1, poured()));
     };
+    // The grains the steps move: the poured ones, less those asleep (counted at each check).
+    std::int64_t asleep = s.sleep.enabled ? asleep_count(s) : 0;
     auto run_steps = [&](std::int64_t n) {
         advance(s, n);  // one parallel region for the n steps
         rep.steps += n;
-        rep.moving_particle_steps += n * poured();
+        rep.moving_particle_steps += n * (poured() - asleep);
+        if (s.sleep.enabled) {
+            asleep = fall_asleep(s, static_cast<double>(n) * s.dt);
+            ++rep.sleep_checks;
+            rep.asleep_share_sum += static_cast<double>(asleep) /
+                                    static_cast<double>(std::max<std::int64_t>(1, poured()));
+        }
     };
     const auto insert_every = pr.insert_every;
     const auto report_every = std::max<std::int64_t>(1, std::llround(0.05 / s.dt));

@@ -14,6 +14,10 @@
 //      lands with about the same speed (a funnel lifted with the pile).
 //   3. After the last grain is in, the pile relaxes until the mean kinetic energy of the poured
 //      grains falls below `kinetic_energy_per_grain` (or `max_settle_time` elapses).
+// With `sleep` (the scene's numerics.sleep) the grains that have come to rest in the pile fall
+// asleep (dem/sleep.hpp) after every insertion interval and wake when a landing or flowing
+// grain loads them: a large pile then costs about its flowing surface layer per step, not all
+// its grains. Its effect on phi is measured against the same pours awake.
 // phi is then fitted to the final surface by analysis/repose_fit.hpp.
 //
 // Scale: with E fixed and every length scaled, phi depends on grain_scale only through the
@@ -46,6 +50,9 @@ struct SandpileSpec {
     double skin = 0.25;                      // Verlet skin as a fraction of the mean diameter [-]
     std::uint64_t seed = 1;
     int threads = 1;
+    bool sleep = false;         // grains at rest fall asleep (dem/sleep.hpp) [-]
+    double sleep_speed = 5e-4;  // v_s of dem/sleep.hpp [m/s]
+    double sleep_load = 1.0;    // L of dem/sleep.hpp [-]
 
     std::vector<double> scaled_diameters() const;  // [m]
     double mean_diameter() const;                  // number mean of the scaled diameters [m]
@@ -82,6 +89,11 @@ struct SandpileReport {
     double base_z = 0;                  // mean top of the base grains [m]
     double centre_x = 0, centre_y = 0;  // the inlet axis [m]
     double max_toe_radius = 0;          // largest horizontal distance of a poured grain [m]
+    // With sleeping grains: the sleep checks made and the sum over them of the share of the
+    // poured grains asleep (the mean share is their ratio; 0 checks: sleeping off).
+    std::int64_t sleep_checks = 0;
+    double asleep_share_sum = 0;
+    double asleep_share() const { return sleep_checks ? asleep_share_sum / sleep_checks : 0.0; }
 };
 
 // The system before pouring: box, materials, dt, the rough base (ids 0 .. base - 1).

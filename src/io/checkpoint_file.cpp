@@ -148,6 +148,8 @@ void write_sandpile_state(hid_t g, const dem::SandpileState& st) {
     h5::write_attr(g, "centre_x", r.centre_x);
     h5::write_attr(g, "centre_y", r.centre_y);
     h5::write_attr(g, "max_toe_radius", r.max_toe_radius);
+    h5::write_attr(g, "sleep_checks", r.sleep_checks);
+    h5::write_attr(g, "asleep_share_sum", r.asleep_share_sum);
 }
 dem::SandpileState read_sandpile_state(hid_t g) {
     dem::SandpileState st;
@@ -170,6 +172,8 @@ dem::SandpileState read_sandpile_state(hid_t g) {
     r.centre_x = h5::read_attr_double(g, "centre_x");
     r.centre_y = h5::read_attr_double(g, "centre_y");
     r.max_toe_radius = h5::read_attr_double(g, "max_toe_radius");
+    r.sleep_checks = h5::read_attr_int(g, "sleep_checks");
+    r.asleep_share_sum = h5::read_attr_double(g, "asleep_share_sum");
     return st;
 }
 

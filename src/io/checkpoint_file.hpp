@@ -39,7 +39,8 @@ namespace conepen {
 // 6: the bed group keeps the source_* of a given bed (scene key bed.grains).
 // 7: the push state keeps the sleep checks and the sum of the shares asleep (dem/sleep.hpp);
 //    the engine state, the sleeping grains' arrays.
-inline constexpr int kCheckpointFormatVersion = 7;
+// 8: the sandpile state keeps its sleep checks and the sum of the shares asleep too.
+inline constexpr int kCheckpointFormatVersion = 8;
 
 // Everything of a run in progress but the System (which travels beside it).
 struct Checkpoint {

@@ -45,6 +45,7 @@ nlohmann::json sandpile_summary(const std::string& run_path, const std::string& 
                                       : grains * steps;
     j["particle_steps_per_s"] = p.wall_s > 0 ? particle_steps / p.wall_s : 0.0;
     j["settled"] = r.scalar("bed", "settled") != 0.0;
+    j["asleep_share"] = r.has_scalar("bed", "asleep_share") ? r.scalar("bed", "asleep_share") : 0.0;
     return j;
 }
 

@@ -59,7 +59,9 @@ ScalarTable pile_scalars(const dem::SandpileReport& r, double mean_diameter) {
         {"kinetic_energy_per_grain", {r.kinetic_energy_per_grain, "J"}},
         {"settled", count_entry(r.settled ? 1 : 0)},
         {"moving_particle_steps", count_entry(static_cast<std::int64_t>(r.moving_particle_steps))},
-        {"max_toe_radius", {r.max_toe_radius, "m"}}};
+        {"max_toe_radius", {r.max_toe_radius, "m"}},
+        // Mean share of the poured grains asleep over the sleep checks (0: sleeping off).
+        {"asleep_share", {r.asleep_share(), "1"}}};
 }
 
 SandpileRecord fit_sandpile(const dem::System& s, const dem::SandpileReport& report,

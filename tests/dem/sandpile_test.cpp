@@ -44,8 +44,9 @@ struct PileOutcome {
 // 500 grains 2.5 x the paper's size, poured at the default 8 grains per sqrt(d/g) (faster
 // pours leave flatter, still-flowing piles: at 40, 1000-grain piles came out 6 deg (A) and
 // 21 deg (C) against 16 and 28 deg at 8).
-PileOutcome pour(const std::string& type) {
+PileOutcome pour(const std::string& type, bool sleep = false) {
     SandpileSpec spec = sandpile_spec_for(material(type), 2.5, 500);
+    spec.sleep = sleep;
     System s = sandpile_system(spec);
     const std::vector<Vec3> base_home = s.particles.position;  // ids 0..base-1, unsorted yet
     const auto t0 = std::chrono::steady_clock::now();
@@ -72,12 +73,14 @@ PileOutcome pour(const std::string& type) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf(
-        "Type %s: %lld base + %lld poured grains, %lld steps, pour %.2f s + settle %.2f s "
-        "simulated, %.1f s wall; H = %.2f d, phi_cone = %.1f deg\n",
-        type.c_str(), static_cast<long long>(out.report.base_grains),
+        "Type %s%s: %lld base + %lld poured grains, %lld steps, pour %.2f s + settle %.2f s "
+        "simulated, %.1f s wall; H = %.2f d, phi_cone = %.1f deg; %.3g moving particle-steps, "
+        "%.1f %% asleep (mean over %lld checks)\n",
+        type.c_str(), sleep ? " (sleeping)" : "", static_cast<long long>(out.report.base_grains),
         static_cast<long long>(out.report.poured), static_cast<long long>(out.report.steps),
         out.report.pour_time, out.report.settle_time, wall, out.height / out.mean_diameter,
-        out.phi_cone / kDeg);
+        out.phi_cone / kDeg, static_cast<double>(out.report.moving_particle_steps),
+        100 * out.report.asleep_share(), static_cast<long long>(out.report.sleep_checks));
     return out;
 }
 
@@ -104,6 +107,26 @@ TEST(Sandpile, SlowTypeCPilesFarSteeperThanTypeA) {
     EXPECT_LT(a.height, 2.5 * a.mean_diameter);
     EXPECT_GT(c.phi_cone - a.phi_cone, 10 * kDeg);
     EXPECT_GT(c.height, 1.5 * a.height);
+}
+
+// The same Type C pour with the grains at rest asleep (dem/sleep.hpp): every grain poured, the
+// pile at rest, the base untouched, and its steepness that of the awake pour within the band
+// of the test above (pour-to-pour scatter about 2 deg, a band of 4: the sleeping pour is
+// another realisation of the same chaotic pour, not a copy), while the grains asleep leave
+// fewer grains to move per step (measured, seed 1: 16 % asleep over the pour's checks, 0.71
+// of the awake pour's moving particle-steps, phi_cone 23.1 against 20.7 deg; at 500 grains most
+// of the pile is still flowing while it is poured).
+TEST(Sandpile, SleepingGrainsPileAsSteepWithFewerGrainsMoved) {
+    const PileOutcome awake = pour("C");
+    const PileOutcome asleep = pour("C", true);
+    EXPECT_EQ(asleep.report.poured, 500);
+    EXPECT_TRUE(asleep.report.settled);
+    EXPECT_EQ(asleep.max_base_shift, 0.0);
+    EXPECT_GT(asleep.report.sleep_checks, 0);
+    EXPECT_EQ(awake.report.sleep_checks, 0);
+    EXPECT_GT(asleep.report.asleep_share(), 0.08);
+    EXPECT_LT(asleep.report.moving_particle_steps, awake.report.moving_particle_steps);
+    EXPECT_NEAR(asleep.phi_cone / kDeg, awake.phi_cone / kDeg, 4.0);
 }
 
 struct Stopped {};  // thrown by the chunk hook to stop a pour

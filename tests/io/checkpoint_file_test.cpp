@@ -53,6 +53,8 @@ struct SandpileReportFields {
     double dt, pour_time, settle_time, kinetic_energy_per_grain;
     bool settled;
     double base_z, centre_x, centre_y, max_toe_radius;
+    std::int64_t sleep_checks;
+    double asleep_share_sum;
 };
 struct SandpileStateFields {
     bool settling;
@@ -124,8 +126,8 @@ Checkpoint distinctive_checkpoint() {
     sp.settle_start = next();
     sp.inlet_z = next();
     sp.inlet_rng = "5489 1 2 3";
-    sp.report = {count(), count(), count(), count(), next(), next(), next(),
-                 next(),  true,    next(),  next(),  next(), next()};
+    sp.report = {count(), count(), count(), count(), next(), next(),  next(), next(),
+                 true,    next(),  next(),  next(),  next(), count(), next()};
     c.bed = {count(), next(), next(), next(), next(), next(), settle(), settle(), std::nullopt};
     c.bed.source = GrainsSource{"beds/given.txt", "liggghts-dump", count(), "lookup3:0badf00d",
                                 count(),          false,           true};
@@ -186,6 +188,8 @@ TEST(CheckpointFile, EveryFieldOfTheCheckpointRoundTrips) {
     EXPECT_EQ(p.report.centre_x, q.report.centre_x);
     EXPECT_EQ(p.report.centre_y, q.report.centre_y);
     EXPECT_EQ(p.report.max_toe_radius, q.report.max_toe_radius);
+    EXPECT_EQ(p.report.sleep_checks, q.report.sleep_checks);
+    EXPECT_EQ(p.report.asleep_share_sum, q.report.asleep_share_sum);
     EXPECT_EQ(a.bed.grains, b.bed.grains);
     EXPECT_EQ(a.bed.mean_diameter, b.bed.mean_diameter);
     EXPECT_EQ(a.bed.surface_z, b.bed.surface_z);
