@@ -156,4 +156,26 @@ json equivalence_json(const EquivalencePlot& plot) {
             {"panels", panels}};
 }
 
+json intervals_json(const IntervalPlot& plot) {
+    json series = json::array();
+    for (const IntervalSeries& e : plot.series) {
+        const std::size_t n = e.x.size();
+        if (e.y.size() != n || e.lo.size() != n || e.hi.size() != n)
+            throw InputError({"", 0, "intervals"}, e.label, "x, y, lo and hi differ in length",
+                             fmt::format("{} values each", n));
+        series.push_back({{"label", e.label},
+                          {"x", numbers(e.x)},
+                          {"y", numbers(e.y)},
+                          {"lo", numbers(e.lo)},
+                          {"hi", numbers(e.hi)}});
+    }
+    json references = json::array();
+    for (const ReferenceLine& r : plot.references)
+        references.push_back({{"label", r.label}, {"y", number(r.y)}});
+    return {{"chart", "intervals"},    {"title", plot.title},
+            {"x_title", plot.x_title}, {"y_title", plot.y_title},
+            {"log_x", plot.log_x},     {"units", {{"x", plot.x_unit}, {"y", plot.y_unit}}},
+            {"series", series},        {"references", references}};
+}
+
 }  // namespace conepen::render

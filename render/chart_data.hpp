@@ -18,6 +18,11 @@
 //   equivalence           {"chart": "equivalence", "title", "z_p": [m] (bin centres),
 //                          "panels": [{"title", "series": [{"label", "engine", "mean": [N],
 //                          "se": [N]}], "bias", "bias_se"}]}
+//   intervals             {"chart": "intervals", "title", "x_title", "y_title", "log_x",
+//                          "series": [{"label", "x": [], "y": [], "lo": [], "hi": []}],
+//                          "references": [{"label", "y"}]}: points with their intervals
+//                          (beta against R/d, phi against the pile size), horizontal lines
+//                          for what they are measured against; units {"x", "y"}
 // Values that are not finite are written as null. Every file has "units" naming the unit of
 // each array key.
 #pragma once
@@ -124,6 +129,23 @@ struct EquivalencePlot {
     std::vector<EquivalencePanel> panels;
 };
 
+// Points with an interval [lo, hi] each (NaN: no interval, the point alone).
+struct IntervalSeries {
+    std::string label;
+    std::vector<double> x, y, lo, hi;
+};
+struct ReferenceLine {
+    std::string label;
+    double y = 0.0;
+};
+struct IntervalPlot {
+    std::string title, x_title, y_title;
+    std::string x_unit = "1", y_unit = "1";
+    bool log_x = false;
+    std::vector<IntervalSeries> series;
+    std::vector<ReferenceLine> references;
+};
+
 // The JSON documents described above. Throw InputError when a DEM curve's or a series' arrays
 // differ in length.
 nlohmann::json force_depth_json(const ForceDepthPlot& plot);
@@ -131,6 +153,7 @@ nlohmann::json deviation_json(const DeviationPlot& plot);
 nlohmann::json sandpile_json(const SandpilePlot& plot);
 nlohmann::json speed_error_json(const SpeedErrorPlot& plot);
 nlohmann::json equivalence_json(const EquivalencePlot& plot);
+nlohmann::json intervals_json(const IntervalPlot& plot);
 
 // Writes `chart` to `file` (through a temporary name, so a reader never sees half a file).
 void write_chart_json(const nlohmann::json& chart, const std::filesystem::path& file);

@@ -29,6 +29,7 @@
 #include "core/path_inside.hpp"
 #include "core/units.hpp"
 #include "run_views.hpp"
+#include "section_layout.hpp"
 #include "section_render.hpp"
 #include "study/run_summary.hpp"
 #include "study/study_json.hpp"
@@ -39,35 +40,6 @@ namespace conepen::render {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A scale bar of 1, 2 or 5 x 10^k m, the one nearest half the cone radius on a log scale.
-double scale_bar_length(double radius) {
-    const double target = 0.5 * radius;  // [m]
-    const double decade = std::pow(10.0, std::floor(std::log10(target)));
-    double best = decade;
-    for (double m : {1.0, 2.0, 5.0, 10.0})
-        if (std::abs(std::log(m * decade / target)) < std::abs(std::log(best / target)))
-            best = m * decade;
-    return best;
-}
-
-// The section figures (render/planar_figure.cpp) fill a data area of 82 % x 88 % of the image
-// with the view at 1:1 aspect; its top-left corner holds the legend (up to four rows of 1.6
-// fonts of 3 % of the height, with padding: about 24 % of the image height), its bottom-left
-// corner the scale bar and its label (about 11 %).
-// Widening the view by those heights in metres keeps both clear of the data, whichever of width
-// and height limits the scale.
-PlaneWindow with_key_margins(PlaneWindow v, int width, int height) {
-    constexpr double kLegend = 0.24, kScaleBar = 0.11;                       // [image height]
-    constexpr double kAreaWidth = 0.82, kAreaHeight = 0.88;                  // [image size]
-    const double top_px = kLegend * height, bottom_px = kScaleBar * height;  // [px]
-    const double span_x = v.x_max - v.x_min, span_z = v.z_max - v.z_min;     // [m]
-    const double px_per_m =
-        std::min(kAreaWidth * width / span_x, (kAreaHeight * height - top_px - bottom_px) / span_z);
-    v.z_max += top_px / px_per_m;
-    v.z_min -= bottom_px / px_per_m;
-    return v;
-}
 
 // The section's view: +-3R about the axis (no wider than the slab's grains, no narrower than
 // 1.5 R), from 3R below the tip or the lowest grain up to the highest grain or the cone base,
@@ -87,7 +59,7 @@ PlaneWindow section_view(const RunViews& v, int width, int height) {
     const double half = std::clamp(extent, 1.5 * cone.shape.radius, view.x_max);  // [m]
     view.x_min = -half;
     view.x_max = half;
-    return with_key_margins(view, width, height);
+    return with_key_margins(view, width, height, legend_rows(v.overlays));
 }
 
 // Renders the three images and the chart data of one run into `out`; returns the failures (image:
@@ -128,8 +100,8 @@ std::vector<std::string> render_run(const std::string& run_path, const fs::path&
                                     v.analysis->frames, at);
             fig.scale_bar = scale_bar_length(cone.shape.radius);
             const double r_max = f.r0 + f.nr * f.dr;  // [m]
-            fig.view =
-                with_key_margins({-r_max, r_max, f.z0, f.z0 + f.nz * f.dz}, fig.width, fig.height);
+            fig.view = with_key_margins({-r_max, r_max, f.z0, f.z0 + f.nz * f.dz}, fig.width,
+                                        fig.height, legend_rows(v.overlays));
             return render::render_axisymmetric_map(f, v.overlays, fig, png).image.seconds;
         });
     } else if (!g.quiet) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 #include "core/units.hpp"
@@ -12,6 +13,16 @@ namespace conepen::render {
 std::array<PlanePoint, 3> cone_triangle(const PlacedCone& cone) {
     const double R = cone.shape.radius, base_z = cone.tip_z + cone.shape.height();
     return {PlanePoint{0.0, cone.tip_z}, PlanePoint{R, base_z}, PlanePoint{-R, base_z}};
+}
+
+int legend_rows(const SectionOverlays& o) {
+    int rows = 1;  // the cone
+    rows += std::isfinite(o.surface_z);
+    rows += o.measured_sz.size() >= 2;
+    for (std::size_t k = 0; k < o.field_zones.size() && k < 2; ++k)
+        rows += o.field_zones[k].line.size() >= 2;
+    rows += std::isfinite(o.beta);  // the predicted SZ, or the note that none is predicted
+    return rows;
 }
 
 std::vector<PlanePoint> predicted_sz_outline(bool expected, double base_radius, double base_z,

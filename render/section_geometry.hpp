@@ -39,6 +39,10 @@ struct SectionOverlays {
     std::vector<FieldZoneOverlay> field_zones;  // at most two: half jump, shear ridge
 };
 
+// The rows of the legend that PlanarFigure::add_overlays writes for `o`: the cone, the free
+// surface, the measured SZ, up to two field zones and the predicted SZ, where each is drawn.
+int legend_rows(const SectionOverlays& o);
+
 // Closed polygon tip -> right rim -> left rim (three points) of the cone in the section.
 std::array<PlanePoint, 3> cone_triangle(const PlacedCone& cone);
 

@@ -15,9 +15,11 @@
 
 #include "chart_data.hpp"
 #include "core/cone_geometry.hpp"
+#include "core/error.hpp"
 #include "core/path_inside.hpp"
 #include "core/units.hpp"
 #include "io/run_file.hpp"
+#include "paper_scale_maps.hpp"
 #include "run_views.hpp"
 #include "study/sandpile_summary.hpp"
 #include "study/study_json.hpp"
@@ -128,6 +130,12 @@ render::ForceDepthPlot material_force_depth(const fs::path& dir, const json& all
     return plot;
 }
 
+// A push of the cone at its own size (cone_scale 1, or absent: before the key existed).
+bool at_own_size(const json& run) {
+    const auto it = run.find("cone_scale");
+    return it == run.end() || !it->is_number() || std::abs(it->get<double>() - 1.0) < 1e-9;
+}
+
 // Fig. 3 at the paper's own scale (study.json's paper_scale, data/reference/paper_scale/):
 // every stored push's F_z against z_p, with Eqs. 1 and 7 for its cone, grains and bed, as a
 // study run's force chart draws them. Labelled by Theta and the push's name after its box
@@ -136,6 +144,7 @@ render::ForceDepthPlot paper_scale_force_depth(const json& ps) {
     render::ForceDepthPlot plot;
     plot.title = "At the paper's scale: Type B, the cones at their own size";
     for (const json& r : ps.value("runs", json::array())) {
+        if (!at_own_size(r)) continue;  // the beta(R/d) series has its own chart
         render::RunForceDepth v;
         v.run_name = text_or(r, "name", "");
         v.theta = deg_to_rad(number_or_nan(r, "theta_deg"));
@@ -168,6 +177,60 @@ render::ForceDepthPlot paper_scale_force_depth(const json& ps) {
         }
         plot.material = text_or(r, "material", plot.material);
     }
+    return plot;
+}
+
+// beta_meas against R/d of the stored pushes (Table 1's grains, cones at and below their own
+// size): one series per cone and zone definition, with the 95 % intervals, against beta_pred.
+// A fit that bounds no zone (beta_of_definition's zone false) is left out, and counted in its
+// series' label.
+render::IntervalPlot paper_scale_beta(const json& ps) {
+    render::IntervalPlot plot;
+    plot.title = "beta_meas against R/d, Type B (Table 1's grains)";
+    plot.x_title = "R / d, cone radius in mean grain diameters (-)";
+    plot.y_title = "beta_meas (deg)";
+    plot.y_unit = "deg";
+    plot.log_x = true;
+    std::map<std::pair<long, std::string>, render::IntervalSeries> series;
+    std::map<std::pair<long, std::string>, int> left_out;
+    std::set<long> beta_pred;  // in 0.1 deg
+    for (const json& r : ps.value("runs", json::array())) {
+        const double theta = number_or_nan(r, "theta_deg"), x = number_or_nan(r, "r_over_d");
+        if (!std::isfinite(theta) || !std::isfinite(x)) continue;
+        const double pred = number_or_nan(r, "beta_pred_deg");
+        if (std::isfinite(pred)) beta_pred.insert(std::lround(10 * pred));
+        const json betas = r.value("beta", json::object());  // items() must not outlive it
+        for (const auto& [definition, b] : betas.items()) {
+            const auto key = std::pair{std::lround(theta), definition};
+            const double y = number_or_nan(b, "deg");
+            if (!std::isfinite(y)) continue;
+            if (!b.value("zone", json()).is_boolean() || !b["zone"].get<bool>()) {
+                ++left_out[key];
+                continue;
+            }
+            render::IntervalSeries& s = series[key];
+            const json ci = b.value("ci_deg", json());
+            const bool has_ci =
+                ci.is_array() && ci.size() == 2 && ci[0].is_number() && ci[1].is_number();
+            s.x.push_back(x);
+            s.y.push_back(y);
+            s.lo.push_back(has_ci ? ci[0].get<double>() : std::nan(""));
+            s.hi.push_back(has_ci ? ci[1].get<double>() : std::nan(""));
+        }
+    }
+    for (auto& [key, s] : series) {
+        std::string name = key.second;
+        if (name.rfind("eps_", 0) == 0) name = "eps = " + name.substr(4);
+        std::replace(name.begin(), name.end(), '_', ' ');
+        s.label = fmt::format("\u0398 = {}\u00b0, {}", key.first, name);
+        if (const auto it = left_out.find(key); it != left_out.end())
+            s.label += fmt::format(" ({} without a zone left out)", it->second);
+        plot.series.push_back(std::move(s));
+    }
+    for (long b : beta_pred)
+        plot.references.push_back(
+            {fmt::format("beta_pred = pi/4 - phi/2 = {:.1f} deg (the paper's phi)", 0.1 * b),
+             0.1 * b});
     return plot;
 }
 
@@ -341,6 +404,24 @@ std::vector<std::string> render_study_figures(const json& index, const std::stri
     if (ps.is_object() && !ps.value("runs", json::array()).empty()) {
         attempt("paper_scale.json",
                 [&] { return render::force_depth_json(paper_scale_force_depth(ps)); });
+        attempt("paper_scale_beta.json",
+                [&] { return render::intervals_json(paper_scale_beta(ps)); });
+        // Fig. 5 of each push, from its stored maps: figures/paper_scale/<name>.png.
+        for (const json& r : ps["runs"]) {
+            if (!at_own_size(r)) continue;
+            const std::string name = text_or(r, "name", "");
+            const fs::path png = figures / "paper_scale" / (name + ".png");
+            try {
+                if (name.empty() || name.find('/') != std::string::npos || name[0] == '.')
+                    throw InputError({"study.json", 0, "paper_scale.runs[].name"}, name,
+                                     "not a file name", "the push's folder name");
+                fs::create_directories(png.parent_path());
+                const double seconds = render::render_paper_scale_map(r, png).image.seconds;
+                fmt::print("{}  ({:.1f} s)\n", png.string(), seconds);
+            } catch (const std::exception& e) {
+                failures.push_back(fmt::format("{}: {}", png.string(), e.what()));
+            }
+        }
     } else {
         skip("paper_scale.json", "no run at the paper's scale is stored");
     }

@@ -9,6 +9,10 @@
 //   speed_error.json             wall time against the error of D_MALT (when the study has a
 //                                speed_error comparison); a setting's repeats on other beds
 //                                (<setting>_seed<k>) carry no label
+//   paper_scale.json             Fig. 3 of the stored pushes at the paper's scale (when the
+//                                study has paper_scale), paper_scale_beta.json their beta_meas
+//                                against R/d, and paper_scale/<push>.png their Fig. 5 maps
+//                                (paper_scale_maps.hpp)
 // A chart without data (no run of a material with a force curve, no D values) is skipped
 // with a line that says why, not an error.
 #pragma once

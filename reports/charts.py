@@ -1,7 +1,8 @@
 """The 2-D charts of the report, drawn with matplotlib as SVG from the chart-data JSON files
 that `conepen render` writes (render/chart_data.hpp): F_z against z_p (the paper's Fig. 3),
-D_MALT and D_TS against Theta (Fig. 4), the sandpiles (Fig. 2), speed against error and the
-engine comparison (conepen against LIGGGHTS per depth bin, one panel per law).
+D_MALT and D_TS against Theta (Fig. 4), the sandpiles (Fig. 2), speed against error, the
+engine comparison (conepen against LIGGGHTS per depth bin, one panel per law) and points with
+their intervals against horizontal reference lines (beta_meas against R/d).
 
 Every legend and key stands outside the plot area (right of it), so that nothing covers the
 data; points are told apart by marker and colour, not by labels placed among them. The paper's
@@ -28,7 +29,8 @@ matplotlib.use("svg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.ticker import FormatStrFormatter, LogLocator, NullFormatter  # noqa: E402
 
-CHART_KINDS = ("force_depth", "deviation", "sandpiles", "speed_error", "equivalence")
+CHART_KINDS = ("force_depth", "deviation", "sandpiles", "speed_error", "equivalence",
+               "intervals")
 
 # The paper's values, by material type: phi [deg] from its sandpiles, K_phi of Eq. (1).
 PAPER_PHI_DEG = {"A": 17.3, "B": 25.0, "C": 35.6, "D": 38.6}
@@ -348,8 +350,48 @@ def _equivalence(fig, ax, data):
     return axes[0]
 
 
+def _intervals(fig, ax, data):
+    """Each series' points with their intervals as bars (a point without one stands alone),
+    series at one x set side by side; the references as dashed horizontal lines."""
+    log_x = bool(data.get("log_x"))
+    series = data.get("series", [])
+    drawn = 0
+    for k, s in enumerate(series):
+        rows = [(x, y, lo, hi) for x, y, lo, hi in zip(s.get("x", []), s.get("y", []),
+                                                       s.get("lo", []), s.get("hi", []))
+                if x is not None and y is not None and math.isfinite(x) and math.isfinite(y)
+                and (x > 0 or not log_x)]
+        if not rows:
+            continue
+        # Side by side: 2 % of a decade (log) or of the unit (linear) per series.
+        shift = (k - 0.5 * (len(series) - 1)) * 0.02
+        xs = [x * 10 ** shift if log_x else x + shift for x, _, _, _ in rows]
+        ys = [y for _, y, _, _ in rows]
+        below = [y - lo if lo is not None and math.isfinite(lo) else 0.0 for _, y, lo, _ in rows]
+        above = [hi - y if hi is not None and math.isfinite(hi) else 0.0 for _, y, _, hi in rows]
+        container = ax.errorbar(xs, ys, yerr=[below, above], fmt=MARKERS[k % len(MARKERS)],
+                                ms=5, capsize=2.5, lw=0.9, color=plt.cm.tab10(k % 10),
+                                label=s.get("label") or f"series {k + 1}")
+        container[0].set_gid(f"series-intervals-{slug(s.get('label') or str(k))}")
+        drawn += len(rows)
+    if not drawn:
+        raise ChartDataError("no point has a finite x and y")
+    for r in data.get("references", []):
+        y = r.get("y")
+        if y is None or not math.isfinite(y):
+            continue
+        line = ax.axhline(y, ls="--", lw=0.9, color="0.3", label=r.get("label"))
+        line.set_gid(f"reference-{slug(r.get('label') or 'line')}")
+    if log_x:
+        ax.set_xscale("log")
+        _plain_log_labels(ax.xaxis, ax.get_xlim())
+    ax.set_xlabel(data.get("x_title") or "x")
+    ax.set_ylabel(data.get("y_title") or "y")
+    _outside_legend(ax)
+
+
 DRAW = {"force_depth": _force_depth, "deviation": _deviation, "sandpiles": _sandpiles,
-        "speed_error": _speed_error, "equivalence": _equivalence}
+        "speed_error": _speed_error, "equivalence": _equivalence, "intervals": _intervals}
 
 
 def load_chart(path, kind=None):

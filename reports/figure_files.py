@@ -118,6 +118,12 @@ def _check_paths(study_dir, study, study_file):
     for key in ("speed_error", "equivalence", "paper_scale"):
         if study.get(key) is not None:
             listed.append((pointer(key, "figure"), study[key]["figure"]))
+    if study.get("paper_scale") is not None:
+        listed.append((pointer("paper_scale", "beta_figure"),
+                       study["paper_scale"].get("beta_figure")))
+    if study.get("paper_scale") is not None:
+        listed += [(pointer("paper_scale", "maps", name), value)
+                   for name, value in study["paper_scale"].get("maps", {}).items()]
     for key, value in listed:
         if value is not None:
             _inside(study_dir, value, key, study_file)
@@ -159,4 +165,12 @@ def resolve_figures(study_dir, study, study_file):
         "paper_scale": None if study.get("paper_scale") is None else resolve_chart(
             study_dir, study["paper_scale"].get("figure"), pointer("paper_scale", "figure"),
             study_file, "force_depth"),
+        "paper_scale_beta": None if study.get("paper_scale") is None else resolve_chart(
+            study_dir, study["paper_scale"].get("beta_figure"),
+            pointer("paper_scale", "beta_figure"), study_file, "intervals"),
+        # Their Fig. 5 maps, rendered by conepen render from the stored (r, z') fields.
+        "paper_scale_maps": {} if study.get("paper_scale") is None else {
+            name: resolve_figure(study_dir, value, pointer("paper_scale", "maps", name),
+                                 study_file)
+            for name, value in study["paper_scale"].get("maps", {}).items()},
     }

@@ -135,6 +135,45 @@ def sz_by_expectation(runs):
     return out
 
 
+def _mean_spread(values):
+    v = [x for x in values if x is not None]
+    if not v:
+        return None, None
+    return sum(v) / len(v), (max(v) - min(v) if len(v) > 1 else None)
+
+
+def paper_scale_comparison(study):
+    """The study's runs against the pushes at the paper's scale (study['paper_scale']), per cone
+    that both have in the same material: the study run's D_MALT, D_TS and slope beside the
+    pushes' mean and spread (largest - smallest) and the study run's relative error (slope: its
+    difference). The reference is the pushes with every grain awake where there are any, else
+    all of them (with sleeping grains); only cones at their own size (cone_scale 1) count."""
+    ps = study.get("paper_scale") or {}
+    pushes = [r for r in ps.get("runs", []) if (r.get("cone_scale") or 1.0) == 1.0]
+    rows = []
+    for run in study["runs"]:
+        mine = [r for r in pushes
+                if r.get("cone") == run.get("cone") and r.get("material") == run.get("material")]
+        if not mine:
+            continue
+        awake = [r for r in mine if not r.get("asleep_share")]
+        ref = awake or mine
+        row = {"run": run["run"], "theta_deg": run["theta_deg"], "material": run["material"],
+               "r_over_d": run.get("r_over_d"), "pushes": len(ref),
+               "reference": "every grain awake" if awake else "with sleeping grains",
+               "paper_r_over_d": ref[0].get("r_over_d")}
+        for key in ("D_MALT", "D_TS", "loglog_slope"):
+            mean, spread = _mean_spread([r.get(key) for r in ref])
+            mine_value = run.get(key)
+            error = None
+            if mean is not None and mine_value is not None:
+                error = mine_value - mean if key == "loglog_slope" else mine_value / mean - 1.0
+            row[key] = {"study": mine_value, "paper_scale": mean, "spread": spread,
+                        "error": error}
+        rows.append(row)
+    return rows
+
+
 def findings(study):
     by_material = runs_by_material(study)
     runs = study["runs"]
@@ -159,6 +198,7 @@ def findings(study):
         "beta_agreement": beta_agreement(runs),
         "status_counts": status_counts(runs),
         "totals": cost_totals(runs),
+        "paper_scale_comparison": paper_scale_comparison(study),
         # Materials whose K_phi is labelled a calibration rather than an evaluation of Eq. (1).
         "calibrated": [m["name"] for m in study["materials"]
                        if "calibrat" in m["K_phi_label"].lower()],

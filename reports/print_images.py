@@ -12,7 +12,7 @@ PRINT_DPI = 200
 # side on its appendix page (2 x 86 mm of the 178 mm text width), bed views two to a row.
 PRINT_LONG_SIDE_MM = 88.0
 JPEG_QUALITY = 85
-RENDER_GROUPS = ("sections", "axisymmetric", "bed_view")
+RENDER_GROUPS = ("sections", "axisymmetric", "bed_view", "paper_scale_maps")
 
 
 def print_pixels():

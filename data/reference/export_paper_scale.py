@@ -119,11 +119,13 @@ INDEX_KEYS = ("material", "cone", "theta_deg", "R_m", "shaft_height_m", "r_over_
               "box_width_m", "n_particles", "asleep_share", "grain_density_kg_m3", "psi_bulk",
               "phi_paper_deg", "K_phi", "K_phi_label", "f_theta", "D_MALT", "D_MALT_se", "D_TS",
               "loglog_slope", "loglog_slope_se", "beta_pred_deg", "zone_slip", "wall_s",
-              "push_wall_s", "push_steps", "command")
+              "push_wall_s", "push_steps", "cone_scale", "command")
 
 
-def beta_entry(deg_value, ci, status):
-    return {"deg": deg_value, "ci_deg": ci, "status": status}
+def beta_entry(deg_value, ci, status, zone):
+    """One definition's beta_meas; zone: whether its fitted flank bounds a zone (null: unknown)."""
+    return {"deg": deg_value, "ci_deg": ci, "status": status,
+            "zone": None if zone is None else bool(zone)}
 
 
 def write_index(root=HERE / "paper_scale"):
@@ -135,22 +137,27 @@ def write_index(root=HERE / "paper_scale"):
         force = json.loads((folder / "force.json").read_text())
         entry = {"name": folder.name, "folder": f"data/reference/paper_scale/{folder.name}"}
         entry.update({k: summary.get(k) for k in INDEX_KEYS})
+        if entry["cone_scale"] is None:  # exported before the key existed: the cone's own size
+            entry["cone_scale"] = 1.0
+        entry["analysed_tip_depth_m"] = (summary.get("analysis_window") or {}).get("tip_depth_m")
         entry["beta"] = {
             f"eps_{summary.get('eps', 0.1):g}": beta_entry(
                 summary.get("beta_meas_deg"), summary.get("beta_ci_deg"),
-                summary.get("beta_fit_status")),
+                summary.get("beta_fit_status"), summary.get("sz_found")),
             "half_jump": beta_entry(summary.get("beta_half_jump_deg"),
                                     summary.get("beta_half_jump_ci_deg"),
-                                    summary.get("beta_half_jump_status")),
+                                    summary.get("beta_half_jump_status"),
+                                    summary.get("zone_half_jump")),
             "shear_ridge": beta_entry(summary.get("beta_ridge_deg"),
                                       summary.get("beta_ridge_ci_deg"),
-                                      summary.get("beta_ridge_status"))}
+                                      summary.get("beta_ridge_status"),
+                                      summary.get("zone_ridge"))}
         entry["force"] = {"tip_depth_m": force["tip_depth_m"], "force_z_N": force["force_z_N"]}
         runs.append(entry)
     index = {"command": "/usr/bin/python3 data/reference/export_paper_scale.py --index",
              "units": {"theta_deg": "deg", "R_m": "m", "shaft_height_m": "m", "box_width_m": "m",
                        "grain_density_kg_m3": "kg/m^3", "wall_s": "s", "tip_depth_m": "m",
-                       "push_wall_s": "s", "force_z_N": "N"},
+                       "push_wall_s": "s", "force_z_N": "N", "analysed_tip_depth_m": "m"},
              "runs": runs}
     (root / "index.json").write_text(json.dumps(index, indent=None) + "\n")
     return root / "index.json"

@@ -291,7 +291,11 @@ json study_index(const StudyIndexSource& s) {
     j["equivalence"] = reference_object("equivalence/results.json");
     if (j["equivalence"].is_object()) j["equivalence"]["figure"] = nullptr;
     j["paper_scale"] = reference_object("paper_scale/index.json");
-    if (j["paper_scale"].is_object()) j["paper_scale"]["figure"] = nullptr;
+    if (j["paper_scale"].is_object()) {
+        j["paper_scale"]["figure"] = nullptr;
+        j["paper_scale"]["maps"] = json::object();
+        j["paper_scale"]["beta_figure"] = nullptr;
+    }
     return j;
 }
 
@@ -346,6 +350,19 @@ void attach_figures_on_disk(const std::string& dir, json& index) {
         if (index.contains(key) && index[key].is_object())
             index[key]["figure"] =
                 fs::is_regular_file(fs::path(dir) / chart) ? json(chart) : json();
+    }
+    // Fig. 5 of each push at the paper's scale (render/paper_scale_maps.hpp).
+    if (index.contains("paper_scale") && index["paper_scale"].is_object()) {
+        json maps = json::object();
+        for (const json& r : index["paper_scale"].value("runs", json::array())) {
+            const std::string name = r.value("name", "");
+            const std::string png = "figures/paper_scale/" + name + ".png";
+            if (!name.empty() && fs::is_regular_file(fs::path(dir) / png)) maps[name] = png;
+        }
+        index["paper_scale"]["maps"] = maps;
+        const std::string beta = "figures/paper_scale_beta.json";
+        index["paper_scale"]["beta_figure"] =
+            fs::is_regular_file(fs::path(dir) / beta) ? json(beta) : json();
     }
 }
 

@@ -138,6 +138,27 @@ TEST(ChartData, EquivalenceHasAPanelPerComparisonAndRefusesMismatchedBins) {
     EXPECT_THROW(equivalence_json(plot), InputError);
 }
 
+TEST(ChartData, IntervalsKeepEachPointsIntervalAndTheReferences) {
+    IntervalPlot plot;
+    plot.title = "beta against R/d";
+    plot.x_title = "R / d";
+    plot.y_title = "beta (deg)";
+    plot.y_unit = "deg";
+    plot.series.push_back(
+        {"75 deg, half jump", {10.0, 21.45}, {35.0, 33.7}, {31.0, 30.5}, {39.0, std::nan("")}});
+    plot.references.push_back({"beta_pred", 32.5});
+    const json j = intervals_json(plot);
+    EXPECT_EQ(j["chart"], "intervals");
+    EXPECT_EQ(j["series"][0]["x"][1], 21.45);
+    EXPECT_EQ(j["series"][0]["lo"][1], 30.5);
+    EXPECT_TRUE(j["series"][0]["hi"][1].is_null());
+    EXPECT_EQ(j["references"][0]["y"], 32.5);
+    EXPECT_EQ(j["units"]["y"], "deg");
+    EXPECT_FALSE(j["log_x"].get<bool>());
+    plot.series[0].hi.pop_back();
+    EXPECT_THROW(intervals_json(plot), InputError);
+}
+
 TEST(ChartData, WrittenFileReadsBack) {
     const auto dir = make_test_dir("chart_data");
     DeviationPlot plot;

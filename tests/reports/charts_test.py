@@ -38,6 +38,7 @@ def documents():
         "speed_error": by_path["figures/speed_error.json"],
         "equivalence": by_path["figures/equivalence.json"],
         "sandpiles": synthetic_study.sandpile_chart(),
+        "intervals": by_path["figures/paper_scale_beta.json"],
     }
 
 
@@ -119,6 +120,13 @@ class ChartSvg(unittest.TestCase):
                         strings=["Both engines, none", "Both engines, epsd3", "z_p (mm)",
                                  "bias +2.0 % \u00b1 3.0 %"])
 
+    def test_intervals_have_each_series_and_the_reference(self):
+        self.assert_has("intervals",
+                        ids=["series-intervals-75_half_jump",
+                             "reference-beta_pred_32.5_deg_the_paper_s_phi"],
+                        strings=["R / d (-)", "beta_pred = 32.5 deg (the paper's phi)",
+                                 "\u0398 = 75\u00b0, shear ridge (1 without a zone left out)"])
+
 
 class NothingCoversThePlot(unittest.TestCase):
     """Legends, keys and notes stand outside the axes: their boxes on the drawn figure do not
@@ -177,7 +185,10 @@ class BadChartData(unittest.TestCase):
                               "no positive D_MALT"),
                              ({"chart": "speed_error", "points": [{"wall_s": 0, "error": 1}]},
                               "positive finite wall time"),
-                             ({"chart": "sandpiles", "profiles": 3}, "malformed")):
+                             ({"chart": "sandpiles", "profiles": 3}, "malformed"),
+                             ({"chart": "intervals", "series": [{"x": [1], "y": [None],
+                                                                  "lo": [0], "hi": [2]}]},
+                              "no point has a finite x and y")):
             with self.subTest(needle=needle):
                 with self.assertRaisesRegex(charts.ChartDataError, needle):
                     charts.draw_chart(data, svg)

@@ -108,7 +108,8 @@ class HtmlReport(ReportFixture):
 
     def test_paper_scale_pushes_have_a_row_each(self):
         # synthetic_study.paper_scale_entry: the awake push's D_MALT 3.338, its push 6218.3 s,
-        # beta by eps 63.75 (46.53 - 68.36); the sleeping push's eps fit found none.
+        # beta by eps 63.75 (46.53 - 68.36); the sleeping push's eps fit found none and its
+        # shear ridge ran outward (-12.79): no zone.
         section = self.sections["paper-scale"]
         awake = section.row("Push", "B_cone75_300x80mm_awake_s1")
         self.assertEqual((awake["DMALT [–]"], awake["Push [min]"], awake["Asleep [%]"]),
@@ -120,7 +121,26 @@ class HtmlReport(ReportFixture):
         self.assertEqual(
             section.row("Push, zone", "B_cone75_300x80mm_sleep_s1")["β, ε = 0.1 [deg]"],
             "— (too few flank points)")
+        self.assertEqual(
+            section.row("Push, zone", "B_cone75_300x80mm_sleep_s1")["β, shear ridge [deg]"],
+            "\u221212.8 (\u221230.5 – \u22120.9), no zone")
+        self.assertEqual(zone["β, shear ridge [deg]"], "56.4 (49.5 – 61.1)")
         self.assertIn("export_paper_scale.py --index", section.text)
+        self.assertEqual(section.images, ["report_files/figures/paper_scale.svg",
+                                          "report_files/figures/paper_scale_beta.svg",
+                                          "figures/paper_scale/B_cone75_300x80mm_awake_s1.png"])
+        self.assertIn("Fig. 5 at the paper’s scale, push B_cone75_300x80mm_awake_s1",
+                      section.text)
+
+    def test_study_runs_against_the_paper_scale(self):
+        # B-75 (D_MALT 5.5, slope 2.917, no D_TS) against the awake push only (D_MALT 3.338,
+        # slope 2.48): +64.8 % and +0.437; the sleeping push is not the reference.
+        row = self.sections["paper-scale"].row("Run against the paper’s scale", "B-75")
+        self.assertEqual((row["DMALT [–]"], row["DMALT, paper scale [–]"],
+                          row["Error of DMALT [%]"]), ("5.50", "3.34", "64.8"))
+        self.assertEqual((row["DTS [–]"], row["Error of DTS [%]"]), ("—", "—"))
+        self.assertEqual((row["Slope [–]"], row["Slope difference [–]"]), ("2.92", "0.44"))
+        self.assertEqual(row["Pushes [–]"], "1")
 
     def test_null_values_show_a_dash(self):
         self.assertEqual(self.sections["d-malt-and-d-ts"].row("Run", "B-75")["DTS [–]"], "—")

@@ -168,10 +168,11 @@ def study_document():
 # Renders drawn as files; chart data written as files (figures/force_depth_B.json is listed but
 # deliberately absent).
 DRAWN = ["A-15/section.png", "A-45/section.png", "A-75/section.png", "B-15/section.png",
-         "A-45/axisymmetric.png", "A-45/bed_view.png"]
+         "A-45/axisymmetric.png", "A-45/bed_view.png",
+         "figures/paper_scale/B_cone75_300x80mm_awake_s1.png"]
 MISSING = ["figures/force_depth_B.json"]
 CHARTS = ["figures/force_depth_A.json", "figures/deviation.json", "figures/speed_error.json",
-          "figures/equivalence.json", "figures/paper_scale.json",
+          "figures/equivalence.json", "figures/paper_scale.json", "figures/paper_scale_beta.json",
           "A-15/force_depth.json", "A-45/force_depth.json", "A-75/force_depth.json"]
 
 
@@ -196,10 +197,11 @@ def _force_depth_chart(title, material, runs, phi, k_phi):
 
 def paper_scale_entry():
     """data/reference/paper_scale/index.json as study.json copies it: one cone awake and with
-    sleeping grains; the sleeping push's eps fit found too few flank points."""
+    sleeping grains; the sleeping push's eps fit found too few flank points, and its shear ridge
+    ran off outward (a fitted beta below 0: no zone)."""
     z, f = _cubic(75.0, 4.0e5 * math.tan(math.radians(75.0)) ** 2)
 
-    def run(name, asleep, wall, d_malt, eps_beta):
+    def run(name, asleep, wall, d_malt, eps_beta, ridge):
         return {"name": name, "folder": f"data/reference/paper_scale/{name}",
                 "material": "B", "cone": "cone75", "theta_deg": 75.0, "R_m": 0.0429,
                 "shaft_height_m": 0.0, "r_over_d": 21.45, "box_width_m": 0.3,
@@ -211,16 +213,24 @@ def paper_scale_entry():
                 "wall_s": wall + 800.0, "push_wall_s": wall, "push_steps": 66335,
                 "command": "make_paper_push.py",
                 "beta": {"eps_0.1": eps_beta,
-                         "half_jump": {"deg": 33.67, "ci_deg": [30.5, 36.8], "status": "ok"},
-                         "shear_ridge": {"deg": 56.39, "ci_deg": [49.5, 61.1], "status": "ok"}},
+                         "half_jump": {"deg": 33.67, "ci_deg": [30.5, 36.8], "status": "ok",
+                                       "zone": True},
+                         "shear_ridge": {"deg": ridge[0], "ci_deg": ridge[1], "status": "ok",
+                                         "zone": ridge[0] > 0}},
                 "force": {"tip_depth_m": z, "force_z_N": f}}
 
     return {"command": "export_paper_scale.py --index", "units": {"R_m": "m"},
             "figure": "figures/paper_scale.json",
+            "beta_figure": "figures/paper_scale_beta.json",
+            # The sleeping push's map is not drawn: the report shows only the maps listed.
+            "maps": {"B_cone75_300x80mm_awake_s1":
+                     "figures/paper_scale/B_cone75_300x80mm_awake_s1.png"},
             "runs": [run("B_cone75_300x80mm_awake_s1", 0.0, 6218.3, 3.338,
-                         {"deg": 63.75, "ci_deg": [46.53, 68.36], "status": "ok"}),
+                         {"deg": 63.75, "ci_deg": [46.53, 68.36], "status": "ok", "zone": True},
+                         (56.39, [49.5, 61.1])),
                      run("B_cone75_300x80mm_sleep_s1", 0.638, 3857.9, 3.353,
-                         {"deg": None, "ci_deg": None, "status": "too few flank points"})]}
+                         {"deg": None, "ci_deg": None, "status": "too few flank points",
+                          "zone": False}, (-12.79, [-30.47, -0.86]))]}
 
 
 def equivalence_entry():
@@ -279,6 +289,7 @@ def chart_documents(document):
         for curve, r in zip(chart["curves"], ps["runs"]):
             curve["label"] = f"\u0398 = 75\u00b0, {r['name'].split('mm_')[1]}"
         out["figures/paper_scale.json"] = chart
+        out["figures/paper_scale_beta.json"] = paper_scale_beta_chart(ps)
     speed = document["speed_error"]
     if speed is None:
         return out
@@ -294,6 +305,26 @@ def chart_documents(document):
         "points_legend": "one bed, against the reference's first",
         "means_legend": "a setting's beds averaged (bar: 1 SE)"}
     return out
+
+
+def paper_scale_beta_chart(ps):
+    """beta_meas against R/d as conepen render writes it: a series per definition of the 75 deg
+    cone's zone, the fits without a zone left out and counted."""
+    series = []
+    for key, name in (("eps_0.1", "eps = 0.1"), ("half_jump", "half jump"),
+                      ("shear_ridge", "shear ridge")):
+        kept = [r for r in ps["runs"] if r["beta"][key]["zone"]]
+        label = f"\u0398 = 75\u00b0, {name}"
+        if len(kept) < len(ps["runs"]):
+            label += f" ({len(ps['runs']) - len(kept)} without a zone left out)"
+        series.append({"label": label, "x": [r["r_over_d"] for r in kept],
+                       "y": [r["beta"][key]["deg"] for r in kept],
+                       "lo": [r["beta"][key]["ci_deg"][0] for r in kept],
+                       "hi": [r["beta"][key]["ci_deg"][1] for r in kept]})
+    return {"chart": "intervals", "title": "beta_meas against R/d, Type B",
+            "x_title": "R / d (-)", "y_title": "beta_meas (deg)", "log_x": True,
+            "units": {"x": "1", "y": "deg"}, "series": series,
+            "references": [{"label": "beta_pred = 32.5 deg (the paper's phi)", "y": 32.5}]}
 
 
 def sandpile_chart():
