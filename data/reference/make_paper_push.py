@@ -1,26 +1,34 @@
 #!/usr/bin/env python3
-"""One push at the paper's own scale, awake and with sleeping grains:
+"""Pushes at the paper's own scale, awake and with sleeping grains:
 data/reference/paper_push/results.json.
 
     /usr/bin/python3 data/reference/make_paper_push.py [--build build] [--work out/paper_push]
-        [--seed 1] [--width 300] [--height 80] [--tiles 4] [--axis X,Y] [--modes awake,sleep]
-        [--checkpoint-every 600] [--refresh]
+        [--cone cone75] [--seed 1] [--width 300] [--height 80] [--tiles 4] [--axis X,Y]
+        [--modes awake,sleep] [--cone-scale 1] [--checkpoint-every 600] [--refresh]
 
-Type B exactly as Table 1 (1.7/2.0/2.3 mm at 1:2:1, E = 1 GPa, dt = 0.55 T_R = 4 us), the
-75 deg cone at its own size (R = 42.9 mm, R/d = 21.5) pushed at 50 mm/s from the surface to
-burial (z_p = R / tan 75 deg = 11.5 mm), in a periodic bed --width x --width x --height mm
-(300 x 300 x 80 mm: about 10^6 grains) poured in --tiles x --tiles tiles
-(bed.preparation.tiles) and relaxed whole. The first mode prepares the bed (`conepen study`'s
-bed cache); the others push into the same cached bed. Stores, per push, the wall time of the
-bed's preparation and of the push (timed from the run's own progress lines), the push's
-particle-steps per second, the share of grains asleep, F_z in 1 mm bins of z_p, D_MALT, D_TS,
-the log-log slope and beta_meas; and the sleeping push's offsets from the awake one. Each push
-is written into the results as soon as it ends. --axis X,Y (mm) pushes elsewhere in the same
-bed (its bed cache is the seed's): a second pair of pushes, for the scatter between pushes. A
-killed run resumes from its checkpoint when the command is given again (its push's wall time
-is then the run file's, which adds the sessions), and --refresh rebuilds the records of the
-finished pushes from their folders and logs (after a `conepen analyze` of their run files,
-say). The awake push takes about 100 minutes on 2 cores; run it alone.
+Type B exactly as Table 1 (1.7/2.0/2.3 mm at 1:2:1, E = 1 GPa, dt = 0.55 T_R = 4 us), a cone of
+data/cones/ at its own size (--cone: cone45-75 at R = 42.9 mm, R/d = 21.5; cone15-30 at 28.6 mm)
+pushed at 50 mm/s from the surface to burial (z_p = R / tan Theta: 11.5 mm for 75 deg), in a
+periodic bed --width x --width x --height mm (300 x 300 x 80 mm: about 10^6 grains) poured in
+--tiles x --tiles tiles (bed.preparation.tiles) and relaxed whole. The first mode prepares the
+bed (`conepen study`'s bed cache, shared by every cone on that bed); the others push into the
+same cached bed. Stores, per push, the wall time of the bed's preparation and of the push (timed
+from the run's own progress lines), the push's particle-steps per second, the share of grains
+asleep, F_z in 1 mm bins of z_p, D_MALT, D_TS, the log-log slope and beta_meas by each
+definition; and the sleeping push's offsets from the awake one. Each push is written into the
+results as soon as it ends, under <cone>_seed<k>_<W>x<H>mm_tiles<t>[_axisXxY], and kept whole
+under paper_scale/ by export_paper_scale.py. --axis X,Y (mm) pushes elsewhere in the same bed:
+a second pair of pushes, for the scatter between pushes. Once two positions of a bed have both
+pushes, results.json's sleep_test[<cone>_seed.._tiles<t>] sets the sleeping pushes' offsets
+from the awake ones against the scatter between the two awake pushes, per observable (F_z bins,
+D_MALT, D_TS, slope, beta by the half jump), and says whether every offset is within it
+(harmless). --cone-scale below 1 pushes a smaller cone into the same grains (R/d below 21.5:
+the beta(R/d) series; its box is the caller's choice). A killed run resumes from its checkpoint
+when the command is given again (its push's wall time is then the run file's, which adds the
+sessions), and --refresh rebuilds the records of the finished pushes from their folders and
+logs (after a `conepen analyze` of their run files, say). The 75 deg awake push into 10^6
+grains takes about 100 minutes on 2 cores, a push of cone Theta about (steps to burial) x
+(grains) x 9.4e-8 s with dt = 4 us; run it alone.
 """
 
 import argparse
@@ -40,14 +48,20 @@ import export_paper_scale  # noqa: E402  (the folder of this script)
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
-RUN = "B_cone75"
+RADIUS_MM = {"cone15": 28.6, "cone30": 28.6, "cone45": 42.9, "cone60": 42.9, "cone75": 42.9}
+
+
+def run_name(a):
+    return f"B_{a.cone}"
 
 
 def study_text(a, mode):
-    return f"""name = "paper_push_{mode}_s{a.seed}"
-description = "one paper-scale push, {mode}: Type B, 75 deg, R = 42.9 mm"
+    theta = a.cone.removeprefix("cone")
+    radius = a.cone_scale * RADIUS_MM[a.cone]
+    return f"""name = "paper_push_{a.cone}_{mode}_s{a.seed}"
+description = "a paper-scale push, {mode}: Type B, {theta} deg, R = {radius:g} mm"
 materials = ["B"]
-cones = ["cone75"]
+cones = ["{a.cone}"]
 
 [fidelity]
 name = "paper_push_{mode}"
@@ -113,9 +127,9 @@ def stamps_from_log(log_path):
     return stamps
 
 
-def push_record(folder, stamps):
-    summary = json.loads((folder / RUN / "summary.json").read_text())
-    with h5py.File(folder / RUN / "run.h5", "r") as h:
+def push_record(folder, run, stamps):
+    summary = json.loads((folder / run / "summary.json").read_text())
+    with h5py.File(folder / run / "run.h5", "r") as h:
         z, fz = h["series/tip_depth"][:], h["series/force_z"][:]
         step = h["series/step"][:]
         bed = h["bed"]
@@ -167,7 +181,48 @@ def compare(awake, asleep):
         "D_TS_rel": diff("D_TS", True),
         "slope_diff": diff("loglog_slope", False),
         "beta_diff_deg": diff("beta_meas_deg", False),
+        "beta_half_jump_diff_deg": diff("beta_half_jump_deg", False),
+        "beta_ridge_diff_deg": diff("beta_ridge_deg", False),
     }
+
+
+# The observables of the sleeping test and how an offset is measured: relative for the force and
+# the D's, a difference for the slope and the angles.
+OBSERVABLES = (("force_mean_abs_rel", "F_z in 1 mm bins, mean |rel|"), ("D_MALT_rel", "D_MALT"),
+               ("D_TS_rel", "D_TS"), ("slope_diff", "log-log slope"),
+               ("beta_half_jump_diff_deg", "beta by the half jump [deg]"))
+
+
+def between_positions(result, base):
+    """The sleeping test on every position of one bed (key `base` and its `base_axis..`): the
+    scatter between the awake pushes at two positions against the sleeping pushes' offsets
+    from the awake push at the same position. Sleeping is harmless for an observable when its
+    offsets, averaged over the positions, are no larger than that scatter. None until two
+    positions have both pushes."""
+    pairs = {k: v["pushes"] for k, v in result.items()
+             if (k == base or k.startswith(base + "_axis")) and isinstance(v, dict)
+             and {"awake", "sleep"} <= set(v.get("pushes", {}))}
+    if len(pairs) < 2:
+        return None
+    (k1, p1), (k2, p2) = sorted(pairs.items())[:2]
+    awake = compare(p1["awake"], p2["awake"])  # the awake push at k2 against the one at k1
+    sleep = compare(p1["sleep"], p2["sleep"])
+    offsets = {k1: compare(p1["awake"], p1["sleep"]), k2: compare(p2["awake"], p2["sleep"])}
+    verdict = {}
+    for key, label in OBSERVABLES:
+        scatter = awake.get(key)
+        off = [o.get(key) for o in offsets.values()]
+        if scatter is None or any(v is None for v in off):
+            continue
+        mean_off = float(np.mean(np.abs(off)))
+        verdict[key] = {"label": label, "awake_scatter": abs(scatter),
+                        "sleep_scatter": abs(sleep[key]) if sleep.get(key) is not None else None,
+                        "sleep_offsets": off, "mean_abs_offset": mean_off,
+                        "within_scatter": bool(mean_off <= abs(scatter))}
+    return {"positions": [k1, k2], "awake_between_positions": awake,
+            "sleep_between_positions": sleep, "sleep_against_awake": offsets,
+            "verdict": verdict,
+            "harmless": bool(verdict) and all(v["within_scatter"] for v in verdict.values())}
 
 
 def main():
@@ -181,8 +236,10 @@ def main():
     ap.add_argument("--axis", default=None,
                     help="the cone's axis x,y in mm (default: the box's centre)")
     ap.add_argument("--modes", default="awake,sleep")
+    ap.add_argument("--cone", default="cone75", choices=sorted(RADIUS_MM))
     ap.add_argument("--grain-scale", type=float, default=1.0, help="a quick check: not 1")
-    ap.add_argument("--cone-scale", type=float, default=1.0, help="a quick check: not 1")
+    ap.add_argument("--cone-scale", type=float, default=1.0,
+                    help="below 1: a smaller cone in the same grains (the beta(R/d) series)")
     ap.add_argument("--checkpoint-every", type=float, default=600.0)
     ap.add_argument("--out", default=str(HERE / "paper_push" / "results.json"))
     ap.add_argument("--refresh", action="store_true",
@@ -192,16 +249,22 @@ def main():
     at = f"_axis{a.axis[0]:g}x{a.axis[1]:g}" if a.axis else ""
     conepen = pathlib.Path(a.build) / "conepen"
     beds = pathlib.Path(a.work) / f"s{a.seed}" / "beds"
-    work = pathlib.Path(a.work) / f"s{a.seed}" / at[1:] if a.axis else beds.parent
+    # The 75 deg cone's first pushes live in s<k>/ itself; every other cone, scale and position
+    # in a folder of its own beside them, all sharing the seed's bed cache.
+    scale = "" if a.cone_scale == 1.0 else f"cone{a.cone_scale:g}"
+    parts = [x for x in ("" if a.cone == "cone75" else a.cone, scale, at[1:]) if x]
+    work = beds.parent / "_".join(parts) if parts else beds.parent
     beds.mkdir(parents=True, exist_ok=True)
     work.mkdir(parents=True, exist_ok=True)
     target = pathlib.Path(a.out)
     result = json.loads(target.read_text()) if target.exists() else {}
-    key = f"seed{a.seed}_{a.width:g}x{a.height:g}mm_tiles{a.tiles}{at}"
+    base = f"{a.cone}_seed{a.seed}_{a.width:g}x{a.height:g}mm_tiles{a.tiles}"
     if a.grain_scale != 1.0 or a.cone_scale != 1.0:
-        key += f"_grains{a.grain_scale:g}_cone{a.cone_scale:g}"
+        base += f"_grains{a.grain_scale:g}_cone{a.cone_scale:g}"
+    key = base + at
     entry = result.setdefault(key, {})
-    entry["command"] = (f"/usr/bin/python3 data/reference/make_paper_push.py --seed {a.seed} "
+    entry["command"] = (f"/usr/bin/python3 data/reference/make_paper_push.py --cone {a.cone} "
+                        f"--seed {a.seed} "
                         f"--width {a.width:g} --height {a.height:g} --tiles {a.tiles}"
                         + (f" --axis {a.axis[0]:g},{a.axis[1]:g}" if a.axis else "")
                         + ("" if a.grain_scale == 1.0 and a.cone_scale == 1.0 else
@@ -224,21 +287,26 @@ def main():
         if not (out / "beds").exists():
             (out / "beds").symlink_to(beds.resolve(), target_is_directory=True)
         if a.refresh:
-            if not (out / RUN / "summary.json").exists():
+            if not (out / run_name(a) / "summary.json").exists():
                 continue
             stamps = stamps_from_log(work / f"{mode}.log")
         else:
             stamps = timed_study([conepen, "--checkpoint-every", str(a.checkpoint_every),
                                   "study", study, "-o", out], work / f"{mode}.log")
-        pushes[mode] = push_record(out, stamps)
-        if a.grain_scale == 1.0 and a.cone_scale == 1.0:  # the paper's scale: kept whole
-            name = f"B_cone75_{a.width:g}x{a.height:g}mm_{mode}_s{a.seed}{at}"
+        pushes[mode] = push_record(out, run_name(a), stamps)
+        if a.grain_scale == 1.0:  # Table 1's grains: kept whole
+            name = (f"B_{a.cone}_{a.width:g}x{a.height:g}mm_{mode}_s{a.seed}"
+                    + (f"_cone{a.cone_scale:g}" if scale else "") + at)
             export_paper_scale.export(
-                out / RUN, name, entry["command"] + f" --modes {mode}",
-                extra={k: pushes[mode][k] for k in ("push_wall_s", "push_steps")})
+                out / run_name(a), name, entry["command"] + f" --modes {mode}",
+                extra={"cone_scale": a.cone_scale,
+                       **{k: pushes[mode][k] for k in ("push_wall_s", "push_steps")}})
             pushes[mode]["paper_scale_folder"] = f"data/reference/paper_scale/{name}"
         if "awake" in pushes and "sleep" in pushes:
             entry["sleep_against_awake"] = compare(pushes["awake"], pushes["sleep"])
+        scatter = between_positions(result, base)
+        if scatter is not None:
+            result.setdefault("sleep_test", {})[base] = scatter
         target.parent.mkdir(parents=True, exist_ok=True)
         target.write_text(json.dumps(result, indent=1) + "\n")
         print(json.dumps({k: v for k, v in pushes[mode].items() if k != "force_z_bins_N"},

@@ -1,7 +1,9 @@
 // Sleeping grains: the grains of a bed that have come to rest are taken out of the integration
 // and out of the force evaluation of the pairs between them, and come back as soon as
 // something pushes on them. Off by default (numerics.sleep); the error it costs is measured
-// by tests/dem/sleep_test.cpp and the speed-against-error ladder.
+// by tests/dem/sleep_test.cpp, the speed-against-error ladder and, at the paper's scale,
+// data/reference/paper_push/results.json's sleep_test (two positions of one bed, awake and
+// asleep: the sleeping pushes' offsets against the awake pushes' scatter).
 //
 // Falling asleep (fall_asleep, between steps, every few steps of a push): an awake grain that
 // over kQuietChecks check intervals in a row has moved less than v_s per unit time from where
