@@ -37,7 +37,7 @@ also compared with `quick` itself, on the same bed (`same_bed_*` keys).
 It writes data/reference/speed_error.json (the report's `speed_error` table and Pareto plot)
 and data/reference/speed_error/<rung>/<run>.json (each run's summary.json with a thinned copy
 of its force series), so that the plot is reproducible without rerunning the simulations.
-`python3 data/reference/speed_error_tables.py` prints the README's tables from those files.
+`python3 data/reference/speed_error_tables.py` prints the tables from those files.
 """
 
 import argparse

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Print the README's speed-against-error tables from data/reference/speed_error.json.
+"""Print the speed-against-error tables from data/reference/speed_error.json.
 
     python3 data/reference/speed_error_tables.py [--json data/reference/speed_error.json]
 
@@ -15,8 +15,8 @@ data/reference/speed_error/<rung>/), runs nothing, and prints three Markdown tab
 
 A bias is set in bold where it is three of its standard errors or more, as printed.
 
-So every figure of those tables comes from the stored runs, and a rerun of the ladder needs
-only this script to bring the README up to date.
+So every figure of those tables comes from the stored runs: after a rerun of the ladder, this
+script prints them anew; no table is kept by hand.
 """
 
 import argparse
@@ -88,7 +88,7 @@ def scene_label(run):
 
 
 def typeset(text):
-    """The ladder files' ASCII as the README writes it.
+    """The ladder files' ASCII as the tables print it.
 
     1.5x -> 1.5×, R/d -> R/d̄, 10 x -> 10 ×."""
     text = re.sub(r"(\d)x\b", r"\1×", text)

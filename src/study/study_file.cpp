@@ -143,8 +143,7 @@ StudySpec load_study(const std::string& path) {
             const double radius =
                 cone_scale * cone.quantity("radius", dim::length, Range::positive());
             // The box may grow with the cone, box >= min_box_over_2R x 2R (data/reference/box/
-            // and data/reference/README.md, "The quick study": what a wider box changes
-            // under the blunt cones).
+            // holds the studies that measure what a wider box changes under the blunt cones).
             const double box = std::max(width, min_box_over_2r * 2 * radius);
             StudyRun run;
             run.material = fs::path(mfile).stem().string();
