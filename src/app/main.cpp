@@ -11,7 +11,6 @@
 #include <exception>
 #include <limits>
 #include <memory>
-#include <string>
 
 #include "app/commands.hpp"
 #include "app/progress.hpp"
@@ -36,33 +35,14 @@ int main(int argc, char** argv) {
     // 10x slower than 1 while other work ran); sleeping at once costs a wake-up of tens of
     // microseconds at every barrier. A spin of 2000 rounds (about 30 us, a tenth of a step of
     // the bench scene) catches most waits: +7.7 % on two threads alone on 2 cores, -12 % with
-    // two such runs at once (paired bench runs on 2 cores). A user's own setting of either is
-    // kept (OMP_WAIT_POLICY=PASSIVE alone: no spinning).
-    bool restart = false;
+    // two such runs at once (data/reference/README.md, "Measured figures"). The runtime
+    // reads these variables when it loads, before main, so set them and start again; a
+    // user's own setting of either is kept (OMP_WAIT_POLICY=PASSIVE alone: no spinning).
     if (!std::getenv("OMP_WAIT_POLICY") && !std::getenv("GOMP_SPINCOUNT")) {
         setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
         setenv("GOMP_SPINCOUNT", "2000", 1);
-        restart = true;
+        execv("/proc/self/exe", argv);  // returns only on failure: then run as we are
     }
-    // Transparent huge pages for the heap: glibc asks the kernel for them (madvise) when its
-    // tunable glibc.malloc.hugetlb=1 is set. A bed of 10^6 grains spans a gigabyte of arrays
-    // that each step walks with 4 kB pages. Measured at 977 760 grains on one thread: 1.02x and
-    // 1.04x in two paired 300-step runs (887 MB of the heap in huge pages), within the machine's
-    // noise, and free. CONEPEN_HUGE_PAGES=0 leaves it out; a user's own glibc.malloc.hugetlb is
-    // kept.
-    const char* huge = std::getenv("CONEPEN_HUGE_PAGES");
-    const char* tunables = std::getenv("GLIBC_TUNABLES");
-    const std::string tuned = tunables ? tunables : "";
-    if (!(huge && std::string(huge) == "0") &&
-        tuned.find("glibc.malloc.hugetlb") == std::string::npos) {
-        const std::string with =
-            tuned.empty() ? "glibc.malloc.hugetlb=1" : tuned + ":glibc.malloc.hugetlb=1";
-        setenv("GLIBC_TUNABLES", with.c_str(), 1);
-        restart = true;
-    }
-    // The runtime and the allocator read these variables when they load, before main: start
-    // again with them.
-    if (restart) execv("/proc/self/exe", argv);  // returns only on failure: run as we are
     // Freed memory stays with the process for the next allocation. Each list build at 10^6
     // grains allocates its arrays afresh (hundreds of MB, the contact histories most), and
     // glibc hands blocks that large to the kernel and back: every page of them then faults and
