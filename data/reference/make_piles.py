@@ -39,6 +39,9 @@ import time
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
+sys.path.insert(0, str(HERE))
+from make_pile_equivalence import mean_se  # noqa: E402  (the folder of this script)
+
 PAPER_PHI_DEG = {"A": 17.3, "B": 25.0, "C": 35.6, "D": 38.6}
 
 
@@ -64,17 +67,6 @@ def pile_of(conepen, run_file):
             "fit_status": s["fit_status"], "settled": s["settled"], "grains": s["n_poured"],
             "asleep_share": s.get("asleep_share"), "n_steps": s.get("n_steps"),
             "particle_steps_per_s": s.get("particle_steps_per_s")}
-
-
-def mean_se(values):
-    v = [x for x in values if x is not None and math.isfinite(x)]
-    if not v:
-        return None, None
-    m = sum(v) / len(v)
-    if len(v) < 2:
-        return m, None
-    sd = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1))
-    return m, sd / math.sqrt(len(v))
 
 
 def fit_convergence(points):
