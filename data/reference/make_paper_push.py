@@ -48,7 +48,7 @@ import export_paper_scale  # noqa: E402  (the folder of this script)
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
-RADIUS_MM = {"cone15": 28.6, "cone30": 28.6, "cone45": 42.9, "cone60": 42.9, "cone75": 42.9}
+from make_box_series import RADIUS_MM  # noqa: E402  (each cone at its own size, mm)
 
 
 def run_name(a):
