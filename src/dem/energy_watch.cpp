@@ -40,8 +40,8 @@ MechanicalEnergy mechanical_energy(const System& s) {
                 const double d2 = norm2(s.box.delta(x, p.position[j]));
                 if (d2 >= rsum * rsum) continue;
                 const double r_eff = r * p.radius[j] / rsum;
-                e.elastic +=
-                    contact_energy(s.materials.grain, rsum - std::sqrt(d2), r_eff, nl.history[k]);
+                e.elastic += contact_energy(s.materials.grain, rsum - std::sqrt(d2), r_eff,
+                                            nl.history_of(static_cast<std::size_t>(k)));
             }
         }
         if (s.box.floor && x.z < r)

@@ -37,6 +37,8 @@ std::size_t screen_pairs(const System& s, NeighborList& nl, std::size_t lo, std:
     const Vec3* const f = p.force.data();
     const Vec3* const t = p.torque.data();
     std::uint8_t* const maybe = nl.maybe_active.data();
+    const std::int32_t* const slot = nl.slot.data();
+    ContactHistory* const history = nl.history_by_slot.data();
     const std::uint8_t* const state = p.sleeping_on() ? p.sleep_state.data() : nullptr;
     const std::uint8_t* const dormant = dormant_flags(s);  // every pair of theirs is asleep
     std::size_t n = 0;
@@ -58,9 +60,9 @@ std::size_t screen_pairs(const System& s, NeighborList& nl, std::size_t lo, std:
             const double rsum = ri + radius[j];
             const double d2 = norm2(d);
             const bool touching = d2 < rsum * rsum;
-            if (maybe[k] && !touching) nl.history[k].reset();
+            if (maybe[k] && !touching) history[slot[k]].reset();
             maybe[k] = touching;
-            out[n] = {k, static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), d, d2};
+            out[n] = {slot[k], static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), d, d2};
             n += touching;
         }
     }
@@ -75,10 +77,9 @@ void gather_lanes(const System& s, const TouchingPair* tp, std::size_t n, Contac
     for (std::size_t c = 0; c < n; ++c) {
         const auto i = static_cast<std::size_t>(tp[c].i);
         const auto j = static_cast<std::size_t>(tp[c].j);
-        const auto k = static_cast<std::size_t>(tp[c].k);
         const Vec3 &d = tp[c].d, &vi = p.velocity[i], &vj = p.velocity[j], &wi = p.omega[i],
                    &wj = p.omega[j];
-        const ContactHistory& h = nl.history[k];
+        const ContactHistory& h = nl.history_by_slot[static_cast<std::size_t>(tp[c].slot)];
         L[F::dx][c] = d.x, L[F::dy][c] = d.y, L[F::dz][c] = d.z, L[F::d2][c] = tp[c].d2;
         L[F::r_i][c] = p.radius[i], L[F::r_j][c] = p.radius[j];
         L[F::inv_m_i][c] = p.inv_mass[i], L[F::inv_m_j][c] = p.inv_mass[j];
@@ -144,7 +145,7 @@ void pair_forces(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me, d
             const auto j = static_cast<std::size_t>(tp.j);
             const Vec3 f{L[F::f_x][c], L[F::f_y][c], L[F::f_z][c]};
             const Vec3 tj{L[F::t_jx][c], L[F::t_jy][c], L[F::t_jz][c]};
-            ContactHistory& h = nl.history[tp.k];
+            ContactHistory& h = nl.history_by_slot[static_cast<std::size_t>(tp.slot)];
             h.shear = {L[F::shear_x][c], L[F::shear_y][c], L[F::shear_z][c]};
             h.roll = {L[F::roll_x][c], L[F::roll_y][c], L[F::roll_z][c]};
             h.twist = L[F::twist][c];

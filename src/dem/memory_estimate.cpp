@@ -50,8 +50,8 @@ std::size_t engine_heap_bytes(const System& s) {
                     bytes(p.sleep_anchor) + bytes(p.kept_force) + bytes(p.kept_torque);
     const NeighborList& nl = s.neighbors;
     b += bytes(nl.offset) + bytes(nl.partner) + bytes(nl.partner_id) + bytes(nl.owner_id) +
-         bytes(nl.history) + bytes(nl.reference_position) + bytes(nl.maybe_active) +
-         bytes(nl.partner_offset) + bytes(nl.partner_entry);
+         bytes(nl.history_by_slot) + bytes(nl.slot) + bytes(nl.reference_position) +
+         bytes(nl.maybe_active) + bytes(nl.partner_offset) + bytes(nl.partner_entry);
     b += bytes(s.scratch) + bytes(s.dormant.flag);
     for (const auto& t : s.scratch)
         b += bytes(t.cross) + bytes(t.wake_corrections) + bytes(t.roused) + bytes(t.touching) +

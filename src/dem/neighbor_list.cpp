@@ -18,7 +18,9 @@ void build_neighbor_list(NeighborList& nl, const Particles& p, const Box& box, i
 
     const std::size_t max_id = n;
     const int nthreads = std::max(1, threads);
-    std::vector<std::vector<std::int32_t>> part(nthreads);
+    // Each thread's partners as 2 j + (whether the pair touches now): sorted by j, and the
+    // touching ones get the first history slots.
+    std::vector<std::vector<std::int64_t>> part(nthreads);
     std::vector<std::int32_t> count(n, 0);
 #pragma omp parallel num_threads(nthreads)
     {
@@ -38,8 +40,10 @@ void build_neighbor_list(NeighborList& nl, const Particles& p, const Box& box, i
                     if (frozen_i && p.frozen(j)) continue;  // two grains held still
                     // Per pair: r_i + r_j + skin (the grid cell uses the largest pair).
                     const double reach = p.radius[i] + p.radius[j] + skin;
-                    const Vec3 d = box.delta(p.position[i], p.position[j]);
-                    if (norm2(d) < reach * reach) out.push_back(j);
+                    const double contact = p.radius[i] + p.radius[j];
+                    const double d2 = norm2(box.delta(p.position[i], p.position[j]));
+                    if (d2 < reach * reach)
+                        out.push_back(2 * std::int64_t{j} + (d2 < contact * contact));
                 }
             }
             // Sort partners of i by index for a reproducible, cache-friendly order.
@@ -50,19 +54,21 @@ void build_neighbor_list(NeighborList& nl, const Particles& p, const Box& box, i
     std::vector<std::int32_t> offset(n + 1, 0);
     for (std::size_t i = 0; i < n; ++i) offset[i + 1] = offset[i] + count[i];
     std::vector<std::int32_t> partner(offset[n]);
+    std::vector<std::uint8_t> touched(partner.size());
     {
         std::size_t k = 0;
-        for (auto& v : part) {
-            std::copy(v.begin(), v.end(), partner.begin() + k);
-            k += v.size();
-        }
+        for (const auto& v : part)
+            for (const std::int64_t packed : v) {
+                partner[k] = static_cast<std::int32_t>(packed >> 1);
+                touched[k++] = static_cast<std::uint8_t>(packed & 1);
+            }
     }
 
     // Carry histories over: old entries are grouped by owner id.
     std::vector<ContactHistory> history(partner.size());
     std::vector<std::int32_t> partner_id(partner.size());
     for (std::size_t k = 0; k < partner.size(); ++k) partner_id[k] = p.id[partner[k]];
-    if (!nl.history.empty()) {
+    if (!nl.slot.empty()) {
         // Old owner ranges keyed by the owner's id (ids are dense in [0, N)).
         std::vector<std::int32_t> start(max_id + 1, 0), cnt(max_id, 0);
         const std::size_t m = nl.offset.size() - 1;
@@ -78,7 +84,7 @@ void build_neighbor_list(NeighborList& nl, const Particles& p, const Box& box, i
             for (int k = offset[i]; k < offset[i + 1]; ++k) {
                 for (int o = s; o < e; ++o) {
                     if (nl.partner_id[o] == partner_id[k]) {
-                        history[k] = nl.history[o];
+                        history[k] = nl.history_of(static_cast<std::size_t>(o));
                         break;
                     }
                 }
@@ -88,11 +94,34 @@ void build_neighbor_list(NeighborList& nl, const Particles& p, const Box& box, i
     nl.offset = std::move(offset);
     nl.partner = std::move(partner);
     nl.partner_id = std::move(partner_id);
-    nl.history = std::move(history);
+    // The slots: the entries that touch now first, each group in entry order.
+    const std::size_t pairs = history.size();
+    nl.slot.resize(pairs);
+    std::int32_t next_touching = 0;
+    std::int32_t next_other =
+        static_cast<std::int32_t>(std::count(touched.begin(), touched.end(), std::uint8_t{1}));
+    for (std::size_t k = 0; k < pairs; ++k)
+        nl.slot[k] = touched[k] ? next_touching++ : next_other++;
+    nl.history_by_slot.resize(pairs);
+#pragma omp parallel for schedule(static) num_threads(nthreads)
+    for (std::size_t k = 0; k < pairs; ++k) nl.history_by_slot[nl.slot[k]] = history[k];
     nl.refresh_maybe_active();
     nl.owner_id.assign(p.id.begin(), p.id.end());
     nl.reference_position = p.position;
     ++nl.builds;
+}
+
+std::vector<ContactHistory> NeighborList::histories_in_entry_order() const {
+    std::vector<ContactHistory> out(slot.size());
+    for (std::size_t k = 0; k < slot.size(); ++k) out[k] = history_of(k);
+    return out;
+}
+
+void NeighborList::set_histories_in_entry_order(std::vector<ContactHistory> h) {
+    history_by_slot = std::move(h);
+    slot.resize(history_by_slot.size());
+    std::iota(slot.begin(), slot.end(), 0);
+    refresh_maybe_active();
 }
 
 void build_partner_index(NeighborList& nl, std::size_t n) {

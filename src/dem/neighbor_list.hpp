@@ -6,6 +6,12 @@
 // survive rebuilds, re-sorts and periodic wraps. The list is valid while no grain has moved
 // more than skin/2 since the build; `needs_rebuild` checks that. A pair is listed when its
 // gap is below the skin: |x_i - x_j| < r_i + r_j + skin.
+//
+// The histories are stored by slot, not by entry: entry k's is history_by_slot[slot[k]]. A
+// build gives the entries that touch at the build the first slots, in entry order, and the
+// others the rest. About a third of the listed pairs touch, and the force pass reads
+// and writes only their 56-byte histories: in entry order those are spread over every listed
+// pair's cache lines, in slot order they are one dense block. The layout changes no result.
 #pragma once
 
 #include <cstdint>
@@ -18,17 +24,18 @@
 namespace conepen::dem {
 
 struct NeighborList {
-    double skin = 0.0;                     // [m]
-    double cutoff = 0.0;                   // 2 r_max + skin [m]
-    std::vector<std::int32_t> offset;      // N + 1
-    std::vector<std::int32_t> partner;     // particle index of the partner
-    std::vector<std::int32_t> partner_id;  // id of the partner (for history transfer)
-    std::vector<std::int32_t> owner_id;    // id of each owner at build time
-    std::vector<ContactHistory> history;
-    // 1 where history[k] may be non-zero (the pair touched at the last force pass), 0 where it
-    // is zero: lets the force pass skip the 56-byte history of the pairs that are not touching.
-    // Invariant: maybe_active[k] == 0 implies history[k] is all zero. refresh_maybe_active()
-    // restores it after anyone writes `history` directly (a list build, a state file).
+    double skin = 0.0;                            // [m]
+    double cutoff = 0.0;                          // 2 r_max + skin [m]
+    std::vector<std::int32_t> offset;             // N + 1
+    std::vector<std::int32_t> partner;            // particle index of the partner
+    std::vector<std::int32_t> partner_id;         // id of the partner (for history transfer)
+    std::vector<std::int32_t> owner_id;           // id of each owner at build time
+    std::vector<ContactHistory> history_by_slot;  // see above
+    std::vector<std::int32_t> slot;               // entry k's slot in history_by_slot
+    // 1 where entry k's history may be non-zero (the pair touched at the last force pass), 0
+    // where it is zero: lets the force pass skip the 56-byte history of the pairs that are not
+    // touching. Invariant: maybe_active[k] == 0 implies history_of(k) is all zero.
+    // refresh_maybe_active() restores it after anyone writes the histories directly.
     std::vector<std::uint8_t> maybe_active;
     std::vector<Vec3> reference_position;  // positions at the last build
     // With sleeping grains (dem/sleep.hpp): the entries where each grain is the partner, in CSR
@@ -38,9 +45,15 @@ struct NeighborList {
     std::int64_t builds = 0;
 
     std::size_t pairs() const { return partner.size(); }
+    ContactHistory& history_of(std::size_t k) { return history_by_slot[slot[k]]; }
+    const ContactHistory& history_of(std::size_t k) const { return history_by_slot[slot[k]]; }
+    // The histories in entry order (a state file's layout), and setting them from it (each
+    // entry in the slot of its own index).
+    std::vector<ContactHistory> histories_in_entry_order() const;
+    void set_histories_in_entry_order(std::vector<ContactHistory> h);
     void refresh_maybe_active() {
-        maybe_active.resize(history.size());
-        for (std::size_t k = 0; k < history.size(); ++k) maybe_active[k] = history[k].active();
+        maybe_active.resize(slot.size());
+        for (std::size_t k = 0; k < slot.size(); ++k) maybe_active[k] = history_of(k).active();
     }
 };
 

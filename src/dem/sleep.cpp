@@ -32,7 +32,7 @@ PairLoad frozen_pair_load(const System& s, std::size_t k, std::size_t o, std::si
                             sqrt_reduced_mass(p.inv_mass[o], p.inv_mass[q]),
                             epsd3_pair_inertia(ro * ro / p.inv_mass[o], rq * rq / p.inv_mass[q])};
     const ContactMotion rest{};
-    ContactHistory h = s.neighbors.history[k];  // a copy: the springs are not touched
+    ContactHistory h = s.neighbors.history_of(k);  // a copy: the springs are not touched
     const ContactResult r = evaluate_contact(g, rest, s.materials.grain, h, 0.0);
     return {r.force_i, r.torque_i, r.torque_j};
 }

@@ -60,11 +60,11 @@ struct CrossContribution {
 // A listed pair that the force pass's screening found touching, with what the screening
 // already computed (forces.cpp).
 struct TouchingPair {
-    std::int32_t k;  // list entry
-    std::int32_t i;  // owner grain
-    std::int32_t j;  // partner grain
-    Vec3 d;          // x_i - x_j, minimum image [m]
-    double d2;       // |d|^2 [m^2]
+    std::int32_t slot;  // the list entry's history slot (NeighborList::history_by_slot)
+    std::int32_t i;     // owner grain
+    std::int32_t j;     // partner grain
+    Vec3 d;             // x_i - x_j, minimum image [m]
+    double d2;          // |d|^2 [m^2]
 };
 
 // Wall time a thread spent in each phase of the steps advance() ran (dem/integrator.cpp; a step

@@ -67,7 +67,8 @@ void write_state(hid_t g, const dem::System& s, bool compress) {
     h5::write_ints(g, "list_partner", widen(nl.partner), "1", compress);
     h5::write_ints(g, "list_partner_id", widen(nl.partner_id), "1", compress);
     h5::write_ints(g, "list_owner_id", widen(nl.owner_id), "1", compress);
-    h5::write_doubles(g, "list_history", flat(nl.history), 7, history_units, compress);
+    h5::write_doubles(g, "list_history", flat(nl.histories_in_entry_order()), 7, history_units,
+                      compress);
     h5::write_doubles(g, "list_reference_position", flat(nl.reference_position), 3, "m", compress);
     h5::write_attr(g, "list_builds", nl.builds);
     h5::write_attr(g, "list_skin", nl.skin);
@@ -134,8 +135,9 @@ void read_state(hid_t g, dem::System& s) {
     narrow(h5::read_ints(g, "list_partner"), nl.partner);
     narrow(h5::read_ints(g, "list_partner_id"), nl.partner_id);
     narrow(h5::read_ints(g, "list_owner_id"), nl.owner_id);
-    unflat(h5::read_doubles(g, "list_history"), nl.history);
-    nl.refresh_maybe_active();
+    std::vector<dem::ContactHistory> history;
+    unflat(h5::read_doubles(g, "list_history"), history);
+    nl.set_histories_in_entry_order(std::move(history));
     unflat(h5::read_doubles(g, "list_reference_position"), nl.reference_position);
     // Files of earlier versions also hold list_r_eff, list_sqrt_m_eff and list_inv_r_min,
     // which the force pass now computes from the radii and masses: not read.

@@ -37,7 +37,7 @@ TEST(EnergyWatch, EnergyIsTheAllPairsSumOfKineticGravityAndHertz) {
     advance(s, 50);  // some motion, and contacts with springs
     // Without tangential springs the watch's energy is exactly the O(N^2) sum of the tests'
     // helper (same formulas, summed in another order: agreement to rounding, 1e-12).
-    for (auto& h : s.neighbors.history) h.reset();
+    for (auto& h : s.neighbors.history_by_slot) h.reset();
     for (auto& h : s.particles.floor_history) h.reset();
     const MechanicalEnergy e = mechanical_energy(s);
     const double expected = testing::total_energy(s, s.materials.grain.normal.effective_youngs);

@@ -40,7 +40,7 @@ Rolled rolled(const System& s) {
         out.floor_contacts += h.active();
         out.floor |= norm2(h.roll) != 0.0 || h.twist != 0.0;
     }
-    for (const ContactHistory& h : s.neighbors.history) {
+    for (const ContactHistory& h : s.neighbors.history_by_slot) {
         out.pair_contacts += h.active();
         out.pairs |= norm2(h.roll) != 0.0 || h.twist != 0.0;
     }

@@ -161,7 +161,7 @@ TEST(History, ABrokenContactIsClearedTheStepItBreaks) {
     for (int step = 0; step < 200000 && contacts_started < 2; ++step) {
         advance(s, 1);
         const NeighborList& nl = s.neighbors;
-        ASSERT_EQ(nl.maybe_active.size(), nl.history.size());
+        ASSERT_EQ(nl.maybe_active.size(), nl.history_by_slot.size());
         bool touching = false;
         for (std::size_t i = 0; i < s.particles.size(); ++i) {
             for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
@@ -172,11 +172,11 @@ TEST(History, ABrokenContactIsClearedTheStepItBreaks) {
                 touching = touching || t;
                 if (t) {
                     EXPECT_EQ(nl.maybe_active[k], 1);
-                    peak_shear = std::max(peak_shear, norm(nl.history[k].shear));
-                    peak_roll = std::max(peak_roll, norm(nl.history[k].roll));
+                    peak_shear = std::max(peak_shear, norm(nl.history_of(k).shear));
+                    peak_roll = std::max(peak_roll, norm(nl.history_of(k).roll));
                 } else {
                     EXPECT_EQ(nl.maybe_active[k], 0);
-                    EXPECT_FALSE(nl.history[k].active()) << "step " << step;
+                    EXPECT_FALSE(nl.history_of(k).active()) << "step " << step;
                 }
             }
         }

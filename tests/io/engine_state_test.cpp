@@ -37,7 +37,8 @@ struct ParticlesFields {
 struct NeighborListFields {
     double skin, cutoff;                                      // written
     Vec<std::int32_t> offset, partner, partner_id, owner_id;  // written
-    Vec<ContactHistory> history;                              // written
+    Vec<ContactHistory> history_by_slot;                      // written, in entry order
+    Vec<std::int32_t> slot;                                   // identity on read
     Vec<std::uint8_t> maybe_active;                           // derived from history on read
     Vec<Vec3> reference_position;                             // written
     Vec<std::int32_t> partner_offset, partner_entry;          // derived from partner
@@ -128,7 +129,9 @@ dem::System distinctive_system() {
     nl.partner = {1, 2, 2};
     nl.partner_id = {11, 12, 12};
     nl.owner_id = {10, 10, 11};
-    nl.history = {history(), ContactHistory{}, history()};
+    // Stored by slot in another order than the entries' (as a list build leaves them).
+    nl.history_by_slot = {history(), history(), ContactHistory{}};
+    nl.slot = {0, 2, 1};
     nl.refresh_maybe_active();
     nl.reference_position = {vec3(), vec3(), vec3()};
     nl.builds = 17;
@@ -180,7 +183,12 @@ TEST(EngineState, EveryCarriedFieldRoundTripsBitForBit) {
     EXPECT_TRUE(same_bits(m.partner, n.partner));
     EXPECT_TRUE(same_bits(m.partner_id, n.partner_id));
     EXPECT_TRUE(same_bits(m.owner_id, n.owner_id));
-    EXPECT_TRUE(same_bits(m.history, n.history));
+    EXPECT_TRUE(same_bits(m.histories_in_entry_order(), n.histories_in_entry_order()));
+    // Entry 1 (slot 2) is the one without a spring, before and after: the file is in entry
+    // order whatever the slots.
+    EXPECT_FALSE(m.history_of(1).active());
+    EXPECT_FALSE(n.history_of(1).active());
+    EXPECT_TRUE(n.history_of(2).active());
     EXPECT_TRUE(same_bits(m.maybe_active, n.maybe_active));  // derived again on read
     EXPECT_TRUE(same_bits(m.reference_position, n.reference_position));
     EXPECT_EQ(m.builds, n.builds);
