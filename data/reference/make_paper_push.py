@@ -4,7 +4,8 @@ data/reference/paper_push/results.json.
 
     /usr/bin/python3 data/reference/make_paper_push.py [--build build] [--work out/paper_push]
         [--cone cone75] [--seed 1] [--width 300] [--height 80] [--tiles 4] [--axis X,Y]
-        [--modes awake,sleep] [--cone-scale 1] [--checkpoint-every 600] [--refresh]
+        [--modes awake,sleep] [--cone-scale 1] [--checkpoint-every 600] [--leg-minutes M]
+        [--refresh]
 
 Type B exactly as Table 1 (1.7/2.0/2.3 mm at 1:2:1, E = 1 GPa, dt = 0.55 T_R = 4 us), a cone of
 data/cones/ at its own size (--cone: cone45-75 at R = 42.9 mm, R/d = 21.5; cone15-30 at 28.6 mm)
@@ -28,7 +29,10 @@ when the command is given again (its push's wall time is then the run file's, wh
 sessions), and --refresh rebuilds the records of the finished pushes from their folders and
 logs (after a `conepen analyze` of their run files, say). The 75 deg awake push into 10^6
 grains takes about 100 minutes on 2 cores, a push of cone Theta about (steps to burial) x
-(grains) x 9.4e-8 s with dt = 4 us; run it alone.
+(grains) x 9.4e-8 s with dt = 4 us; run it alone. A push longer than one sitting runs in legs:
+--leg-minutes M stops the study with SIGTERM after M minutes (conepen then saves a checkpoint
+and exits 130), and the script exits 3 with the push unfinished; the same command runs the next
+leg from that checkpoint, and the push's wall time adds its legs.
 """
 
 import argparse
@@ -36,8 +40,10 @@ import json
 import os
 import pathlib
 import platform
+import signal
 import subprocess
 import sys
+import threading
 import time
 
 import h5py
@@ -92,21 +98,35 @@ def note_line(stamps, t, line):
         stamps["resumed"] = True
 
 
-def timed_study(cmd, log_path):
+EXIT_LEG_ENDED = 3  # a leg of --leg-minutes ended with the push's checkpoint saved
+
+
+def timed_study(cmd, log_path, leg_s=None):
     """Runs a study, stamping its progress lines: the wall time to the bed's done line and to
-    the run file's line, of the whole command, and whether the run resumed a checkpoint."""
+    the run file's line, of the whole command, and whether the run resumed a checkpoint. With
+    leg_s, the study gets SIGTERM after leg_s seconds (it saves a checkpoint and exits 130) and
+    the script exits EXIT_LEG_ENDED."""
     print("+", " ".join(str(c) for c in cmd), flush=True)
     t0 = time.monotonic()
     stamps = {"bed_done": None, "run_done": None, "resumed": False}
     with open(log_path, "a") as log:
         proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                 text=True, bufsize=1)
+        leg = threading.Timer(leg_s, proc.send_signal, (signal.SIGTERM,)) if leg_s else None
+        if leg:
+            leg.start()
         for line in proc.stdout:
             t = time.monotonic() - t0
             log.write(f"{t:10.1f} {line}")
             log.flush()
             note_line(stamps, t, line)
         rc = proc.wait()
+        if leg:
+            leg.cancel()
+    if leg and rc == 130 and stamps["run_done"] is None:
+        print(f"the leg of {leg_s / 60:g} min ended with the push's checkpoint saved; the same "
+              f"command runs the next leg (see {log_path})", flush=True)
+        sys.exit(EXIT_LEG_ENDED)
     if rc != 0:
         sys.exit(f"{cmd[0]} exited {rc}; see {log_path} (the command resumes it)")
     stamps["command_wall_s"] = time.monotonic() - t0
@@ -241,6 +261,8 @@ def main():
     ap.add_argument("--cone-scale", type=float, default=1.0,
                     help="below 1: a smaller cone in the same grains (the beta(R/d) series)")
     ap.add_argument("--checkpoint-every", type=float, default=600.0)
+    ap.add_argument("--leg-minutes", type=float, default=None,
+                    help="stop each push after this long at a checkpoint (a push in legs)")
     ap.add_argument("--out", default=str(HERE / "paper_push" / "results.json"))
     ap.add_argument("--refresh", action="store_true",
                     help="rebuild the records of finished pushes from their folders and logs")
@@ -292,7 +314,8 @@ def main():
             stamps = stamps_from_log(work / f"{mode}.log")
         else:
             stamps = timed_study([conepen, "--checkpoint-every", str(a.checkpoint_every),
-                                  "study", study, "-o", out], work / f"{mode}.log")
+                                  "study", study, "-o", out], work / f"{mode}.log",
+                                 60.0 * a.leg_minutes if a.leg_minutes else None)
         pushes[mode] = push_record(out, run_name(a), stamps)
         if a.grain_scale == 1.0:  # Table 1's grains: kept whole
             name = (f"B_{a.cone}_{a.width:g}x{a.height:g}mm_{mode}_s{a.seed}"
