@@ -163,19 +163,34 @@ json intervals_json(const IntervalPlot& plot) {
         if (e.y.size() != n || e.lo.size() != n || e.hi.size() != n)
             throw InputError({"", 0, "intervals"}, e.label, "x, y, lo and hi differ in length",
                              fmt::format("{} values each", n));
-        series.push_back({{"label", e.label},
-                          {"x", numbers(e.x)},
-                          {"y", numbers(e.y)},
-                          {"lo", numbers(e.lo)},
-                          {"hi", numbers(e.hi)}});
+        json s = {{"label", e.label},
+                  {"x", numbers(e.x)},
+                  {"y", numbers(e.y)},
+                  {"lo", numbers(e.lo)},
+                  {"hi", numbers(e.hi)}};
+        if (!e.material.empty()) s["material"] = e.material;
+        series.push_back(std::move(s));
     }
     json references = json::array();
-    for (const ReferenceLine& r : plot.references)
-        references.push_back({{"label", r.label}, {"y", number(r.y)}});
+    for (const ReferenceLine& r : plot.references) {
+        json line = {{"label", r.label}, {"y", number(r.y)}};
+        if (!r.material.empty()) line["material"] = r.material;
+        references.push_back(std::move(line));
+    }
+    json curves = json::array();
+    for (const CurveLine& c : plot.curves) {
+        if (c.y.size() != c.x.size())
+            throw InputError({"", 0, "intervals"}, c.label, "a curve's x and y differ in length",
+                             fmt::format("{} values each", c.x.size()));
+        json curve = {{"label", c.label}, {"x", numbers(c.x)}, {"y", numbers(c.y)}};
+        if (!c.material.empty()) curve["material"] = c.material;
+        curves.push_back(std::move(curve));
+    }
     return {{"chart", "intervals"},    {"title", plot.title},
             {"x_title", plot.x_title}, {"y_title", plot.y_title},
             {"log_x", plot.log_x},     {"units", {{"x", plot.x_unit}, {"y", plot.y_unit}}},
-            {"series", series},        {"references", references}};
+            {"series", series},        {"references", references},
+            {"curves", curves}};
 }
 
 }  // namespace conepen::render

@@ -19,10 +19,13 @@
 //                          "panels": [{"title", "series": [{"label", "engine", "mean": [N],
 //                          "se": [N]}], "bias", "bias_se"}]}
 //   intervals             {"chart": "intervals", "title", "x_title", "y_title", "log_x",
-//                          "series": [{"label", "x": [], "y": [], "lo": [], "hi": []}],
-//                          "references": [{"label", "y"}]}: points with their intervals
-//                          (beta against R/d, phi against the pile size), horizontal lines
-//                          for what they are measured against; units {"x", "y"}
+//                          "series": [{"label", "x": [], "y": [], "lo": [], "hi": [],
+//                          "material"?}], "references": [{"label", "y", "material"?}],
+//                          "curves": [{"label", "x": [], "y": [], "material"?}]}: points with
+//                          their intervals (beta against R/d, phi against the pile size),
+//                          horizontal lines for what they are measured against, and fitted
+//                          curves; a "material" colours its item as that material's (absent
+//                          where none is named); units {"x", "y"}
 // Values that are not finite are written as null. Every file has "units" naming the unit of
 // each array key.
 #pragma once
@@ -130,13 +133,21 @@ struct EquivalencePlot {
 };
 
 // Points with an interval [lo, hi] each (NaN: no interval, the point alone).
+// `material`, where not empty, colours the item as that material's in the report.
 struct IntervalSeries {
     std::string label;
     std::vector<double> x, y, lo, hi;
+    std::string material;
 };
 struct ReferenceLine {
     std::string label;
     double y = 0.0;
+    std::string material;
+};
+struct CurveLine {  // a fitted curve, drawn as a line through its points
+    std::string label;
+    std::vector<double> x, y;
+    std::string material;
 };
 struct IntervalPlot {
     std::string title, x_title, y_title;
@@ -144,6 +155,7 @@ struct IntervalPlot {
     bool log_x = false;
     std::vector<IntervalSeries> series;
     std::vector<ReferenceLine> references;
+    std::vector<CurveLine> curves;
 };
 
 // The JSON documents described above. Throw InputError when a DEM curve's or a series' arrays

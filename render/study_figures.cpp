@@ -8,7 +8,6 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
-#include <limits>
 #include <map>
 #include <regex>
 #include <set>
@@ -19,7 +18,10 @@
 #include "core/path_inside.hpp"
 #include "core/units.hpp"
 #include "io/run_file.hpp"
+#include "json_values.hpp"
+#include "paper_scale_charts.hpp"
 #include "paper_scale_maps.hpp"
+#include "pile_convergence.hpp"
 #include "run_views.hpp"
 #include "study/sandpile_summary.hpp"
 #include "study/study_json.hpp"
@@ -31,17 +33,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-double number_or_nan(const json& j, const char* key) {
-    const auto it = j.find(key);
-    return it != j.end() && it->is_number() ? it->get<double>()
-                                            : std::numeric_limits<double>::quiet_NaN();
-}
-
-std::string text_or(const json& j, const char* key, const std::string& fallback) {
-    const auto it = j.find(key);
-    return it != j.end() && it->is_string() ? it->get<std::string>() : fallback;
-}
-
 // The run file of an index entry: its `path` relative to DIR, else DIR/<run>/run.h5; never a
 // file outside DIR (InputError).
 fs::path run_file(const fs::path& dir, const json& entry) {
@@ -51,14 +42,6 @@ fs::path run_file(const fs::path& dir, const json& entry) {
 
 std::string type_label(const std::string& material) {
     return material.size() == 1 ? "Type " + material : material;
-}
-
-// Fig. 3 for one material: every run of it, sorted by Theta.
-std::vector<double> numbers_of(const json& j, const char* key) {
-    std::vector<double> out;
-    for (const json& v : j.value(key, json::array()))
-        out.push_back(v.is_number() ? v.get<double>() : std::nan(""));
-    return out;
 }
 
 render::EquivalenceSeries equivalence_series(const json& bins, const std::string& label,
@@ -101,6 +84,7 @@ json equivalence_plot(const json& eq) {
     return render::equivalence_json(plot);
 }
 
+// Fig. 3 for one material: every run of it, sorted by Theta.
 render::ForceDepthPlot material_force_depth(const fs::path& dir, const json& all_runs,
                                             const std::string& material) {
     std::vector<const json*> runs;
@@ -127,110 +111,6 @@ render::ForceDepthPlot material_force_depth(const fs::path& dir, const json& all
         }
     }
     plot.title = type_label(material) + models;
-    return plot;
-}
-
-// A push of the cone at its own size (cone_scale 1, or absent: before the key existed).
-bool at_own_size(const json& run) {
-    const auto it = run.find("cone_scale");
-    return it == run.end() || !it->is_number() || std::abs(it->get<double>() - 1.0) < 1e-9;
-}
-
-// Fig. 3 at the paper's own scale (study.json's paper_scale, data/reference/paper_scale/):
-// every stored push's F_z against z_p, with Eqs. 1 and 7 for its cone, grains and bed, as a
-// study run's force chart draws them. Labelled by Theta and the push's name after its box
-// ("awake_s1": awake grains, bed seed 1; "_axis..": a second position in the same bed).
-render::ForceDepthPlot paper_scale_force_depth(const json& ps) {
-    render::ForceDepthPlot plot;
-    plot.title = "At the paper's scale: Type B, the cones at their own size";
-    for (const json& r : ps.value("runs", json::array())) {
-        if (!at_own_size(r)) continue;  // the beta(R/d) series has its own chart
-        render::RunForceDepth v;
-        v.run_name = text_or(r, "name", "");
-        v.theta = deg_to_rad(number_or_nan(r, "theta_deg"));
-        const double phi = number_or_nan(r, "phi_paper_deg"), k = number_or_nan(r, "K_phi");
-        if (std::isfinite(phi) && std::isfinite(k)) {
-            v.phi_paper = deg_to_rad(phi);
-            v.k_phi = k;
-            v.k_phi_label = text_or(r, "K_phi_label", "");
-        }
-        const ConeGeometry cone{v.theta, number_or_nan(r, "R_m"), r.value("shaft_height_m", 0.0)};
-        models::BedProperties bed;
-        bed.grain_density = number_or_nan(r, "grain_density_kg_m3");
-        bed.packing_fraction = number_or_nan(r, "psi_bulk");
-        const json force = r.value("force", json::object());
-        render::add_force_depth(v, numbers_of(force, "tip_depth_m"), numbers_of(force, "force_z_N"),
-                                cone, bed);
-        const std::string name = v.run_name;
-        const auto box_end = name.find("mm_");
-        plot.labels.push_back(
-            fmt::format("\u0398 = {:.0f}\u00b0, {}", number_or_nan(r, "theta_deg"),
-                        box_end == std::string::npos ? name : name.substr(box_end + 3)));
-        plot.runs.push_back(name);
-        for (auto part : {&render::ForceDepthPlot::dem, &render::ForceDepthPlot::malt,
-                          &render::ForceDepthPlot::modified})
-            for (auto& c : v.plot.*part) (plot.*part).push_back(std::move(c));
-        if (v.phi_paper) {
-            plot.phi_paper = v.phi_paper;
-            plot.k_phi = v.k_phi;
-            plot.k_phi_label = v.k_phi_label;
-        }
-        plot.material = text_or(r, "material", plot.material);
-    }
-    return plot;
-}
-
-// beta_meas against R/d of the stored pushes (Table 1's grains, cones at and below their own
-// size): one series per cone and zone definition, with the 95 % intervals, against beta_pred.
-// A fit that bounds no zone (beta_of_definition's zone false) is left out, and counted in its
-// series' label.
-render::IntervalPlot paper_scale_beta(const json& ps) {
-    render::IntervalPlot plot;
-    plot.title = "beta_meas against R/d, Type B (Table 1's grains)";
-    plot.x_title = "R / d, cone radius in mean grain diameters (-)";
-    plot.y_title = "beta_meas (deg)";
-    plot.y_unit = "deg";
-    plot.log_x = true;
-    std::map<std::pair<long, std::string>, render::IntervalSeries> series;
-    std::map<std::pair<long, std::string>, int> left_out;
-    std::set<long> beta_pred;  // in 0.1 deg
-    for (const json& r : ps.value("runs", json::array())) {
-        const double theta = number_or_nan(r, "theta_deg"), x = number_or_nan(r, "r_over_d");
-        if (!std::isfinite(theta) || !std::isfinite(x)) continue;
-        const double pred = number_or_nan(r, "beta_pred_deg");
-        if (std::isfinite(pred)) beta_pred.insert(std::lround(10 * pred));
-        const json betas = r.value("beta", json::object());  // items() must not outlive it
-        for (const auto& [definition, b] : betas.items()) {
-            const auto key = std::pair{std::lround(theta), definition};
-            const double y = number_or_nan(b, "deg");
-            if (!std::isfinite(y)) continue;
-            if (!b.value("zone", json()).is_boolean() || !b["zone"].get<bool>()) {
-                ++left_out[key];
-                continue;
-            }
-            render::IntervalSeries& s = series[key];
-            const json ci = b.value("ci_deg", json());
-            const bool has_ci =
-                ci.is_array() && ci.size() == 2 && ci[0].is_number() && ci[1].is_number();
-            s.x.push_back(x);
-            s.y.push_back(y);
-            s.lo.push_back(has_ci ? ci[0].get<double>() : std::nan(""));
-            s.hi.push_back(has_ci ? ci[1].get<double>() : std::nan(""));
-        }
-    }
-    for (auto& [key, s] : series) {
-        std::string name = key.second;
-        if (name.rfind("eps_", 0) == 0) name = "eps = " + name.substr(4);
-        std::replace(name.begin(), name.end(), '_', ' ');
-        s.label = fmt::format("\u0398 = {}\u00b0, {}", key.first, name);
-        if (const auto it = left_out.find(key); it != left_out.end())
-            s.label += fmt::format(" ({} without a zone left out)", it->second);
-        plot.series.push_back(std::move(s));
-    }
-    for (long b : beta_pred)
-        plot.references.push_back(
-            {fmt::format("beta_pred = pi/4 - phi/2 = {:.1f} deg (the paper's phi)", 0.1 * b),
-             0.1 * b});
     return plot;
 }
 
@@ -406,6 +286,8 @@ std::vector<std::string> render_study_figures(const json& index, const std::stri
                 [&] { return render::force_depth_json(paper_scale_force_depth(ps)); });
         attempt("paper_scale_beta.json",
                 [&] { return render::intervals_json(paper_scale_beta(ps)); });
+        attempt("paper_scale_deviation.json",
+                [&] { return render::deviation_json(paper_scale_deviation(ps, runs)); });
         // Fig. 5 of each push, from its stored maps: figures/paper_scale/<name>.png.
         for (const json& r : ps["runs"]) {
             if (!at_own_size(r)) continue;
@@ -424,6 +306,16 @@ std::vector<std::string> render_study_figures(const json& index, const std::stri
         }
     } else {
         skip("paper_scale.json", "no run at the paper's scale is stored");
+    }
+
+    // phi against the pile's size (data/reference/piles/results.json).
+    const json piles = index.value("piles", json());
+    const render::IntervalPlot phi_of_n =
+        piles.is_object() ? render::pile_convergence_plot(piles) : render::IntervalPlot{};
+    if (!phi_of_n.series.empty()) {
+        attempt("piles.json", [&] { return render::intervals_json(phi_of_n); });
+    } else {
+        skip("piles.json", "no pile series with a measured phi is stored");
     }
     return failures;
 }

@@ -10,9 +10,12 @@
 //                                speed_error comparison); a setting's repeats on other beds
 //                                (<setting>_seed<k>) carry no label
 //   paper_scale.json             Fig. 3 of the stored pushes at the paper's scale (when the
-//                                study has paper_scale), paper_scale_beta.json their beta_meas
-//                                against R/d, and paper_scale/<push>.png their Fig. 5 maps
-//                                (paper_scale_maps.hpp)
+//                                study has paper_scale), paper_scale_deviation.json their
+//                                Fig. 4 beside the study's runs, paper_scale_beta.json their
+//                                beta_meas against R/d (paper_scale_charts.hpp), and
+//                                paper_scale/<push>.png their Fig. 5 maps (paper_scale_maps.hpp)
+//   piles.json                   phi against the pile's size per material (when the study
+//                                has piles; pile_convergence.hpp)
 // A chart without data (no run of a material with a force curve, no D values) is skipped
 // with a line that says why, not an error.
 #pragma once

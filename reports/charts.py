@@ -350,9 +350,17 @@ def _equivalence(fig, ax, data):
     return axes[0]
 
 
+def _item_colour(item, k):
+    """A series', reference's or curve's colour: its material's where it names one, else the
+    k-th of the cycle."""
+    material = item.get("material")
+    return material_colour(material) if material else plt.cm.tab10(k % 10)
+
+
 def _intervals(fig, ax, data):
     """Each series' points with their intervals as bars (a point without one stands alone),
-    series at one x set side by side; the references as dashed horizontal lines."""
+    series at one x set side by side; the references as dashed horizontal lines (grey, or in
+    their material's colour) and the fitted curves as solid lines."""
     log_x = bool(data.get("log_x"))
     series = data.get("series", [])
     drawn = 0
@@ -370,7 +378,7 @@ def _intervals(fig, ax, data):
         below = [y - lo if lo is not None and math.isfinite(lo) else 0.0 for _, y, lo, _ in rows]
         above = [hi - y if hi is not None and math.isfinite(hi) else 0.0 for _, y, _, hi in rows]
         container = ax.errorbar(xs, ys, yerr=[below, above], fmt=MARKERS[k % len(MARKERS)],
-                                ms=5, capsize=2.5, lw=0.9, color=plt.cm.tab10(k % 10),
+                                ms=5, capsize=2.5, lw=0.9, color=_item_colour(s, k),
                                 label=s.get("label") or f"series {k + 1}")
         container[0].set_gid(f"series-intervals-{slug(s.get('label') or str(k))}")
         drawn += len(rows)
@@ -380,8 +388,18 @@ def _intervals(fig, ax, data):
         y = r.get("y")
         if y is None or not math.isfinite(y):
             continue
-        line = ax.axhline(y, ls="--", lw=0.9, color="0.3", label=r.get("label"))
+        colour = material_colour(r["material"]) if r.get("material") else "0.3"
+        line = ax.axhline(y, ls="--", lw=0.9, color=colour, label=r.get("label"))
         line.set_gid(f"reference-{slug(r.get('label') or 'line')}")
+    for k, c in enumerate(data.get("curves", [])):
+        points = [(x, y) for x, y in zip(c.get("x", []), c.get("y", []))
+                  if x is not None and y is not None and math.isfinite(x) and math.isfinite(y)
+                  and (x > 0 or not log_x)]
+        if len(points) < 2:
+            continue
+        (line,) = ax.plot([x for x, _ in points], [y for _, y in points], ls="-", lw=0.9,
+                          color=_item_colour(c, k), alpha=0.8, label=c.get("label"))
+        line.set_gid(f"curve-{slug(c.get('label') or str(k))}")
     if log_x:
         ax.set_xscale("log")
         _plain_log_labels(ax.xaxis, ax.get_xlim())

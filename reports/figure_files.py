@@ -115,12 +115,12 @@ def _check_paths(study_dir, study, study_file):
     for group in ("force_depth", "run_force_depth", "sections", "axisymmetric", "bed_view"):
         listed += [(pointer("figures", group, name), value)
                    for name, value in figures.get(group, {}).items()]
-    for key in ("speed_error", "equivalence", "paper_scale"):
+    for key in ("speed_error", "equivalence", "paper_scale", "piles"):
         if study.get(key) is not None:
             listed.append((pointer(key, "figure"), study[key]["figure"]))
     if study.get("paper_scale") is not None:
-        listed.append((pointer("paper_scale", "beta_figure"),
-                       study["paper_scale"].get("beta_figure")))
+        listed += [(pointer("paper_scale", key), study["paper_scale"].get(key))
+                   for key in ("beta_figure", "deviation_figure")]
     if study.get("paper_scale") is not None:
         listed += [(pointer("paper_scale", "maps", name), value)
                    for name, value in study["paper_scale"].get("maps", {}).items()]
@@ -165,9 +165,16 @@ def resolve_figures(study_dir, study, study_file):
         "paper_scale": None if study.get("paper_scale") is None else resolve_chart(
             study_dir, study["paper_scale"].get("figure"), pointer("paper_scale", "figure"),
             study_file, "force_depth"),
+        "paper_scale_deviation": None if study.get("paper_scale") is None else resolve_chart(
+            study_dir, study["paper_scale"].get("deviation_figure"),
+            pointer("paper_scale", "deviation_figure"), study_file, "deviation"),
         "paper_scale_beta": None if study.get("paper_scale") is None else resolve_chart(
             study_dir, study["paper_scale"].get("beta_figure"),
             pointer("paper_scale", "beta_figure"), study_file, "intervals"),
+        # phi against the pile's size, per material, with the fit of phi(N).
+        "piles": None if study.get("piles") is None else resolve_chart(
+            study_dir, study["piles"].get("figure"), pointer("piles", "figure"), study_file,
+            "intervals"),
         # Their Fig. 5 maps, rendered by conepen render from the stored (r, z') fields.
         "paper_scale_maps": {} if study.get("paper_scale") is None else {
             name: resolve_figure(study_dir, value, pointer("paper_scale", "maps", name),

@@ -69,6 +69,10 @@ nlohmann::json run_summary(const std::string& run_path, const std::string& run_n
     j["cone"] = cone;
     j["theta_deg"] = rad_to_deg(theta);
     j["R_m"] = radius;
+    // The scale of the run: R over the bed's mean grain diameter (the paper's cones: 14.3, 21.5).
+    j["r_over_d"] = r.has_scalar("bed", "mean_diameter")
+                        ? number(radius / r.scalar("bed", "mean_diameter"))
+                        : nlohmann::json();
     j["phi_deg"] = number(rad_to_deg(phi_paper));
     j["phi_measured_deg"] = phi_measured ? number(rad_to_deg(*phi_measured)) : nlohmann::json();
     j["psi_bulk"] = psi;

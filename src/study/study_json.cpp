@@ -295,7 +295,10 @@ json study_index(const StudyIndexSource& s) {
         j["paper_scale"]["figure"] = nullptr;
         j["paper_scale"]["maps"] = json::object();
         j["paper_scale"]["beta_figure"] = nullptr;
+        j["paper_scale"]["deviation_figure"] = nullptr;
     }
+    j["piles"] = reference_object("piles/results.json");
+    if (j["piles"].is_object()) j["piles"]["figure"] = nullptr;
     return j;
 }
 
@@ -345,7 +348,7 @@ StudyIndexSource study_index_of_folder(const std::string& dir) {
 
 void attach_figures_on_disk(const std::string& dir, json& index) {
     index["figures"] = figures_on_disk(dir, index);
-    for (const char* key : {"speed_error", "equivalence", "paper_scale"}) {
+    for (const char* key : {"speed_error", "equivalence", "paper_scale", "piles"}) {
         const std::string chart = std::string("figures/") + key + ".json";
         if (index.contains(key) && index[key].is_object())
             index[key]["figure"] =
@@ -360,9 +363,11 @@ void attach_figures_on_disk(const std::string& dir, json& index) {
             if (!name.empty() && fs::is_regular_file(fs::path(dir) / png)) maps[name] = png;
         }
         index["paper_scale"]["maps"] = maps;
-        const std::string beta = "figures/paper_scale_beta.json";
-        index["paper_scale"]["beta_figure"] =
-            fs::is_regular_file(fs::path(dir) / beta) ? json(beta) : json();
+        for (const auto& [key, chart] :
+             {std::pair{"beta_figure", "figures/paper_scale_beta.json"},
+              std::pair{"deviation_figure", "figures/paper_scale_deviation.json"}})
+            index["paper_scale"][key] =
+                fs::is_regular_file(fs::path(dir) / chart) ? json(chart) : json();
     }
 }
 

@@ -172,6 +172,8 @@ void expect_study_json_follows_the_contract(const fs::path& dir) {
         EXPECT_TRUE(r["D_MALT"].is_number()) << r["run"];
         const double box = r["cone"] == "cone60" ? 3 * 2 * 0.19 * 42.9e-3 : 40e-3;
         EXPECT_NEAR(r["box_width_m"].get<double>(), box, 1e-12) << r["run"];
+        // R over the material's mean diameter, 2.0 mm x grain scale 2.5.
+        EXPECT_NEAR(r["r_over_d"].get<double>(), r["R_m"].get<double>() / 5e-3, 1e-9) << r["run"];
         // The push's largest overlap, in (0, the 5 % guard]: else the run would have stopped.
         ASSERT_TRUE(r["peak_overlap"].is_number()) << r["run"];
         EXPECT_GT(r["peak_overlap"].get<double>(), 0.0);
@@ -195,6 +197,7 @@ void expect_study_json_follows_the_contract(const fs::path& dir) {
     EXPECT_EQ(j["speed_error"].is_null(), !fs::exists(reference / "speed_error.json"));
     EXPECT_EQ(j["bench"].is_null(), !fs::exists(reference / "bench.json"));
     EXPECT_EQ(j["equivalence"].is_null(), !fs::exists(reference / "equivalence" / "results.json"));
+    EXPECT_EQ(j["piles"].is_null(), !fs::exists(reference / "piles" / "results.json"));
 }
 
 // The chart data of `conepen render` (render/chart_data.hpp), which the report draws.
@@ -274,7 +277,16 @@ void expect_figures_listed_and_drawn(const fs::path& dir, const std::string& ren
     EXPECT_EQ(sandpiles["profiles"][0]["material"], "B");
     EXPECT_GT(sandpiles["profiles"][0]["r"].size(), 10u);
     EXPECT_EQ(sandpiles["profiles"][0]["r"].size(), sandpiles["profiles"][0]["h"].size());
-    EXPECT_EQ(render_output.find("skipped"), std::string::npos) << render_output;
+    // Every chart has its data; phi(N) only once data/reference/piles/results.json is stored.
+    const bool piles =
+        fs::exists(fs::path(CONEPEN_SOURCE_DIR) / "data/reference/piles/results.json");
+    EXPECT_EQ(render_output.find("piles.json  skipped") == std::string::npos, piles)
+        << render_output;
+    EXPECT_EQ(fs::is_regular_file(dir / "figures" / "piles.json"), piles);
+    std::string others = render_output;
+    if (const auto at = others.find("piles.json  skipped"); at != std::string::npos)
+        others.erase(at, others.find('\n', at) - at);
+    EXPECT_EQ(others.find("skipped"), std::string::npos) << render_output;
 }
 
 void expect_report_with_every_section(const fs::path& dir, const fs::path& scratch,

@@ -145,8 +145,8 @@ TEST(ChartData, IntervalsKeepEachPointsIntervalAndTheReferences) {
     plot.y_title = "beta (deg)";
     plot.y_unit = "deg";
     plot.series.push_back(
-        {"75 deg, half jump", {10.0, 21.45}, {35.0, 33.7}, {31.0, 30.5}, {39.0, std::nan("")}});
-    plot.references.push_back({"beta_pred", 32.5});
+        {"75 deg, half jump", {10.0, 21.45}, {35.0, 33.7}, {31.0, 30.5}, {39.0, std::nan("")}, ""});
+    plot.references.push_back({"beta_pred", 32.5, ""});
     const json j = intervals_json(plot);
     EXPECT_EQ(j["chart"], "intervals");
     EXPECT_EQ(j["series"][0]["x"][1], 21.45);
@@ -155,7 +155,25 @@ TEST(ChartData, IntervalsKeepEachPointsIntervalAndTheReferences) {
     EXPECT_EQ(j["references"][0]["y"], 32.5);
     EXPECT_EQ(j["units"]["y"], "deg");
     EXPECT_FALSE(j["log_x"].get<bool>());
+    EXPECT_FALSE(j["series"][0].contains("material"));  // none named: none written
+    EXPECT_TRUE(j["curves"].empty());
     plot.series[0].hi.pop_back();
+    EXPECT_THROW(intervals_json(plot), InputError);
+}
+
+TEST(ChartData, IntervalsCarryMaterialsAndFittedCurves) {
+    IntervalPlot plot;
+    plot.series.push_back({"Type C", {1000.0}, {29.7}, {29.0}, {30.4}, "C"});
+    plot.references.push_back({"the paper's phi of Type C", 35.6, "C"});
+    plot.curves.push_back({"fit", {1000.0, 32000.0}, {29.8, 33.1}, "C"});
+    const json j = intervals_json(plot);
+    EXPECT_EQ(j["series"][0]["material"], "C");
+    EXPECT_EQ(j["references"][0]["material"], "C");
+    ASSERT_EQ(j["curves"].size(), 1u);
+    EXPECT_EQ(j["curves"][0]["x"][1], 32000.0);
+    EXPECT_EQ(j["curves"][0]["y"][0], 29.8);
+    EXPECT_EQ(j["curves"][0]["material"], "C");
+    plot.curves[0].y.pop_back();
     EXPECT_THROW(intervals_json(plot), InputError);
 }
 

@@ -39,6 +39,7 @@ def documents():
         "equivalence": by_path["figures/equivalence.json"],
         "sandpiles": synthetic_study.sandpile_chart(),
         "intervals": by_path["figures/paper_scale_beta.json"],
+        "piles": by_path["figures/piles.json"],
     }
 
 
@@ -126,6 +127,14 @@ class ChartSvg(unittest.TestCase):
                              "reference-beta_pred_32.5_deg_the_paper_s_phi"],
                         strings=["R / d (-)", "beta_pred = 32.5 deg (the paper's phi)",
                                  "\u0398 = 75\u00b0, shear ridge (1 without a zone left out)"])
+
+
+    def test_piles_have_their_fits_and_the_papers_phi(self):
+        self.assert_has("piles",
+                        ids=["series-intervals-Type_C_sleeping_grains", "curve-Type_C_fit",
+                             "reference-Type_C_the_paper_s_phi_35.6_deg"],
+                        strings=["N, grains poured (-)", "Type C, every grain awake",
+                                 "Type B: the paper's phi = 25.0 deg"])
 
 
 class NothingCoversThePlot(unittest.TestCase):

@@ -127,10 +127,28 @@ class HtmlReport(ReportFixture):
         self.assertEqual(zone["β, shear ridge [deg]"], "56.4 (49.5 – 61.1)")
         self.assertIn("export_paper_scale.py --index", section.text)
         self.assertEqual(section.images, ["report_files/figures/paper_scale.svg",
+                                          "report_files/figures/paper_scale_deviation.svg",
                                           "report_files/figures/paper_scale_beta.svg",
-                                          "figures/paper_scale/B_cone75_300x80mm_awake_s1.png"])
+                                          "figures/paper_scale/B_cone75_300x80mm_awake_s1.png",
+                                          "report_files/figures/piles.svg"])
         self.assertIn("Fig. 5 at the paper’s scale, push B_cone75_300x80mm_awake_s1",
                       section.text)
+
+    def test_phi_at_convergence_per_material(self):
+        # synthetic_study.piles_entry: Type C's phi_inf 34.62 +- 0.41 over three sizes (the
+        # paper's 35.6: -0.98), beta_pred 45 - 34.62 / 2 = 27.69; its 16000-grain pour 33.0 +-
+        # 0.3; sleeping - awake -0.6 +- 0.64 at 1000. Type B has one size: no fit.
+        section = self.sections["paper-scale"]
+        c = section.row("Material", "C")
+        self.assertEqual((c["φ∞ [deg]"], c["φ∞ − paper [deg]"], c["βpred, φ∞ [deg]"]),
+                         ("34.6 ± 0.4", "−1.0", "27.7"))
+        self.assertEqual((c["Largest pile [grains]"], c["φ there [deg]"]),
+                         ("16 000", "33.0 ± 0.3 (1)"))
+        self.assertEqual(c["Sleeping − awake [deg]"], "−0.6 ± 0.6 at 1 000")
+        self.assertEqual(c["βpred, paper φ [deg]"], "27.2")
+        b = section.row("Material", "B")
+        self.assertEqual(b["φ∞ [deg]"], "— (fewer than three sizes)")
+        self.assertIn("make_piles.py --materials B,C", section.text)
 
     def test_study_runs_against_the_paper_scale(self):
         # B-75 (D_MALT 5.5, slope 2.917, no D_TS) against the awake push only (D_MALT 3.338,

@@ -162,6 +162,7 @@ def study_document():
                                 "smaller radius (limit 15 %)"}},
         "equivalence": equivalence_entry(),
         "paper_scale": paper_scale_entry(),
+        "piles": piles_entry(),
     }
 
 
@@ -173,6 +174,7 @@ DRAWN = ["A-15/section.png", "A-45/section.png", "A-75/section.png", "B-15/secti
 MISSING = ["figures/force_depth_B.json"]
 CHARTS = ["figures/force_depth_A.json", "figures/deviation.json", "figures/speed_error.json",
           "figures/equivalence.json", "figures/paper_scale.json", "figures/paper_scale_beta.json",
+          "figures/paper_scale_deviation.json", "figures/piles.json",
           "A-15/force_depth.json", "A-45/force_depth.json", "A-75/force_depth.json"]
 
 
@@ -222,6 +224,7 @@ def paper_scale_entry():
     return {"command": "export_paper_scale.py --index", "units": {"R_m": "m"},
             "figure": "figures/paper_scale.json",
             "beta_figure": "figures/paper_scale_beta.json",
+            "deviation_figure": "figures/paper_scale_deviation.json",
             # The sleeping push's map is not drawn: the report shows only the maps listed.
             "maps": {"B_cone75_300x80mm_awake_s1":
                      "figures/paper_scale/B_cone75_300x80mm_awake_s1.png"},
@@ -231,6 +234,55 @@ def paper_scale_entry():
                      run("B_cone75_300x80mm_sleep_s1", 0.638, 3857.9, 3.353,
                          {"deg": None, "ci_deg": None, "status": "too few flank points",
                           "zone": False}, (-12.79, [-30.47, -0.86]))]}
+
+
+def piles_entry():
+    """data/reference/piles/results.json as study.json copies it: Type C at three sizes (its
+    1000-grain pours also awake) with the fit of phi(N); Type B at one size, too few to fit."""
+    def mean(phi, se, pours):
+        return {"phi_mean_deg": phi, "phi_se_deg": se, "pours": pours}
+
+    c_sizes = {"1000": {"sleep": mean(29.7, 0.4, 3), "awake": mean(30.3, 0.5, 3),
+                        "sleep_against_awake": {"phi_diff_deg": -0.6, "se_deg": 0.64}},
+               "4000": {"sleep": mean(31.9, 0.35, 1)},
+               "16000": {"sleep": mean(33.0, 0.3, 1)}}
+    return {"command": "make_piles.py --materials B,C", "protocol": {"grain_scale": 2.5},
+            "figure": "figures/piles.json", "piles": {},
+            "materials": {
+                "B": {"paper_phi_deg": 25.0, "sizes": {"1000": {"sleep": mean(24.1, 0.5, 3)}},
+                      "convergence": None},
+                "C": {"paper_phi_deg": 35.6, "sizes": c_sizes,
+                      "convergence": {"phi_inf_deg": 34.62, "phi_inf_se_deg": 0.41,
+                                      "a_deg": 48.9, "a_se_deg": 4.1, "reduced_chi2": 0.71,
+                                      "sizes": [1000, 4000, 16000],
+                                      "model": "phi(N) = phi_inf - a N^(-1/3)"}}}}
+
+
+def piles_chart(piles):
+    """phi against N as conepen render writes it: the sleeping and awake pours per material,
+    the fit and the paper's phi in the material's colour."""
+    series, curves, references = [], [], []
+    for name, m in piles["materials"].items():
+        sizes = sorted(m["sizes"].items(), key=lambda kv: int(kv[0]))
+        for mode, words in (("sleep", "sleeping grains"), ("awake", "every grain awake")):
+            rows = [(int(n), e[mode]) for n, e in sizes if mode in e]
+            if rows:
+                series.append({"label": f"Type {name}, {words}", "material": name,
+                               "x": [n for n, _ in rows],
+                               "y": [e["phi_mean_deg"] for _, e in rows],
+                               "lo": [e["phi_mean_deg"] - 1.96 * e["phi_se_deg"] for _, e in rows],
+                               "hi": [e["phi_mean_deg"] + 1.96 * e["phi_se_deg"] for _, e in rows]})
+        fit = m["convergence"]
+        if fit:
+            xs = [1000 * 64 ** (k / 9) for k in range(10)]
+            curves.append({"label": f"Type {name}: fit", "material": name, "x": xs,
+                           "y": [fit["phi_inf_deg"] - fit["a_deg"] * x ** (-1 / 3) for x in xs]})
+        references.append({"label": f"Type {name}: the paper's phi = {m['paper_phi_deg']} deg",
+                           "y": m["paper_phi_deg"], "material": name})
+    return {"chart": "intervals", "title": "The angle of repose against the pile's size",
+            "x_title": "N, grains poured (-)", "y_title": "phi (deg)", "log_x": True,
+            "units": {"x": "1", "y": "deg"}, "series": series, "references": references,
+            "curves": curves}
 
 
 def equivalence_entry():
@@ -290,6 +342,13 @@ def chart_documents(document):
             curve["label"] = f"\u0398 = 75\u00b0, {r['name'].split('mm_')[1]}"
         out["figures/paper_scale.json"] = chart
         out["figures/paper_scale_beta.json"] = paper_scale_beta_chart(ps)
+        out["figures/paper_scale_deviation.json"] = {
+            "chart": "deviation", "title": "D_MALT and D_TS at the paper's scale",
+            "units": {"theta_deg": "deg", "D_MALT": "1", "D_TS": "1"},
+            "series": [{"material": "Type B at the paper's scale", "theta_deg": [75.0],
+                        "D_MALT": [ps["runs"][0]["D_MALT"]], "D_TS": [ps["runs"][0]["D_TS"]]}]}
+    if document.get("piles") is not None:
+        out["figures/piles.json"] = piles_chart(document["piles"])
     speed = document["speed_error"]
     if speed is None:
         return out
