@@ -1,6 +1,7 @@
 // The values of the study index's JSON that the charts read, taken as a hand-edited or older
 // index may give them: a number (NaN where the key is absent or not a number), a string (the
-// fallback where it is not one), an array of numbers (NaN for each entry that is not one).
+// fallback where it is not one), an array of numbers (NaN for each entry that is not one); and
+// a material's name as the charts label it ("Type B" for "B").
 #pragma once
 
 #include <cmath>
@@ -27,6 +28,10 @@ inline std::vector<double> numbers_of(const nlohmann::json& j, const char* key) 
     for (const nlohmann::json& v : j.value(key, nlohmann::json::array()))
         out.push_back(v.is_number() ? v.get<double>() : std::nan(""));
     return out;
+}
+
+inline std::string type_label(const std::string& material) {
+    return material.size() == 1 ? "Type " + material : material;
 }
 
 }  // namespace conepen::render

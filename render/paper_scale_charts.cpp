@@ -144,9 +144,9 @@ DeviationPlot paper_scale_deviation(const json& ps, const json& study_runs) {
     for (const auto& [material, by_theta] : all) {
         const auto& use = awake.count(material) ? awake.at(material) : by_theta;
         DeviationSeries s;
-        s.material = (material.size() == 1 ? "Type " + material : material) +
-                     (awake.count(material) ? " at the paper's scale"
-                                            : " at the paper's scale (sleeping grains)");
+        s.material = type_label(material) + (awake.count(material)
+                                                 ? " at the paper's scale"
+                                                 : " at the paper's scale (sleeping grains)");
         for (const auto& [theta, v] : use) {
             s.theta.push_back(deg_to_rad(0.1 * static_cast<double>(theta)));
             s.d_malt.push_back(mean(v.first));
@@ -163,7 +163,7 @@ DeviationPlot paper_scale_deviation(const json& ps, const json& study_runs) {
                   [](const auto& a, const auto& b) { return a.first < b.first; });
         if (mine.empty()) continue;
         DeviationSeries study;
-        study.material = (material.size() == 1 ? "Type " + material : material) + ", this study";
+        study.material = type_label(material) + ", this study";
         for (const auto& [theta, r] : mine) {
             study.theta.push_back(deg_to_rad(theta));
             study.d_malt.push_back(number_or_nan(*r, "D_MALT"));

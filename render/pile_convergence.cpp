@@ -57,10 +57,6 @@ IntervalSeries series_of(const std::vector<std::pair<double, json>>& sizes, cons
     return s;
 }
 
-std::string type_of(const std::string& material) {
-    return material.size() == 1 ? "Type " + material : material;
-}
-
 }  // namespace
 
 double converged_phi_at(const json& convergence, double n) {
@@ -80,7 +76,7 @@ IntervalPlot pile_convergence_plot(const json& piles) {
     for (const auto& [name, m] : materials.items()) {
         if (!m.is_object()) continue;
         const auto sizes = sizes_of(m);
-        const std::string type = type_of(name);
+        const std::string type = type_label(name);
         for (auto [mode, words] :
              {std::pair{"sleep", "sleeping grains"}, std::pair{"awake", "every grain awake"}}) {
             IntervalSeries s = series_of(sizes, mode, type + ", " + words, name);

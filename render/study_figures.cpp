@@ -40,10 +40,6 @@ fs::path run_file(const fs::path& dir, const json& entry) {
                        (dir / "study.json").string(), "runs[].path");
 }
 
-std::string type_label(const std::string& material) {
-    return material.size() == 1 ? "Type " + material : material;
-}
-
 render::EquivalenceSeries equivalence_series(const json& bins, const std::string& label,
                                              const std::string& engine) {
     return {label, engine, numbers_of(bins, "mean_N"), numbers_of(bins, "se_N")};
