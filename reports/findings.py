@@ -176,34 +176,44 @@ def paper_scale_comparison(study):
 
 def pile_convergence(study):
     """Per material of study['piles'] (data/reference/piles/results.json): the paper's phi, the
-    mean phi of the largest pile with sleeping grains (its pours and standard error), phi at
-    convergence (phi_inf of phi(N) = phi_inf - a N^(-1/3), with its standard error) and
-    beta_pred from it, 45 - phi_inf / 2 deg, beside the paper's; and the sleeping pours'
-    largest offset from the awake ones of the same seeds (by its size in standard errors)."""
+    mean phi of the largest pile (its awake pours, or its sleeping ones where none is awake:
+    their number and standard error), phi at convergence (phi_inf of phi(N) = phi_inf -
+    a N^(-1/3) over the awake pours, with its standard error) and beta_pred from it,
+    45 - phi_inf / 2 deg, beside the paper's; and the two shortcuts' largest offsets from the
+    awake pours of the same seeds: sleeping grains, and faster pours (with their rate)."""
     piles = study.get("piles") or {}
     rows = []
     for name, m in sorted((piles.get("materials") or {}).items()):
-        sizes = sorted(((int(n), e) for n, e in (m.get("sizes") or {}).items()
-                        if n.isdigit() and (e.get("sleep") or {}).get("phi_mean_deg")
-                        is not None), key=lambda x: x[0])
+        by_size = {int(n): e for n, e in (m.get("sizes") or {}).items() if n.isdigit()}
+        largest = None  # (grains, mean, "awake" or "sleep")
+        for n in sorted(by_size):
+            for mode in ("awake", "sleep"):
+                mean = by_size[n].get(mode) or {}
+                if mean.get("phi_mean_deg") is not None:
+                    largest = (n, mean, mode)
+                    break
         fit = m.get("convergence") or {}
         paper = m.get("paper_phi_deg")
         phi_inf = fit.get("phi_inf_deg")
-        largest = sizes[-1] if sizes else None
-        offsets = [(e["sleep_against_awake"], n) for n, e in (m.get("sizes") or {}).items()
-                   if e.get("sleep_against_awake")]
-        worst = max(offsets, key=lambda o: abs(o[0]["phi_diff_deg"]), default=None)
+        offsets = [({"grains": n, **e["sleep_against_awake"]})
+                   for n, e in by_size.items() if e.get("sleep_against_awake")]
+        rate_offsets = [{"grains": n, "rate": float(r), **o}
+                        for n, e in by_size.items()
+                        for r, o in (e.get("rate_against_8") or {}).items() if o]
+        worst = lambda xs: max(xs, key=lambda o: abs(o["phi_diff_deg"]), default=None)  # noqa
         rows.append({
             "material": name, "paper_phi_deg": paper,
             "largest_grains": largest[0] if largest else None,
-            "largest": largest[1]["sleep"] if largest else None,
+            "largest": largest[1] if largest else None,
+            "largest_mode": largest[2] if largest else None,
             "phi_inf_deg": phi_inf, "phi_inf_se_deg": fit.get("phi_inf_se_deg"),
-            "reduced_chi2": fit.get("reduced_chi2"), "fitted_sizes": len(fit.get("sizes", [])),
+            "reduced_chi2": fit.get("reduced_chi2"),
+            "fitted_sizes": len(fit["sizes"]) if fit.get("sizes") else None,
             "phi_inf_minus_paper_deg": (phi_inf - paper if phi_inf is not None
                                         and paper is not None else None),
             "beta_pred_converged_deg": 45.0 - phi_inf / 2.0 if phi_inf is not None else None,
             "beta_pred_paper_deg": 45.0 - paper / 2.0 if paper is not None else None,
-            "sleep_offset": None if worst is None else {"grains": int(worst[1]), **worst[0]}})
+            "sleep_offset": worst(offsets), "rate_offset": worst(rate_offsets)})
     return rows
 
 

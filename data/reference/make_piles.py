@@ -3,29 +3,36 @@
 data/reference/piles/results.json.
 
     /usr/bin/python3 data/reference/make_piles.py [--build build] [--work out/piles]
-        [--materials A,B,C,D] [--sizes 1000,4000,16000,32000] [--seeds 1] [--largest-seeds 3]
-        [--awake-sizes 1000,4000] [--awake-seeds 3] [--threads 2] [--dry-run]
+        [--materials A,B,C,D] [--sizes 1000,4000,16000,32000] [--seeds 3] [--largest-seeds 3]
+        [--sleep-sizes 1000,4000] [--sleep-seeds 3] [--rate-sizes 2000] [--rates 16,32]
+        [--rate-materials B,C] [--rate-seeds 3] [--threads 2] [--dry-run]
 
 Each material of Table 1 is poured as data/scenes/sandpile_*.toml pours it (dem/sandpile.hpp:
 grains 2.5x the paper's size, 8 grains per sqrt(d/g) through an inlet kept 2 d above the pile,
-a rough base of fixed grains over the whole floor, the box 1.5 toe radii across) at each pile
-size of --sizes, --seeds times (--largest-seeds at the largest size, --awake-seeds at the
---awake-sizes), with sleeping grains (numerics.sleep: the grains at rest in the pile drop out
-of the integration). Their effect on phi is measured on the same pours (same seeds: the same
-inlet draws) with every grain awake at --awake-sizes, --awake-seeds times: results.json's
-sleep_against_awake gives, per material and size, the mean of the sleeping pours' phi minus
-the awake pours', with its standard error from the two sets' seed scatter. phi of each pile
-is the flank fit of analysis/repose_fit.hpp (`conepen info --json`).
+a rough base of fixed grains over the whole floor, the box 1.5 toe radii across), every grain
+awake, at each pile size of --sizes, --seeds times (--largest-seeds at the largest size).
+
+Two measured shortcuts, each against those pours on the same seeds (the same inlet draws):
+- sleeping grains (numerics.sleep) at --sleep-sizes, --sleep-seeds times: results.json's
+  sleep_against_awake gives, per material and size, the mean of the sleeping pours' phi minus
+  the awake pours', with its standard error from the two sets' seed scatter. A pile under a
+  continuing pour rings (its grains' speeds are mm/s while they drift a tenth of that), so few
+  of its grains stay asleep and the stored wall times show what that buys;
+- faster pours: --rates (grains per sqrt(d/g)) at --rate-sizes for --rate-materials,
+  --rate-seeds times, awake; rate_against_8 gives each rate's mean phi minus the 8-grain pours'.
+phi of each pile is the flank fit of analysis/repose_fit.hpp (`conepen info --json`).
 
 phi(N) is fitted per material by weighted least squares to phi(N) = phi_inf - a N^(-1/3) (the
 grains across the pile grow as N^(1/3); the apex and toe, which the fit leaves out, take a
-share of the flank that falls as 1/(grains across)), each size weighted by the inverse square
-of its standard error (over its seeds, or the fit's own for one seed); phi_inf and its
-standard error are "phi at convergence", set beside the paper's 17.3 / 25.0 / 35.6 / 38.6 deg.
-Each pile is written into results.json as soon as it ends, and a killed pour resumes from its
-checkpoint when the command is given again. --dry-run prints the pours and their estimated
-cost without running them. Cost grows with N^2 awake (4000 grains: about 10 minutes on one
-core; 32 000 would take half a day) and far less with sleeping grains; run it alone.
+share of the flank that falls as 1/(grains across)) over the awake pours at 8 grains per
+sqrt(d/g), each size weighted by the inverse square of its standard error (over its seeds, or
+the fit's own for one seed); phi_inf and its standard error are "phi at convergence", set
+beside the paper's 17.3 / 25.0 / 35.6 / 38.6 deg. Each pile is written into results.json as
+soon as it ends; a pour stopped part-way (SIGTERM, or a lost session) goes on from its last
+checkpoint, written every 10 minutes, when the command is given again. --dry-run prints the
+pours and their estimated cost without running them. The cost grows as N^2 (the pour's steps
+and its grains both grow as N; measured N^1.7 from 1000 to 4000): 1000 grains take about 20 s
+on 2 cores, 32 000 about 2 hours; run it alone.
 """
 
 import argparse
@@ -45,11 +52,19 @@ from make_pile_equivalence import mean_se  # noqa: E402  (the folder of this scr
 PAPER_PHI_DEG = {"A": 17.3, "B": 25.0, "C": 35.6, "D": 38.6}
 
 
-def scene_text(material, grains, seed, sleep):
-    return (f'name = "pile_{material}_{grains}_{"sleep" if sleep else "awake"}_s{seed}"\n'
+RATE = 8  # the protocol's pour rate [grains per sqrt(d/g)]
+
+
+def pile_key(material, grains, seed, sleep, rate=RATE):
+    return (f"{material}_{grains}_{'sleep' if sleep else 'awake'}_s{seed}"
+            + ("" if rate == RATE else f"_rate{rate:g}"))
+
+
+def scene_text(material, grains, seed, sleep, rate=RATE):
+    return (f'name = "pile_{pile_key(material, grains, seed, sleep, rate)}"\n'
             f'kind = "sandpile"\n'
             f'[material]\nfrom = "{ROOT / "data" / "materials" / (material + ".toml")}"\n'
-            f"[bed]\ngrain_scale = 2.5\n[sandpile]\ngrains = {grains}\npour_rate = 8\n"
+            f"[bed]\ngrain_scale = 2.5\n[sandpile]\ngrains = {grains}\npour_rate = {rate:g}\n"
             f"[numerics]\ndt_rayleigh = 0.55\nseed = {seed}\n"
             f"sleep = {'true' if sleep else 'false'}\n")
 
@@ -95,11 +110,11 @@ def fit_convergence(points):
             "sizes": [n for n, _, _ in pts], "model": "phi(N) = phi_inf - a N^(-1/3)"}
 
 
-def estimate_minutes(grains, sleep):
-    """Awake: the 1000-grain pour's 40 s on one core, times N^2; asleep, a guess (N^(5/3)) that
-    the stored wall times replace."""
-    awake = 40.0 * (grains / 1000.0) ** 2 / 60.0
-    return awake if not sleep else awake * (grains / 1000.0) ** (-1.0 / 3.0)
+def estimate_minutes(grains, rate=RATE):
+    """The 1000-grain pour's 20 s on 2 cores, times N^1.7 (measured from 1000 to 4000 grains,
+    with or without sleeping grains); the pour, three quarters of the steps at 8 grains per
+    sqrt(d/g), shortened by a faster rate."""
+    return 20.0 * (grains / 1000.0) ** 1.7 * (0.25 + 0.75 * RATE / rate) / 60.0
 
 
 def main():
@@ -108,56 +123,67 @@ def main():
     ap.add_argument("--work", default=str(ROOT / "out" / "piles"))
     ap.add_argument("--materials", default="A,B,C,D")
     ap.add_argument("--sizes", default="1000,4000,16000,32000")
-    ap.add_argument("--seeds", type=int, default=1)
+    ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--largest-seeds", type=int, default=3)
-    ap.add_argument("--awake-sizes", default="1000,4000")
-    ap.add_argument("--awake-seeds", type=int, default=3)
+    ap.add_argument("--sleep-sizes", default="1000,4000")
+    ap.add_argument("--sleep-seeds", type=int, default=3)
+    ap.add_argument("--rate-sizes", default="2000")
+    ap.add_argument("--rates", default="16,32")
+    ap.add_argument("--rate-materials", default="B,C")
+    ap.add_argument("--rate-seeds", type=int, default=3)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--out", default=str(HERE / "piles" / "results.json"))
     ap.add_argument("--dry-run", action="store_true")
     a = ap.parse_args()
     conepen = str(pathlib.Path(a.build) / "conepen")
     materials = a.materials.split(",")
-    sizes = sorted(int(x) for x in a.sizes.split(","))
-    awake_sizes = sorted(int(x) for x in a.awake_sizes.split(",")) if a.awake_sizes else []
+    ints = lambda text: sorted(int(x) for x in text.split(",")) if text else []  # noqa: E731
+    sizes, sleep_sizes, rate_sizes = ints(a.sizes), ints(a.sleep_sizes), ints(a.rate_sizes)
+    rates = sorted(float(x) for x in a.rates.split(",")) if a.rates else []
     target = pathlib.Path(a.out)
     result = json.loads(target.read_text()) if target.exists() else {}
     result["command"] = ("/usr/bin/python3 data/reference/make_piles.py "
                          f"--materials {a.materials} --sizes {a.sizes} --seeds {a.seeds} "
-                         f"--largest-seeds {a.largest_seeds} --awake-sizes {a.awake_sizes} "
-                         f"--awake-seeds {a.awake_seeds} --threads {a.threads}")
-    result["protocol"] = {"grain_scale": 2.5, "pour_rate_per_sqrt_d_g": 8, "dt_rayleigh": 0.55,
-                          "threads": a.threads, "paper_phi_deg": PAPER_PHI_DEG}
+                         f"--largest-seeds {a.largest_seeds} --sleep-sizes {a.sleep_sizes} "
+                         f"--sleep-seeds {a.sleep_seeds} --rate-sizes {a.rate_sizes} "
+                         f"--rates {a.rates} --rate-materials {a.rate_materials} "
+                         f"--rate-seeds {a.rate_seeds} --threads {a.threads}")
+    result["protocol"] = {"grain_scale": 2.5, "pour_rate_per_sqrt_d_g": RATE,
+                          "dt_rayleigh": 0.55, "threads": a.threads,
+                          "paper_phi_deg": PAPER_PHI_DEG}
     piles = result.setdefault("piles", {})
-    plan = []
+    plan = set()  # (material, grains, seed, sleep, rate)
     for m in materials:
         for n in sizes:
-            # Where the awake pours measure the sleeping ones' effect, as many seeds of both.
-            seeds = a.largest_seeds if n == sizes[-1] else a.seeds
-            if n in awake_sizes:
-                seeds = max(seeds, a.awake_seeds)
-            for seed in range(1, seeds + 1):
-                plan.append((m, n, seed, True))
-        for n in awake_sizes:
-            for seed in range(1, a.awake_seeds + 1):
-                plan.append((m, n, seed, False))
+            for seed in range(1, (a.largest_seeds if n == sizes[-1] else a.seeds) + 1):
+                plan.add((m, n, seed, False, RATE))
+        for n in sleep_sizes:  # each sleeping pour beside the awake pour of its seed
+            for seed in range(1, a.sleep_seeds + 1):
+                plan |= {(m, n, seed, True, RATE), (m, n, seed, False, RATE)}
+        if m in a.rate_materials.split(","):
+            for n in rate_sizes:
+                for seed in range(1, a.rate_seeds + 1):
+                    plan |= {(m, n, seed, False, r) for r in rates + [RATE]}
     # Cheapest first: every material's small piles are stored before a large one starts.
-    plan.sort(key=lambda p: (p[1], not p[3], p[0], p[2]))
-    for m, n, seed, sleep in plan:
-        key = f"{m}_{n}_{'sleep' if sleep else 'awake'}_s{seed}"
+    plan = sorted(plan, key=lambda p: (estimate_minutes(p[1], p[4]), p[3], p[0], p[2]))
+    for m, n, seed, sleep, rate in plan:
+        key = pile_key(m, n, seed, sleep, rate)
         if key in piles:
             continue
-        print(f"# {key}: about {estimate_minutes(n, sleep):.0f} min (one core, awake-scaled)",
-              flush=True)
+        print(f"# {key}: about {estimate_minutes(n, rate):.1f} min", flush=True)
         if a.dry_run:
             continue
         d = pathlib.Path(a.work) / key
         d.mkdir(parents=True, exist_ok=True)
         scene = d / "pile.toml"
-        scene.write_text(scene_text(m, n, seed, sleep))
+        scene.write_text(scene_text(m, n, seed, sleep, rate))
         t0 = time.monotonic()
-        run([conepen, "--threads", str(a.threads), "-q", "simulate", scene, "-o", d / "pile.h5"])
+        # A pour stopped part-way left its checkpoint (every 10 min): it goes on from there.
+        resume = ["--resume"] if (d / "pile.h5.checkpoint").is_dir() else []
+        run([conepen, "--threads", str(a.threads), "--checkpoint-every", "600", "-q",
+             "simulate", scene, "-o", d / "pile.h5", *resume])
         piles[key] = {"material": m, "grains": n, "seed": seed, "sleep": sleep,
+                      "pour_rate_per_sqrt_d_g": rate,
                       **pile_of(conepen, d / "pile.h5"),
                       "command_wall_s": round(time.monotonic() - t0, 1)}
         print(json.dumps(piles[key]), flush=True)
@@ -172,33 +198,57 @@ def main():
     return 0
 
 
+def mode_mean(group):
+    """Mean phi over the pours of one setting, its standard error (the seeds' scatter, or the
+    flank fit's own for one pour) and the number of pours; None for none."""
+    if not group:
+        return None
+    mean, se = mean_se([p["phi_deg"] for p in group])
+    if se is None and len(group) == 1:
+        se = group[0].get("se_deg")
+    return {"phi_mean_deg": mean, "phi_se_deg": se, "pours": len(group)}
+
+
+def offset(a, b):
+    """a's mean phi minus b's, with the standard error of the difference; None unless both."""
+    if not a or not b or a["phi_mean_deg"] is None or b["phi_mean_deg"] is None:
+        return None
+    se = (math.sqrt(a["phi_se_deg"] ** 2 + b["phi_se_deg"] ** 2)
+          if a["phi_se_deg"] and b["phi_se_deg"] else None)
+    return {"phi_diff_deg": a["phi_mean_deg"] - b["phi_mean_deg"], "se_deg": se}
+
+
 def summarise(result, materials):
-    """Per material and size the mean phi over seeds (sleeping and awake apart), the sleeping
-    pours' offset from the awake ones, and the fit of phi(N) to the sleeping pours."""
+    """Per material and size the mean phi over seeds (sleeping and awake apart, at the
+    protocol's rate; awake at each other rate), the shortcuts' offsets from the awake pours,
+    and the fit of phi(N) to the awake pours."""
     piles = result.get("piles", {})
     by_material = {}
     for m in materials:
         rows = [p for p in piles.values() if p["material"] == m]
         sizes = {}
         for n in sorted({p["grains"] for p in rows}):
+            at_n = [p for p in rows if p["grains"] == n]
+            at_rate = lambda r, group: [p for p in group  # noqa: E731
+                                        if p.get("pour_rate_per_sqrt_d_g", RATE) == r]
             entry = {}
             for mode, flag in (("sleep", True), ("awake", False)):
-                group = [p for p in rows if p["grains"] == n and p["sleep"] == flag]
-                if not group:
-                    continue
-                mean, se = mean_se([p["phi_deg"] for p in group])
-                if se is None and len(group) == 1:
-                    se = group[0].get("se_deg")
-                entry[mode] = {"phi_mean_deg": mean, "phi_se_deg": se, "pours": len(group)}
-            s, w = entry.get("sleep"), entry.get("awake")
-            if s and w and s["phi_mean_deg"] is not None and w["phi_mean_deg"] is not None:
-                se = (math.sqrt(s["phi_se_deg"] ** 2 + w["phi_se_deg"] ** 2)
-                      if s["phi_se_deg"] and w["phi_se_deg"] else None)
-                entry["sleep_against_awake"] = {
-                    "phi_diff_deg": s["phi_mean_deg"] - w["phi_mean_deg"], "se_deg": se}
+                e = mode_mean(at_rate(RATE, [p for p in at_n if p["sleep"] == flag]))
+                if e:
+                    entry[mode] = e
+            diff = offset(entry.get("sleep"), entry.get("awake"))
+            if diff:
+                entry["sleep_against_awake"] = diff
+            awake = [p for p in at_n if not p["sleep"]]
+            other = sorted({p.get("pour_rate_per_sqrt_d_g", RATE) for p in awake} - {RATE})
+            if other:
+                entry["rates"] = {f"{r:g}": mode_mean(at_rate(r, awake)) for r in other}
+                entry["rate_against_8"] = {f"{r:g}": offset(entry["rates"][f"{r:g}"],
+                                                            entry.get("awake"))
+                                           for r in other}
             sizes[str(n)] = entry
-        fit = fit_convergence([(int(n), e["sleep"]["phi_mean_deg"], e["sleep"]["phi_se_deg"])
-                               for n, e in sizes.items() if "sleep" in e])
+        fit = fit_convergence([(int(n), e["awake"]["phi_mean_deg"], e["awake"]["phi_se_deg"])
+                               for n, e in sizes.items() if "awake" in e])
         by_material[m] = {"paper_phi_deg": PAPER_PHI_DEG.get(m), "sizes": sizes,
                           "convergence": fit}
     result["materials"] = by_material

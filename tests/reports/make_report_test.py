@@ -137,17 +137,24 @@ class HtmlReport(ReportFixture):
     def test_phi_at_convergence_per_material(self):
         # synthetic_study.piles_entry: Type C's phi_inf 34.62 +- 0.41 over three sizes (the
         # paper's 35.6: -0.98), beta_pred 45 - 34.62 / 2 = 27.69; its 16000-grain pour 33.0 +-
-        # 0.3; sleeping - awake -0.6 +- 0.64 at 1000. Type B has one size: no fit.
+        # 0.3; sleeping - awake -0.6 +- 0.64 at 1000 and +0.5 +- 0.46 at 4000 (the larger
+        # offset is given); the 32-grain pour 1.2 +- 0.57 above the 8-grain ones at 2000. Type B
+        # has sleeping pours only (the largest shown as such) and no fit.
         section = self.sections["paper-scale"]
         c = section.row("Material", "C")
         self.assertEqual((c["φ∞ [deg]"], c["φ∞ − paper [deg]"], c["βpred, φ∞ [deg]"]),
                          ("34.6 ± 0.4", "−1.0", "27.7"))
         self.assertEqual((c["Largest pile [grains]"], c["φ there [deg]"]),
                          ("16 000", "33.0 ± 0.3 (1)"))
-        self.assertEqual(c["Sleeping − awake [deg]"], "−0.6 ± 0.6 at 1 000")
+        self.assertEqual(c["Shortcut − awake [deg]"],
+                         "sleeping: −0.6 ± 0.6 at 1 000 32/√(d/g): 1.2 ± 0.6 at 2 000")
         self.assertEqual(c["βpred, paper φ [deg]"], "27.2")
         b = section.row("Material", "B")
         self.assertEqual(b["φ∞ [deg]"], "— (fewer than three sizes)")
+        self.assertEqual((b["Largest pile [grains]"], b["φ there [deg]"]),
+                         ("4 000", "25.5 ± 0.5 (3, sleeping)"))
+        self.assertEqual(b["Sizes fitted [–]"], "—")
+        self.assertEqual(b["Shortcut − awake [deg]"], "—")
         self.assertIn("make_piles.py --materials B,C", section.text)
 
     def test_study_runs_against_the_paper_scale(self):

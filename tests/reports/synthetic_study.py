@@ -237,19 +237,29 @@ def paper_scale_entry():
 
 
 def piles_entry():
-    """data/reference/piles/results.json as study.json copies it: Type C at three sizes (its
-    1000-grain pours also awake) with the fit of phi(N); Type B at one size, too few to fit."""
+    """data/reference/piles/results.json as study.json copies it: Type C awake at three sizes
+    with the fit of phi(N), its 1000- and 4000-grain pours also with sleeping grains and its
+    2000-grain pours also at 16 and 32 grains per sqrt(d/g); Type B sleeping at 1000 and 4000
+    grains only, too few sizes to fit."""
     def mean(phi, se, pours):
         return {"phi_mean_deg": phi, "phi_se_deg": se, "pours": pours}
 
+    def diff(phi, se):
+        return {"phi_diff_deg": phi, "se_deg": se}
+
     c_sizes = {"1000": {"sleep": mean(29.7, 0.4, 3), "awake": mean(30.3, 0.5, 3),
-                        "sleep_against_awake": {"phi_diff_deg": -0.6, "se_deg": 0.64}},
-               "4000": {"sleep": mean(31.9, 0.35, 1)},
-               "16000": {"sleep": mean(33.0, 0.3, 1)}}
+                        "sleep_against_awake": diff(-0.6, 0.64)},
+               "2000": {"awake": mean(31.0, 0.4, 3),
+                        "rates": {"16": mean(31.3, 0.5, 3), "32": mean(32.2, 0.4, 3)},
+                        "rate_against_8": {"16": diff(0.3, 0.64), "32": diff(1.2, 0.57)}},
+               "4000": {"sleep": mean(32.4, 0.3, 3), "awake": mean(31.9, 0.35, 3),
+                        "sleep_against_awake": diff(0.5, 0.46)},
+               "16000": {"awake": mean(33.0, 0.3, 1)}}
     return {"command": "make_piles.py --materials B,C", "protocol": {"grain_scale": 2.5},
             "figure": "figures/piles.json", "piles": {},
             "materials": {
-                "B": {"paper_phi_deg": 25.0, "sizes": {"1000": {"sleep": mean(24.1, 0.5, 3)}},
+                "B": {"paper_phi_deg": 25.0, "sizes": {"1000": {"sleep": mean(24.1, 0.5, 3)},
+                                                       "4000": {"sleep": mean(25.5, 0.5, 3)}},
                       "convergence": None},
                 "C": {"paper_phi_deg": 35.6, "sizes": c_sizes,
                       "convergence": {"phi_inf_deg": 34.62, "phi_inf_se_deg": 0.41,
