@@ -195,12 +195,11 @@ def pile_convergence(study):
         fit = m.get("convergence") or {}
         paper = m.get("paper_phi_deg")
         phi_inf = fit.get("phi_inf_deg")
-        offsets = [({"grains": n, **e["sleep_against_awake"]})
+        offsets = [{"grains": n, **e["sleep_against_awake"]}
                    for n, e in by_size.items() if e.get("sleep_against_awake")]
         rate_offsets = [{"grains": n, "rate": float(r), **o}
                         for n, e in by_size.items()
                         for r, o in (e.get("rate_against_8") or {}).items() if o]
-        worst = lambda xs: max(xs, key=lambda o: abs(o["phi_diff_deg"]), default=None)  # noqa
         rows.append({
             "material": name, "paper_phi_deg": paper,
             "largest_grains": largest[0] if largest else None,
@@ -213,8 +212,13 @@ def pile_convergence(study):
                                         and paper is not None else None),
             "beta_pred_converged_deg": 45.0 - phi_inf / 2.0 if phi_inf is not None else None,
             "beta_pred_paper_deg": 45.0 - paper / 2.0 if paper is not None else None,
-            "sleep_offset": worst(offsets), "rate_offset": worst(rate_offsets)})
+            "sleep_offset": largest_offset(offsets), "rate_offset": largest_offset(rate_offsets)})
     return rows
+
+
+def largest_offset(offsets):
+    """The offset of largest |phi_diff_deg|, or None for none."""
+    return max(offsets, key=lambda o: abs(o["phi_diff_deg"]), default=None)
 
 
 def findings(study):

@@ -31,6 +31,8 @@ import sys
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
+sys.path.insert(0, str(HERE))
+import make_paper_push  # noqa: E402  (the folder of this script)
 PAPER_R_MM = 42.9       # cone45-75 at their own size
 MEAN_D_MM = 2.0         # Type B: 1.7 / 2.0 / 2.3 mm at 1 : 2 : 1
 PSI = 0.60              # bulk packing of the beds
@@ -48,8 +50,8 @@ def bed_of(r_over_d):
 def push_key(cone, seed, r_over_d):
     """The key make_paper_push.py stores the push under in results.json."""
     s, width, height, tiles = bed_of(r_over_d)
-    return (f"{cone}_seed{seed}_{width:g}x{height:g}mm_tiles{tiles}"
-            f"_grains1_cone{float(f'{s:.4f}'):g}")
+    return make_paper_push.entry_base(cone, seed, width, height, tiles,
+                                      cone_scale=float(f"{s:.4f}"))
 
 
 def stored_cost(results):

@@ -245,6 +245,14 @@ def between_positions(result, base):
             "harmless": bool(verdict) and all(v["within_scatter"] for v in verdict.values())}
 
 
+def entry_base(cone, seed, width, height, tiles, grain_scale=1.0, cone_scale=1.0):
+    """The key of a push's entry in results.json, before its axis part."""
+    base = f"{cone}_seed{seed}_{width:g}x{height:g}mm_tiles{tiles}"
+    if grain_scale != 1.0 or cone_scale != 1.0:
+        base += f"_grains{grain_scale:g}_cone{cone_scale:g}"
+    return base
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--build", default=str(ROOT / "build"))
@@ -280,9 +288,7 @@ def main():
     work.mkdir(parents=True, exist_ok=True)
     target = pathlib.Path(a.out)
     result = json.loads(target.read_text()) if target.exists() else {}
-    base = f"{a.cone}_seed{a.seed}_{a.width:g}x{a.height:g}mm_tiles{a.tiles}"
-    if a.grain_scale != 1.0 or a.cone_scale != 1.0:
-        base += f"_grains{a.grain_scale:g}_cone{a.cone_scale:g}"
+    base = entry_base(a.cone, a.seed, a.width, a.height, a.tiles, a.grain_scale, a.cone_scale)
     key = base + at
     entry = result.setdefault(key, {})
     entry["command"] = (f"/usr/bin/python3 data/reference/make_paper_push.py --cone {a.cone} "
