@@ -53,21 +53,50 @@ void build_neighbor_list(NeighborList& nl, const Particles& p, const Box& box, i
     }
     std::vector<std::int32_t> offset(n + 1, 0);
     for (std::size_t i = 0; i < n; ++i) offset[i + 1] = offset[i] + count[i];
-    std::vector<std::int32_t> partner(offset[n]);
-    std::vector<std::uint8_t> touched(partner.size());
+    const auto pairs = static_cast<std::size_t>(offset[n]);
+
+    // Each thread unpacks its own grains' entries (they start at offset[lo]) and counts those
+    // that touch now, for the slots below.
+    std::vector<std::int32_t> partner(pairs), partner_id(pairs);
+    std::vector<std::uint8_t> touched(pairs);
+    std::vector<std::int32_t> touching_in(static_cast<std::size_t>(nthreads), 0);
+#pragma omp parallel num_threads(nthreads)
     {
-        std::size_t k = 0;
-        for (const auto& v : part)
-            for (const std::int64_t packed : v) {
-                partner[k] = static_cast<std::int32_t>(packed >> 1);
-                touched[k++] = static_cast<std::uint8_t>(packed & 1);
-            }
+        const int t = omp_get_thread_num();
+        std::size_t k = static_cast<std::size_t>(offset[n * t / nthreads]);
+        std::int32_t touching = 0;
+        for (const std::int64_t packed : part[static_cast<std::size_t>(t)]) {
+            const auto j = static_cast<std::int32_t>(packed >> 1);
+            partner[k] = j;
+            partner_id[k] = p.id[static_cast<std::size_t>(j)];
+            touched[k++] = static_cast<std::uint8_t>(packed & 1);
+            touching += static_cast<std::int32_t>(packed & 1);
+        }
+        touching_in[static_cast<std::size_t>(t)] = touching;
     }
 
-    // Carry histories over: old entries are grouped by owner id.
-    std::vector<ContactHistory> history(partner.size());
-    std::vector<std::int32_t> partner_id(partner.size());
-    for (std::size_t k = 0; k < partner.size(); ++k) partner_id[k] = p.id[partner[k]];
+    // The slots: the entries that touch now first, each group in entry order. Thread t's
+    // entries [e0, e1) take their touching slots after the touching entries of the threads
+    // before it, and their other slots after all the touching ones and the others before it.
+    const std::int32_t all_touching =
+        std::accumulate(touching_in.begin(), touching_in.end(), std::int32_t{0});
+    std::vector<std::int32_t> slot(pairs);
+#pragma omp parallel num_threads(nthreads)
+    {
+        const int t = omp_get_thread_num();
+        const std::int32_t e0 = offset[n * t / nthreads], e1 = offset[n * (t + 1) / nthreads];
+        std::int32_t next_touching =
+            std::accumulate(touching_in.begin(), touching_in.begin() + t, std::int32_t{0});
+        std::int32_t next_other = all_touching + (e0 - next_touching);
+        for (std::int32_t k = e0; k < e1; ++k)
+            slot[static_cast<std::size_t>(k)] =
+                touched[static_cast<std::size_t>(k)] ? next_touching++ : next_other++;
+    }
+
+    // Carry histories over, straight into their new slots: old entries are grouped by owner id.
+    // Entries without an old one keep the zero history; maybe_active follows what is carried.
+    std::vector<ContactHistory> history(pairs);
+    std::vector<std::uint8_t> maybe_active(pairs, 0);
     if (!nl.slot.empty()) {
         // Old owner ranges keyed by the owner's id (ids are dense in [0, N)).
         std::vector<std::int32_t> start(max_id + 1, 0), cnt(max_id, 0);
@@ -84,7 +113,9 @@ void build_neighbor_list(NeighborList& nl, const Particles& p, const Box& box, i
             for (int k = offset[i]; k < offset[i + 1]; ++k) {
                 for (int o = s; o < e; ++o) {
                     if (nl.partner_id[o] == partner_id[k]) {
-                        history[k] = nl.history_of(static_cast<std::size_t>(o));
+                        const ContactHistory& h = nl.history_of(static_cast<std::size_t>(o));
+                        history[static_cast<std::size_t>(slot[k])] = h;
+                        maybe_active[k] = h.active();
                         break;
                     }
                 }
@@ -94,18 +125,9 @@ void build_neighbor_list(NeighborList& nl, const Particles& p, const Box& box, i
     nl.offset = std::move(offset);
     nl.partner = std::move(partner);
     nl.partner_id = std::move(partner_id);
-    // The slots: the entries that touch now first, each group in entry order.
-    const std::size_t pairs = history.size();
-    nl.slot.resize(pairs);
-    std::int32_t next_touching = 0;
-    std::int32_t next_other =
-        static_cast<std::int32_t>(std::count(touched.begin(), touched.end(), std::uint8_t{1}));
-    for (std::size_t k = 0; k < pairs; ++k)
-        nl.slot[k] = touched[k] ? next_touching++ : next_other++;
-    nl.history_by_slot.resize(pairs);
-#pragma omp parallel for schedule(static) num_threads(nthreads)
-    for (std::size_t k = 0; k < pairs; ++k) nl.history_by_slot[nl.slot[k]] = history[k];
-    nl.refresh_maybe_active();
+    nl.slot = std::move(slot);
+    nl.history_by_slot = std::move(history);
+    nl.maybe_active = std::move(maybe_active);
     nl.owner_id.assign(p.id.begin(), p.id.end());
     nl.reference_position = p.position;
     ++nl.builds;
