@@ -37,13 +37,6 @@ def run(cmd):
     return out.stdout
 
 
-def machine_capacity(text):
-    """[before, after]: what two threads of arithmetic do against one, as `conepen bench`
-    prints it around its 2-thread figures (study/parallel_capacity.hpp)."""
-    found = dict(re.findall(r"machine (before|after): two threads do ([0-9.]+)x", text))
-    return [float(found[k]) if k in found else None for k in ("before", "after")]
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--build", default=str(ROOT / "build"))
@@ -60,7 +53,6 @@ def main():
     samples = {1: [], 2: []}
     paired = []  # the paired speed-up of each `conepen bench` (its alternating segments)
     pair_ratios = []  # the ratio of every pair of neighbouring segments, over all runs
-    capacity = []  # the machine's 2-thread ceiling before and after each `conepen bench`
     lig_samples = []
     sizes = {}
     (work / "liggghts").mkdir(parents=True, exist_ok=True)
@@ -77,7 +69,6 @@ def main():
         if not m:
             sys.exit("could not read the paired speed-up from conepen bench")
         paired.append(float(m.group(1)))
-        capacity.append(machine_capacity(text))
         pair_ratios.append([float(m.group(3)), float(m.group(5)), float(m.group(4))])
         lig = run([str(ROOT / "tests" / "liggghts" / "bench_liggghts.sh"), a.build,
                    str(work / "liggghts"), "1"])
@@ -110,7 +101,6 @@ def main():
             "cost_ratio_1t_largest_over_smallest":
                 scaling[large]["s_per_particle_step_1t"] / scaling[small]["s_per_particle_step_1t"],
             "steps": 300,
-            "machine_capacity_2t": machine_capacity(text),
         }
     rates = {t: statistics.median(v) for t, v in samples.items() if v}
     lig_rate = statistics.median(lig_samples)
@@ -131,9 +121,6 @@ def main():
         "speedup_2t_paired": statistics.median(paired),
         "samples_speedup_2t_paired": paired,
         "segment_pair_ratios": pair_ratios,
-        # The machine's own ceiling, [before, after] each run: two threads of pure arithmetic
-        # against one (2.0: two whole cores). A speed-up is read against it.
-        "samples_machine_capacity_2t": capacity,
         "scaling": scaling,
         "scene": "data/scenes/bench_reference.toml",
         "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),

@@ -27,7 +27,6 @@
 #include "dem/scene_setup.hpp"
 #include "dem/sleep.hpp"
 #include "study/bed_cache.hpp"
-#include "study/parallel_capacity.hpp"
 #include "study/run_options.hpp"
 
 namespace conepen::study {
@@ -116,17 +115,6 @@ double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) 
     return sxy / sxx;
 }
 
-// The machine's own 2-thread ceiling now (study/parallel_capacity.hpp), to read the engine's
-// speed-ups against.
-void print_parallel_capacity(const char* when) {
-    const ParallelCapacity c = measure_parallel_capacity();
-    fmt::print(
-        "  machine {}: two threads do {:.2f}x the arithmetic of one ({:.3f} s and {:.3f} s for "
-        "the same work per thread; 2.00x = two whole cores)\n",
-        when, c.capacity, c.one_thread_s, c.two_threads_s);
-    std::fflush(stdout);
-}
-
 }  // namespace
 
 int bench_scaling(const std::string& scene_path, int steps, const std::vector<double>& sizes,
@@ -146,7 +134,6 @@ int bench_scaling(const std::string& scene_path, int steps, const std::vector<do
         "mm), {} steps of the cone push each, {} thread(s)\n",
         n0, 1e3 * tile.box.lx, 1e3 * tile.box.ly, steps,
         counts.size() == 1 ? std::to_string(counts.front()) : "1 and 2");
-    if (counts.size() > 1) print_parallel_capacity("before");
     std::vector<std::vector<ScalingPoint>> points(counts.size());
     for (double target : sizes) {
         const double tiles = std::max(1.0, target / n0);
@@ -206,7 +193,6 @@ int bench_scaling(const std::string& scene_path, int steps, const std::vector<do
             "linear)\n",
             counts[c], loglog_slope(n, t), points[c].size());
     }
-    if (counts.size() > 1) print_parallel_capacity("after");
     return 0;
 }
 
@@ -289,7 +275,6 @@ int bench(const std::string& scene_path, int steps, double skin, const std::stri
     double rate1 = 0;
     const std::vector<int> counts =
         g.threads > 0 ? std::vector<int>{g.threads} : std::vector<int>{1, 2};
-    if (g.threads <= 0) print_parallel_capacity("before");
     for (int threads : counts) {
         dem::System s = bed_system;
         s.threads = threads;
@@ -325,7 +310,6 @@ int bench(const std::string& scene_path, int steps, double skin, const std::stri
         p.steps1 + p.steps2, kSegment, p.steps1, p.steps2, p.rate1, p.rate2, p.rate2 / p.rate1,
         r.size(), r.empty() ? 0.0 : r.front(), r.empty() ? 0.0 : r.back(),
         r.empty() ? 0.0 : r[r.size() / 2]);
-    print_parallel_capacity("after");
     return 0;
 }
 
