@@ -130,6 +130,55 @@ std::size_t chunk_end(const std::uint8_t* dormant, std::size_t a, std::size_t hi
     return std::min(b, hi);
 }
 
+// The pairs listed under the grains [lo, hi), a screened chunk at a time: gathered into SIMD
+// lanes, evaluated together, and scattered back in pair order (so the sums are those of a
+// pair-by-pair loop, whatever the chunks). Partners inside the block are written directly,
+// the others go to `cross`.
+void pair_forces(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me, double dt) {
+    using F = ContactLanes;
+    Particles& p = s.particles;
+    NeighborList& nl = s.neighbors;
+    Vec3* const force = p.force.data();
+    Vec3* const torque = p.torque.data();
+    std::vector<TouchingPair>& buffer = me.touching;
+    ContactLanes& L = me.lanes;
+    std::int64_t contacts = 0;
+    OverlapRecord worst = me.tally.worst;
+    const std::uint8_t* const dormant = dormant_flags(s);
+    for (std::size_t a = next_live(dormant, lo, hi), b = 0; a < hi; a = next_live(dormant, b, hi)) {
+        b = chunk_end(dormant, a, hi);
+        const auto listed = static_cast<std::size_t>(nl.offset[b] - nl.offset[a]);
+        if (buffer.size() < listed) buffer.resize(listed);
+        const std::size_t touching = screen_pairs(s, nl, a, b, buffer.data());
+        L.reserve(touching);
+        gather_lanes(s, buffer.data(), touching, L);
+        evaluate_contact_lanes(L, touching, s.materials.grain, dt);
+        for (std::size_t c = 0; c < touching; ++c) {
+            const TouchingPair& tp = buffer[c];
+            const auto i = static_cast<std::size_t>(tp.i);
+            const auto j = static_cast<std::size_t>(tp.j);
+            const Vec3 f{L[F::f_x][c], L[F::f_y][c], L[F::f_z][c]};
+            const Vec3 tj{L[F::t_jx][c], L[F::t_jy][c], L[F::t_jz][c]};
+            ContactHistory& h = nl.history_by_slot[static_cast<std::size_t>(tp.slot)];
+            h.shear = {L[F::shear_x][c], L[F::shear_y][c], L[F::shear_z][c]};
+            h.roll = {L[F::roll_x][c], L[F::roll_y][c], L[F::roll_z][c]};
+            h.twist = L[F::twist][c];
+            force[i] += f;
+            torque[i] += Vec3{L[F::t_ix][c], L[F::t_iy][c], L[F::t_iz][c]};
+            if (j >= lo && j < hi) {
+                force[j] -= f;
+                torque[j] += tj;
+            } else {
+                me.cross.push_back({static_cast<std::int32_t>(j), -f, tj});
+            }
+            keep_worst(worst, L[F::overlap_ratio][c], p.id[i], p.id[j]);
+        }
+        contacts += static_cast<std::int64_t>(touching);
+    }
+    me.tally.contacts += contacts;
+    me.tally.worst = worst;
+}
+
 // epsd3's rolling inertia of grain i on a wall [kg m^2].
 double wall_inertia(const Particles& p, std::size_t i) {
     return epsd3_wall_inertia(p.radius[i] * p.radius[i] / p.inv_mass[i]);
@@ -137,12 +186,12 @@ double wall_inertia(const Particles& p, std::size_t i) {
 
 // Floor and cone: one wall contact of each kind per grain, no write conflicts. Each kind runs
 // the rolling law only if its own row of the material table has chi > 0.
-void wall_forces(System& s, const ConeShapeCache& shape, std::size_t lo, std::size_t hi,
-                 ForceTally& tally, double dt) {
+void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally, double dt) {
     Particles& p = s.particles;
     Vec3* const force = p.force.data();
     Vec3* const torque = p.torque.data();
     const Vec3 zero{};
+    const ConeShapeCache shape(s.cone);
     std::uint8_t* const touching = p.wall_touching.data();
     const std::uint8_t* const state = p.sleeping_on() ? p.sleep_state.data() : nullptr;
     const std::uint8_t* const dormant = dormant_flags(s);  // off the floor, out of the cone's reach
@@ -204,59 +253,6 @@ void wall_forces(System& s, const ConeShapeCache& shape, std::size_t lo, std::si
     }
 }
 
-// The pairs listed under the grains [lo, hi), a screened chunk at a time: gathered into SIMD
-// lanes, evaluated together, and scattered back in pair order (so the sums are those of a
-// pair-by-pair loop, whatever the chunks). Partners inside the block are written directly,
-// the others go to `cross`. Each chunk's floor and cone contacts follow its pairs, while the
-// chunk's grains are in the cache: a separate pass over the walls read every grain again, from
-// memory in a large bed (12 % of a step at 10^6 grains, 5 % at 10^4).
-void pair_forces(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me, double dt) {
-    using F = ContactLanes;
-    Particles& p = s.particles;
-    NeighborList& nl = s.neighbors;
-    Vec3* const force = p.force.data();
-    Vec3* const torque = p.torque.data();
-    std::vector<TouchingPair>& buffer = me.touching;
-    ContactLanes& L = me.lanes;
-    std::int64_t contacts = 0;
-    OverlapRecord worst;  // of the pairs; the walls' go straight to me.tally
-    const ConeShapeCache shape(s.cone);
-    const std::uint8_t* const dormant = dormant_flags(s);
-    for (std::size_t a = next_live(dormant, lo, hi), b = 0; a < hi; a = next_live(dormant, b, hi)) {
-        b = chunk_end(dormant, a, hi);
-        const auto listed = static_cast<std::size_t>(nl.offset[b] - nl.offset[a]);
-        if (buffer.size() < listed) buffer.resize(listed);
-        const std::size_t touching = screen_pairs(s, nl, a, b, buffer.data());
-        L.reserve(touching);
-        gather_lanes(s, buffer.data(), touching, L);
-        evaluate_contact_lanes(L, touching, s.materials.grain, dt);
-        for (std::size_t c = 0; c < touching; ++c) {
-            const TouchingPair& tp = buffer[c];
-            const auto i = static_cast<std::size_t>(tp.i);
-            const auto j = static_cast<std::size_t>(tp.j);
-            const Vec3 f{L[F::f_x][c], L[F::f_y][c], L[F::f_z][c]};
-            const Vec3 tj{L[F::t_jx][c], L[F::t_jy][c], L[F::t_jz][c]};
-            ContactHistory& h = nl.history_by_slot[static_cast<std::size_t>(tp.slot)];
-            h.shear = {L[F::shear_x][c], L[F::shear_y][c], L[F::shear_z][c]};
-            h.roll = {L[F::roll_x][c], L[F::roll_y][c], L[F::roll_z][c]};
-            h.twist = L[F::twist][c];
-            force[i] += f;
-            torque[i] += Vec3{L[F::t_ix][c], L[F::t_iy][c], L[F::t_iz][c]};
-            if (j >= lo && j < hi) {
-                force[j] -= f;
-                torque[j] += tj;
-            } else {
-                me.cross.push_back({static_cast<std::int32_t>(j), -f, tj});
-            }
-            keep_worst(worst, L[F::overlap_ratio][c], p.id[i], p.id[j]);
-        }
-        contacts += static_cast<std::int64_t>(touching);
-        wall_forces(s, shape, a, b, me.tally, dt);
-    }
-    me.tally.contacts += contacts;
-    keep_worst(me.tally.worst, worst.ratio, worst.id_i, worst.id_j);
-}
-
 }  // namespace
 
 void ensure_scratch(System& s, int nt) {
@@ -276,7 +272,8 @@ void force_pass_local(System& s, int t, int nt, bool advance_histories, bool gra
     if (!gravity_set)
         for (std::size_t i = lo; i < hi; ++i) initial_load(s, i, p.force[i], p.torque[i]);
     if (p.sleeping_on()) apply_wake_corrections(s, lo, hi);
-    pair_forces(s, lo, hi, me, dt);  // and the walls'
+    pair_forces(s, lo, hi, me, dt);
+    wall_forces(s, lo, hi, me.tally, dt);
 }
 
 void force_pass_apply_cross(System& s, int t, int nt) {
