@@ -216,6 +216,27 @@ def pile_convergence(study):
     return rows
 
 
+def box_series(study):
+    """Per series of study['box_series'] (data/reference/box_series/results.json: one cone at its
+    own size in coarser grains, in beds of several widths and heights): each setting, narrowest
+    and shallowest first, with its grains, beds, mean D_MALT and beta by the half jump, and its
+    offsets from the widest and deepest setting with the scatter each is judged against (None
+    for that setting itself); and the smallest width and height the series shows to be enough."""
+    rows = []
+    for key, e in sorted(((study.get("box_series") or {}).get("series") or {}).items()):
+        settings = sorted((e.get("settings") or {}).values(),
+                          key=lambda s: (s["width_mm"], s["height_mm"]))
+        if not settings:
+            continue
+        largest = (max(s["width_mm"] for s in settings), max(s["height_mm"] for s in settings))
+        rows.append({
+            "series": key, "command": e.get("command"), "r_over_d": e.get("r_over_d"),
+            "smallest": e.get("smallest_within_scatter"),
+            "settings": [{**s, "offset": None if (s["width_mm"], s["height_mm"]) == largest
+                          else s.get("offset_from_largest")} for s in settings]})
+    return rows
+
+
 def largest_offset(offsets):
     """The offset of largest |phi_diff_deg|, or None for none."""
     return max(offsets, key=lambda o: abs(o["phi_diff_deg"]), default=None)
@@ -247,6 +268,7 @@ def findings(study):
         "totals": cost_totals(runs),
         "paper_scale_comparison": paper_scale_comparison(study),
         "pile_convergence": pile_convergence(study),
+        "box_series": box_series(study),
         # Materials whose K_phi is labelled a calibration rather than an evaluation of Eq. (1).
         "calibrated": [m["name"] for m in study["materials"]
                        if "calibrat" in m["K_phi_label"].lower()],

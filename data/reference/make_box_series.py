@@ -3,7 +3,7 @@
 
     /usr/bin/python3 data/reference/make_box_series.py [--build build] [--work out/box_series]
         [--cone cone75] [--grain-scale 2] [--widths 2.5,3,4] [--heights 50,70,90]
-        [--seeds 2] [--tiles-mm 75]
+        [--seeds 2] [--tiles-mm 75] [--summarise-only]
 
 The paper's cone at its own size (R = 42.9 mm for cone45-75, 28.6 mm for cone15-30) in Type B
 grains scaled by --grain-scale (2: d = 4 mm, R/d = 10.7 for R = 42.9 mm), pushed at 50 mm/s
@@ -13,12 +13,16 @@ tiles of about --tiles-mm and relaxed whole, with --seeds beds each. Stores per 
 bins of z_p, D_MALT, D_TS, the log-log slope, beta_meas at eps = 0.1 and by the field's half
 jump and shear ridge (src/analysis/rigid_zone.hpp), and the wall time; per setting the mean
 and the spread between its beds, and each setting's offset from the widest and deepest one
-beside that spread. Each run is stored as soon as it ends, and a killed study resumes from its
-checkpoint when the command is given again. Run it alone on the machine.
+beside that spread, with whether each offset lies within the scatter between beds (offset());
+and the narrowest width and shallowest height from which on that holds (smallest_within). Each
+run is stored as soon as it ends, and a killed study resumes from its checkpoint when the
+command is given again; --summarise-only summarises the runs stored so far. Run it alone on the
+machine.
 """
 
 import argparse
 import json
+import math
 import pathlib
 import subprocess
 import sys
@@ -98,16 +102,62 @@ def setting_summary(runs):
     return out
 
 
-def offset(setting, reference):
+def offset(setting, reference, beds):
+    """The setting's means less the reference setting's, and whether each lies within the scatter
+    between beds: F_z's mean |relative| offset of the mean bins against the larger of the two
+    settings' mean |relative| differences between their own beds; a scalar's offset against twice
+    the standard error of a difference of two means, sqrt(sd_s^2 / n_s + sd_ref^2 / n_ref), from
+    each setting's spread between its `beds` (a count per setting name) beds. None where a
+    setting has one bed (no scatter to compare with)."""
     n = min(len(setting["force_z_mean_bins_N"]), len(reference["force_z_mean_bins_N"]))
     a = np.array(setting["force_z_mean_bins_N"][:n])
     b = np.array(reference["force_z_mean_bins_N"][:n])
-    out = {"force_mean_abs_rel": float(np.mean(np.abs(a / b - 1.0)))}
+    force = float(np.mean(np.abs(a / b - 1.0)))
+    scatter = [x.get("force_between_beds_mean_abs_rel") for x in (setting, reference)]
+    out = {"force_mean_abs_rel": force,
+           "force_scatter_mean_abs_rel": None if None in scatter else max(scatter)}
+    within = {"force": None if None in scatter else force <= max(scatter)}
+    n_s, n_r = beds
     for key in ("D_MALT", "D_TS", "beta_meas_deg", "beta_half_jump_deg", "beta_ridge_deg"):
         x, y = setting[key]["mean"], reference[key]["mean"]
-        out[key] = None if x is None or y is None else (
-            x / y - 1.0 if key.startswith("D_") else x - y)
+        rel = key.startswith("D_")
+        out[key] = None if x is None or y is None else (x / y - 1.0 if rel else x - y)
+        sd_s, sd_r = setting[key]["sd_between_beds"], reference[key]["sd_between_beds"]
+        if out[key] is None or sd_s is None or sd_r is None:
+            out[key + "_se"], within[key] = None, None
+            continue
+        se = math.sqrt(sd_s**2 / n_s + sd_r**2 / n_r) / (y if rel else 1.0)
+        out[key + "_se"] = se
+        within[key] = abs(out[key]) <= 2.0 * se
+    out["within_scatter"] = within
     return out
+
+
+def smallest_within(summaries, widths, heights):
+    """The narrowest width (at the largest height) and the shallowest height (at the largest
+    width) below the largest from which on every larger setting's F_z, D_MALT and beta by the
+    half jump lie within the scatter between beds of the largest: what the series shows to be
+    enough; None for a dimension where no smaller setting does (the series is then too short
+    in it to show convergence)."""
+    keys = ("force", "D_MALT", "beta_half_jump_deg")
+
+    def ok(name):
+        w = summaries.get(name, {}).get("offset_from_largest", {}).get("within_scatter", {})
+        return bool(w) and all(w.get(k) is not False for k in keys) and \
+            any(w.get(k) is not None for k in keys)
+
+    def first_from(values, name_of):
+        # None where only the largest passes: the series then shows no smaller setting to be
+        # enough, nor that the largest is (nothing larger was run).
+        best = max(values)
+        for v in sorted(values):
+            if v < best and all(ok(name_of(u)) or u == best for u in values if u >= v):
+                return v
+        return None
+
+    return {"width_mm": first_from(widths, lambda w: f"w{w:g}_h{max(heights):g}"),
+            "height_mm": first_from(heights, lambda h: f"w{max(widths):g}_h{h:g}"),
+            "judged_on": list(keys)}
 
 
 def main():
@@ -121,6 +171,9 @@ def main():
     ap.add_argument("--seeds", type=int, default=2)
     ap.add_argument("--tiles-mm", type=float, default=75.0)
     ap.add_argument("--out", default=str(HERE / "box_series" / "results.json"))
+    ap.add_argument("--summarise-only", action="store_true",
+                    help="run nothing: summarise the runs already stored (a series stopped "
+                         "part-way; the settings without runs are left out)")
     a = ap.parse_args()
     conepen = pathlib.Path(a.build) / "conepen"
     two_r = 2.0 * RADIUS_MM[a.cone]
@@ -129,8 +182,12 @@ def main():
     settings = sorted({(w, max(heights)) for w in widths} | {(max(widths), h) for h in heights})
     target = pathlib.Path(a.out)
     result = json.loads(target.read_text()) if target.exists() else {}
+    # One file for every series, each under series.<cone>_grains<g> with its own command; the
+    # file's command says so (a study copies the file and asks for one).
+    result["command"] = ("/usr/bin/python3 data/reference/make_box_series.py, once per series: "
+                         "each series' own command is under series.<key>.command")
     key = f"{a.cone}_grains{a.grain_scale:g}"
-    entry = result.setdefault(key, {})
+    entry = result.setdefault("series", {}).setdefault(key, {})
     entry["command"] = (f"/usr/bin/python3 data/reference/make_box_series.py --cone {a.cone} "
                         f"--grain-scale {a.grain_scale:g} --widths {a.widths} "
                         f"--heights {a.heights} --seeds {a.seeds} --tiles-mm {a.tiles_mm:g}")
@@ -140,7 +197,7 @@ def main():
     for width, height in settings:
         for seed in range(1, a.seeds + 1):
             name = f"w{width:g}_h{height:g}_s{seed}"
-            if name in runs:
+            if name in runs or a.summarise_only:
                 continue
             study = work / f"{name}.toml"
             study.parent.mkdir(parents=True, exist_ok=True)
@@ -155,12 +212,18 @@ def main():
     for width, height in settings:
         group = [r for r in runs.values() if r["width_mm"] == width and r["height_mm"] == height]
         if group:
-            summaries[f"w{width:g}_h{height:g}"] = {"width_mm": width, "height_mm": height,
-                                                    **setting_summary(group)}
+            summaries[f"w{width:g}_h{height:g}"] = {
+                "width_mm": width, "height_mm": height, "box_over_2R": width / two_r,
+                "beds": len(group), "grains": group[0]["n_particles"],
+                "wall_s_mean": float(np.mean([r["wall_s"] for r in group])),
+                **setting_summary(group)}
     ref = summaries.get(f"w{max(widths):g}_h{max(heights):g}")
     if ref:
         for s in summaries.values():
-            s["offset_from_largest"] = offset(s, ref)
+            s["offset_from_largest"] = offset(s, ref, (s["beds"], ref["beds"]))
+        # Without two beds of the reference there is no scatter to judge against.
+        entry["smallest_within_scatter"] = (smallest_within(summaries, widths, heights)
+                                            if ref["beds"] > 1 else None)
     entry["settings"] = summaries
     target.write_text(json.dumps(result, indent=1) + "\n")
     print(json.dumps({k: v.get("offset_from_largest") for k, v in summaries.items()}, indent=1))

@@ -297,6 +297,7 @@ json study_index(const StudyIndexSource& s) {
         j["paper_scale"]["beta_figure"] = nullptr;
         j["paper_scale"]["deviation_figure"] = nullptr;
     }
+    j["box_series"] = reference_object("box_series/results.json");
     j["piles"] = reference_object("piles/results.json");
     if (j["piles"].is_object()) j["piles"]["figure"] = nullptr;
     return j;

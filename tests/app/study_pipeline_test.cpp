@@ -198,6 +198,7 @@ void expect_study_json_follows_the_contract(const fs::path& dir) {
     EXPECT_EQ(j["bench"].is_null(), !fs::exists(reference / "bench.json"));
     EXPECT_EQ(j["equivalence"].is_null(), !fs::exists(reference / "equivalence" / "results.json"));
     EXPECT_EQ(j["piles"].is_null(), !fs::exists(reference / "piles" / "results.json"));
+    EXPECT_EQ(j["box_series"].is_null(), !fs::exists(reference / "box_series" / "results.json"));
 }
 
 // The chart data of `conepen render` (render/chart_data.hpp), which the report draws.

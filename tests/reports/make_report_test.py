@@ -157,6 +157,25 @@ class HtmlReport(ReportFixture):
         self.assertEqual(b["Shortcut − awake [deg]"], "—")
         self.assertIn("make_piles.py --materials B,C", section.text)
 
+    def test_box_series_judges_each_setting_against_the_scatter_between_beds(self):
+        # synthetic_study.box_series_entry: the narrow box within its scatter, the shallow bed
+        # outside it (F_z 31 % against 12 %), the widest and deepest the reference.
+        section = self.sections["paper-scale"]
+        head = "cone60_grains2: W × H [mm]"
+        narrow = section.row(head, "214.5 × 90")
+        self.assertEqual((narrow["W / 2R [–]"], narrow["Grains [–]"], narrow["Beds [–]"]),
+                         ("2.5", "71 721", "2"))
+        self.assertEqual((narrow["Fz offset (scatter) [%]"], narrow["DMALT offset (2 SE) [%]"],
+                          narrow["β offset (2 SE) [deg]"], narrow["Within"]),
+                         ("9.0 (17)", "−2.1 (2.5)", "1.6 (4.2)", "yes"))
+        shallow = section.row(head, "343.2 × 50")
+        self.assertEqual((shallow["Fz offset (scatter) [%]"], shallow["Within"]),
+                         ("31 (12)", "no"))
+        self.assertEqual(section.row(head, "343.2 × 90")["Fz offset (scatter) [%]"],
+                         "reference")
+        self.assertIn("W ≥ 214.5 mm is enough; H ≥ 70 mm is enough", section.text)
+        self.assertIn("make_box_series.py --cone cone60", section.text)
+
     def test_study_runs_against_the_paper_scale(self):
         # B-75 (D_MALT 5.5, slope 2.917, no D_TS) against the awake push only (D_MALT 3.338,
         # slope 2.48): +64.8 % and +0.437; the sleeping push is not the reference.

@@ -163,6 +163,7 @@ def study_document():
         "equivalence": equivalence_entry(),
         "paper_scale": paper_scale_entry(),
         "piles": piles_entry(),
+        "box_series": box_series_entry(),
     }
 
 
@@ -234,6 +235,38 @@ def paper_scale_entry():
                      run("B_cone75_300x80mm_sleep_s1", 0.638, 3857.9, 3.353,
                          {"deg": None, "ci_deg": None, "status": "too few flank points",
                           "zone": False}, (-12.79, [-30.47, -0.86]))]}
+
+
+def box_series_entry():
+    """data/reference/box_series/results.json as study.json copies it: the 60 deg cone in Type B
+    grains x 2, two beds per setting; the 214.5 mm box within the scatter of the 343.2 x 90 mm
+    reference, the 50 mm deep bed not (F_z 31 % off against 12 % between beds)."""
+    def setting(w, h, grains, d_malt, beta, offset):
+        return {"width_mm": w, "height_mm": h, "box_over_2R": w / 85.8, "beds": 2,
+                "grains": grains, "wall_s_mean": 400.0,
+                "D_MALT": {"mean": d_malt, "sd_between_beds": 0.02},
+                "beta_half_jump_deg": {"mean": beta, "sd_between_beds": 3.0},
+                "offset_from_largest": offset}
+
+    def offset(force, scatter, d_malt, beta, within_force):
+        return {"force_mean_abs_rel": force, "force_scatter_mean_abs_rel": scatter,
+                "D_MALT": d_malt, "D_MALT_se": 0.0125, "beta_half_jump_deg": beta,
+                "beta_half_jump_deg_se": 2.1,
+                "within_scatter": {"force": within_force, "D_MALT": abs(d_malt) <= 0.025,
+                                   "beta_half_jump_deg": abs(beta) <= 4.2}}
+
+    reference = setting(343.2, 90, 183800, 1.650, 22.0, None)
+    reference["offset_from_largest"] = offset(0.0, 0.12, 0.0, 0.0, True)
+    return {"command": "make_box_series.py, once per series", "series": {"cone60_grains2": {
+        "command": "make_box_series.py --cone cone60", "r_over_d": 10.725, "runs": {},
+        "smallest_within_scatter": {"width_mm": 214.5, "height_mm": 70.0,
+                                    "judged_on": ["force", "D_MALT", "beta_half_jump_deg"]},
+        "settings": {
+            "w343.2_h90": reference,
+            "w214.5_h90": setting(214.5, 90, 71721, 1.615, 23.6,
+                                  offset(0.09, 0.17, -0.0212, 1.6, True)),
+            "w343.2_h50": setting(343.2, 50, 102100, 1.480, 18.0,
+                                  offset(0.31, 0.12, -0.103, -4.0, False))}}}}
 
 
 def piles_entry():
