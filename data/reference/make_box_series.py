@@ -102,13 +102,13 @@ def setting_summary(runs):
     return out
 
 
-def offset(setting, reference, beds):
+def offset(setting, reference):
     """The setting's means less the reference setting's, and whether each lies within the scatter
     between beds: F_z's mean |relative| offset of the mean bins against the larger of the two
     settings' mean |relative| differences between their own beds; a scalar's offset against twice
     the standard error of a difference of two means, sqrt(sd_s^2 / n_s + sd_ref^2 / n_ref), from
-    each setting's spread between its `beds` (a count per setting name) beds. None where a
-    setting has one bed (no scatter to compare with)."""
+    each setting's spread between its beds. None where a setting has one bed (no scatter to
+    compare with)."""
     n = min(len(setting["force_z_mean_bins_N"]), len(reference["force_z_mean_bins_N"]))
     a = np.array(setting["force_z_mean_bins_N"][:n])
     b = np.array(reference["force_z_mean_bins_N"][:n])
@@ -117,7 +117,7 @@ def offset(setting, reference, beds):
     out = {"force_mean_abs_rel": force,
            "force_scatter_mean_abs_rel": None if None in scatter else max(scatter)}
     within = {"force": None if None in scatter else force <= max(scatter)}
-    n_s, n_r = beds
+    n_s, n_r = setting["beds"], reference["beds"]
     for key in ("D_MALT", "D_TS", "beta_meas_deg", "beta_half_jump_deg", "beta_ridge_deg"):
         x, y = setting[key]["mean"], reference[key]["mean"]
         rel = key.startswith("D_")
@@ -220,7 +220,7 @@ def main():
     ref = summaries.get(f"w{max(widths):g}_h{max(heights):g}")
     if ref:
         for s in summaries.values():
-            s["offset_from_largest"] = offset(s, ref, (s["beds"], ref["beds"]))
+            s["offset_from_largest"] = offset(s, ref)
         # Without two beds of the reference there is no scatter to judge against.
         entry["smallest_within_scatter"] = (smallest_within(summaries, widths, heights)
                                             if ref["beds"] > 1 else None)
