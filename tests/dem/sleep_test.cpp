@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "dem/bed.hpp"
 #include "dem/dormant.hpp"
@@ -46,15 +48,23 @@ void put_everything_to_sleep(System& s) {
     for (int k = 0; k <= kQuietChecks; ++k) fall_asleep(s, s.dt);
 }
 
-// A grain of 2 mm above the bed's middle, falling at `speed` onto it.
-std::size_t drop_grain(System& s, double speed) {
+// A grain of 2 mm above the bed at (x, y), by default its middle, falling at `speed` onto it.
+// Returns its id: its index changes whenever the grains are sorted (dem/grain_order.hpp).
+std::int32_t drop_grain(System& s, double speed, double x = 0.015, double y = 0.015) {
     double top = 0;
-    for (const Vec3& x : s.particles.position) top = std::max(top, x.z);
+    for (const Vec3& p : s.particles.position) top = std::max(top, p.z);
     const std::size_t i =
-        s.particles.add(1e-3, s.materials.density, {0.015, 0.015, top + 3e-3}, {0, 0, -speed});
+        s.particles.add(1e-3, s.materials.density, {x, y, top + 3e-3}, {0, 0, -speed});
+    const std::int32_t id = s.particles.id[i];
     prepare_neighbors(s, s.neighbors.skin);
     initialize(s);
-    return i;
+    return id;
+}
+
+// The index of grain `id`.
+std::size_t index_of(const System& s, std::int32_t id) {
+    const auto& ids = s.particles.id;
+    return static_cast<std::size_t>(std::find(ids.begin(), ids.end(), id) - ids.begin());
 }
 
 struct ForceGap {
@@ -222,29 +232,51 @@ TEST(Sleep, SkippingTheDormantGrainsChangesNoBit) {
     }
 }
 
-// The dropped grain's impact: on the sleeping bed and on the same bed awake. The struck grains
-// wake within a step of being loaded beyond their weight; what differs is the awake bed's own
-// ringing (about 0.2 mm/s, against an impact at 500 mm/s) and the one step a woken grain is
-// held. Measured, the deepest points differ by under a micrometre; the band is 1 % of the
-// grain's radius. The grain barely rebounds (an inelastic
-// bed): its rebound speed is the bed's ringing and no test of the impact.
+// The dropped grain's impact: on the sleeping bed and on the same bed awake, at twelve places.
+// The bed is at rest first (1e-13 J a grain, 0.1 mm/s): after settled_bed's 8000 steps its
+// grains still move at about 5 mm/s (1.2e-10 J a grain), which alone moved the drops' deepest
+// points apart by up to 0.3 mm. The struck grains wake within a step of being loaded beyond their
+// weight and are held one more step, in which the grain, at v = 0.5 m/s, moves v dt = 11 um: most
+// drops stop within 3 v dt of where they stop on the awake bed. Only down to where the impact first
+// stops the grain: it may then roll into one pocket of the surface or another, which the bed's
+// ringing decides, not the impact. Even the first stop can differ by a grain's radius where the
+// grain strikes a flank: the held grain turns it back where the yielding awake one lets it slide
+// on. Measured on two round-offs (the force sums in two orders), at these twelve places: median
+// gaps 5.5 and 4.0 um, with 2 and 1 drops beyond 3 v dt (at most 0.40 mm). Hence the band: the
+// median gap within 3 v dt, and at most a quarter of the drops beyond it.
 TEST(Sleep, AGrainDroppedOnASleepingBedSinksAsIntoAnAwakeOne) {
-    auto deepest = [](bool sleeping) {
-        System s = settled_bed(1);
+    System bed = settled_bed(1);
+    const SettleResult rest = settle(bed, 1e-13, 0.5, 0.0);
+    ASSERT_TRUE(rest.converged) << rest.kinetic_energy_per_grain << " J a grain";
+    const double speed = 0.5, band = 3 * speed * bed.dt;  // [m/s], [m]
+    auto first_stop = [&](bool sleeping, double x, double y) {
+        System s = bed;
         if (sleeping) put_everything_to_sleep(s);
-        const std::size_t i = drop_grain(s, 0.5);
+        const std::int32_t id = drop_grain(s, speed, x, y);
         if (sleeping) s.sleep = {true, 1e-3, 1.0};
         double lowest = INFINITY;
         for (int k = 0; k < 4000; ++k) {
             advance(s, 1);
-            lowest = std::min(lowest, s.particles.position[i].z);
+            const std::size_t i = index_of(s, id);
+            lowest = std::min(lowest, s.particles.position.at(i).z);
+            if (s.particles.velocity[i].z >= 0) return lowest;
         }
+        ADD_FAILURE() << "the grain dropped at " << x << ", " << y << " m never stopped";
         return lowest;
     };
-    const double awake = deepest(false), asleep = deepest(true);
-    std::printf("deepest point of the dropped grain: %.6f mm awake, %.6f mm asleep\n", 1e3 * awake,
-                1e3 * asleep);
-    EXPECT_NEAR(asleep, awake, 0.01 * 1e-3);
+    std::vector<double> gaps;
+    for (const double x : {0.0075, 0.015, 0.0225}) {
+        for (const double y : {0.006, 0.012, 0.018, 0.024}) {
+            const double awake = first_stop(false, x, y), asleep = first_stop(true, x, y);
+            std::printf("dropped at %4.1f, %4.1f mm: stopped at %.6f mm awake, %.6f mm asleep\n",
+                        1e3 * x, 1e3 * y, 1e3 * awake, 1e3 * asleep);
+            gaps.push_back(std::abs(asleep - awake));
+        }
+    }
+    std::sort(gaps.begin(), gaps.end());
+    const auto beyond = std::count_if(gaps.begin(), gaps.end(), [&](double g) { return g > band; });
+    EXPECT_LT(0.5 * (gaps[5] + gaps[6]), band);
+    EXPECT_LE(4 * beyond, static_cast<long>(gaps.size())) << beyond << " drops beyond " << band;
 }
 
 }  // namespace
