@@ -30,7 +30,7 @@ constexpr CommandRegistrar kCommands[] = {
 
 int main(int argc, char** argv) {
     using namespace conepen;
-    // How OpenMP threads wait at the two barriers of a step. Spinning for the runtime's default
+    // How OpenMP threads wait at the barriers of a step. Spinning for the runtime's default
     // (about 3 ms) is ruinous on a shared or oversubscribed machine (measured here: 2 threads
     // 10x slower than 1 while other work ran); sleeping at once costs a wake-up of tens of
     // microseconds at every barrier. A spin of 2000 rounds (about 30 us, a tenth of a step of

@@ -11,14 +11,11 @@
 #include "dem/contact/contact_kernel.hpp"
 #include "dem/contact_lanes.hpp"
 #include "dem/dormant.hpp"
+#include "dem/wall_contacts.hpp"
 
 namespace conepen::dem {
 
 namespace {
-
-void keep_worst(OverlapRecord& w, double ratio, std::int32_t a, std::int32_t b) {
-    if (ratio > w.ratio) w = {ratio, a, b};
-}
 
 // Grains screened per chunk: their touching pairs (a few hundred) stay in the L1 cache
 // between the screening pass and the contact pass.
@@ -179,78 +176,13 @@ void pair_forces(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me, d
     me.tally.worst = worst;
 }
 
-// epsd3's rolling inertia of grain i on a wall [kg m^2].
-double wall_inertia(const Particles& p, std::size_t i) {
-    return epsd3_wall_inertia(p.radius[i] * p.radius[i] / p.inv_mass[i]);
-}
-
-// Floor and cone: one wall contact of each kind per grain, no write conflicts. Each kind runs
-// the rolling law only if its own row of the material table has chi > 0.
+// Floor and cone contacts of the grains [lo, hi) not dormant (off the floor, out of the cone's
+// reach: dem/dormant.hpp).
 void wall_forces(System& s, std::size_t lo, std::size_t hi, ForceTally& tally, double dt) {
-    Particles& p = s.particles;
-    Vec3* const force = p.force.data();
-    Vec3* const torque = p.torque.data();
-    const Vec3 zero{};
     const ConeShapeCache shape(s.cone);
-    std::uint8_t* const touching = p.wall_touching.data();
-    const std::uint8_t* const state = p.sleeping_on() ? p.sleep_state.data() : nullptr;
-    const std::uint8_t* const dormant = dormant_flags(s);  // off the floor, out of the cone's reach
-    for (std::size_t i = next_live(dormant, lo, hi); i < hi; i = next_live(dormant, i + 1, hi)) {
-        const Vec3& x = p.position[i];
-        const double r = p.radius[i];
-        // A sleeping grain's floor contact is evaluated at rest, on a copy of its spring.
-        const bool at_rest = state && state[i] == kAsleep;
-        if (p.frozen(i)) {
-            // Held still: no floor contact needed. The cone must not reach it (the zone was too
-            // small): reported like a grain inside the cone, as the run's failure.
-            if (s.cone.active && cone_contact(s.cone, shape, s.box, x, r).touching)
-                tally.frozen_hit_id = p.id[i];
-            continue;
-        }
-        if (s.box.floor) {
-            if (x.z < r) {
-                ContactHistory frozen;
-                ContactHistory& h = at_rest ? (frozen = p.floor_history[i]) : p.floor_history[i];
-                const ContactGeometry g{
-                    {0, 0, 1},         r - x.z, r, 0.0, r, std::sqrt(1.0 / p.inv_mass[i]),
-                    wall_inertia(p, i)};
-                const ContactMotion mo{p.velocity[i], zero, p.omega[i], zero};
-                const ContactResult c =
-                    evaluate_contact(g, mo, s.materials.floor, h, at_rest ? 0.0 : dt);
-                force[i] += c.force_i;
-                torque[i] += c.torque_i;
-                tally.floor_force -= c.force_i;
-                ++tally.contacts;
-                keep_worst(tally.worst, g.overlap / r, p.id[i], -1);
-                touching[i] |= Particles::kFloorTouching;
-            } else if (touching[i] & Particles::kFloorTouching) {
-                p.floor_history[i].reset();
-                touching[i] &= ~Particles::kFloorTouching;
-            }
-        }
-        if (s.cone.active) {
-            const ConeContact cc = cone_contact(s.cone, shape, s.box, x, r);
-            if (cc.inside) {
-                tally.inside_id = p.id[i];
-            } else if (cc.touching) {
-                ContactHistory& h = p.cone_history[i];
-                const ContactGeometry g{
-                    cc.normal,         cc.overlap, r, 0.0, r, std::sqrt(1.0 / p.inv_mass[i]),
-                    wall_inertia(p, i)};
-                const ContactMotion mo{p.velocity[i], s.cone.velocity, p.omega[i], zero};
-                const ContactResult c = evaluate_contact(g, mo, s.materials.cone, h, dt);
-                force[i] += c.force_i;
-                torque[i] += c.torque_i;
-                tally.cone_force -= c.force_i;
-                ++tally.contacts;
-                keep_worst(tally.worst, g.overlap / r, p.id[i], -2);
-                touching[i] |= Particles::kConeTouching;
-            } else if (touching[i] & Particles::kConeTouching) {
-                p.cone_history[i].reset();
-                touching[i] &= ~Particles::kConeTouching;
-            }
-        }
-    }
+    const std::uint8_t* const dormant = dormant_flags(s);
+    for (std::size_t i = next_live(dormant, lo, hi); i < hi; i = next_live(dormant, i + 1, hi))
+        add_wall_contacts(s, shape, i, tally, dt);
 }
 
 }  // namespace
@@ -261,19 +193,19 @@ void ensure_scratch(System& s, int nt) {
     if (s.particles.wall_touching.size() != s.particles.size()) s.particles.refresh_wall_touching();
 }
 
-void force_pass_local(System& s, int t, int nt, bool advance_histories, bool gravity_set) {
+void force_pass_local(System& s, int t, int nt, bool advance_histories, bool walls_done) {
     const double dt = advance_histories ? s.dt : 0.0;
     Particles& p = s.particles;
     const BlockRange b = thread_block(s, t, nt);
     const std::size_t lo = b.first, hi = b.last;
     ThreadScratch& me = s.scratch[static_cast<std::size_t>(t)];
     me.cross.clear();
-    me.tally = ForceTally{};
-    if (!gravity_set)
+    if (!walls_done) {
+        me.tally = ForceTally{};
         for (std::size_t i = lo; i < hi; ++i) initial_load(s, i, p.force[i], p.torque[i]);
-    if (p.sleeping_on()) apply_wake_corrections(s, lo, hi);
+        wall_forces(s, lo, hi, me.tally, dt);
+    }
     pair_forces(s, lo, hi, me, dt);
-    wall_forces(s, lo, hi, me.tally, dt);
 }
 
 void force_pass_apply_cross(System& s, int t, int nt) {

@@ -24,11 +24,13 @@ void compute_forces(System& s, bool advance_histories = true);
 // The two halves of the evaluation for thread t of nt, to be called inside a parallel region
 // (integrator.cpp fuses them with the drift and the kick): between them every thread of the
 // team must have finished force_pass_local (a barrier). s.scratch must hold nt entries.
-// With gravity_set, every grain's force and torque already hold its weight and zero (the
-// drift wrote them, initial_load, behind the barrier before this pass); otherwise the pass
-// writes them for its block first.
+// Every grain's sum starts from its initial load, then its floor and cone contacts
+// (dem/wall_contacts.hpp), then its pairs. With walls_done, the drift has written the first
+// two for every grain behind the barrier before this pass, and started the thread's tally
+// with the walls' part (integrator.cpp), so the pass adds the pairs only; otherwise it writes
+// all three for its block.
 void force_pass_local(System& s, int t, int nt, bool advance_histories = true,
-                      bool gravity_set = false);
+                      bool walls_done = false);
 
 // What a force pass starts from for grain i: its weight (none for a frozen grain) and no
 // torque, plus, for a sleeping grain, the load its sleeping partners put on it (dem/sleep.hpp).

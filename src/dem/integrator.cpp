@@ -10,6 +10,7 @@
 #include "dem/dormant.hpp"
 #include "dem/forces.hpp"
 #include "dem/grain_order.hpp"
+#include "dem/wall_contacts.hpp"
 
 namespace conepen::dem {
 
@@ -101,11 +102,14 @@ void rebuild(System& s) {
 // kClosingKick it first applies the previous step's closing half kick, which uses the same
 // forces: the same two additions as a separate kick() pass, without reading the grains twice.
 // The forces used, it sets each grain's force and torque to what the next force pass starts
-// from (initial_load), while they are in the cache.
+// from (initial_load) and adds the grain's floor and cone contacts at its new place
+// (dem/wall_contacts.hpp), while the grain is in the cache; the walls' tally starts `me`'s.
 template <bool kClosingKick>
 void kick_drift_impl(System& s, std::size_t lo, std::size_t hi, ThreadScratch& me) {
     Particles& p = s.particles;
     const double h = 0.5 * s.dt;
+    const ConeShapeCache shape(s.cone);  // the cone where this step has moved it (begin_step)
+    me.tally = ForceTally{};
     const bool track = p.size() == s.neighbors.reference_position.size();
     double worst = track ? 0.0 : INFINITY;
     std::int64_t bad = -1;
@@ -118,6 +122,7 @@ void kick_drift_impl(System& s, std::size_t lo, std::size_t hi, ThreadScratch& m
         if (state) {
             if (state[i] == kAsleep || state[i] == kWokenHeld) {
                 initial_load(s, i, p.force[i], p.torque[i]);
+                add_wall_contacts(s, shape, i, me.tally, s.dt);
                 continue;
             }
             starting = state[i] == kWokenStarting;
@@ -144,6 +149,7 @@ void kick_drift_impl(System& s, std::size_t lo, std::size_t hi, ThreadScratch& m
         }
         if (track)
             worst = std::max(worst, norm2(s.box.delta(x, s.neighbors.reference_position[i])));
+        add_wall_contacts(s, shape, i, me.tally, s.dt);
     }
     me.moved2 = worst;
     me.bad = bad;
@@ -219,10 +225,15 @@ class PhaseTimer {
 AfterDrift drift_phase(System& s, int t, int nt, double lim2, std::int64_t& bad, PhaseTimer& timer,
                        bool closing_kick) {
     const BlockRange b = drift_range(s, t, nt);
-    kick_drift(s, b.first, b.last, s.scratch[static_cast<std::size_t>(t)], closing_kick);
+    ThreadScratch& me = s.scratch[static_cast<std::size_t>(t)];
+    const bool sleeping = s.particles.sleeping_on();
+    // The sleepers' kept loads complete before the drift writes their initial loads from them.
+    if (sleeping) apply_wake_corrections(s, b.first, b.last);
+    kick_drift(s, b.first, b.last, me, closing_kick);
     timer.lap(&PhaseSeconds::drift);
     team_barrier(nt);
     timer.lap(&PhaseSeconds::drift_wait);
+    if (sleeping) me.wake_corrections.clear();  // every thread has applied its share of them
     return after_drift(s, nt, lim2, bad);
 }
 
@@ -230,7 +241,7 @@ AfterDrift drift_phase(System& s, int t, int nt, double lim2, std::int64_t& bad,
 // step's drift is to apply it (skipped when the force pass failed: the run stops there). False
 // when it failed, for every thread alike.
 bool force_phase(System& s, int t, int nt, PhaseTimer& timer, bool closing_kick = true) {
-    force_pass_local(s, t, nt, /*advance_histories=*/true, /*gravity_set=*/true);
+    force_pass_local(s, t, nt, /*advance_histories=*/true, /*walls_done=*/true);
     timer.lap(&PhaseSeconds::forces);
     team_barrier(nt);
     timer.lap(&PhaseSeconds::forces_wait);
@@ -322,13 +333,15 @@ struct TeamRun {
     std::int64_t bad = -1;
 };
 
-// Up to `steps` steps with the threads in one parallel region: two barriers a step (after the
-// drift, after the blocks' own force sums) and no team start or join. Every thread takes the
-// same branch from the shared scratch, so all leave the loop at the same step. A step that
-// needs a rebuild or failed leaves the region; the caller finishes or reports it. Thread 0
-// owns the clock, the cone and the published observables: it writes them at a step's start,
-// while the others are past the last reads of the step before (the force sums, behind the
-// second barrier), and the next force pass reads them behind the first.
+// Up to `steps` steps with the threads in one parallel region: three barriers a step (at its
+// start, after the drift, after the blocks' own force sums) and no team start or join. Every
+// thread takes the same branch from the shared scratch, so all leave the loop at the same step.
+// A step that needs a rebuild or failed leaves the region; the caller finishes or reports it.
+// Thread 0 owns the clock, the cone and the published observables: it publishes a step's
+// tallies and runs the hook at the step's end, and moves the clock and the cone at the next
+// step's start, behind which the drift reads the cone and starts the tallies anew (the walls'
+// contacts, dem/wall_contacts.hpp) and applies the sleepers' corrections that every thread's
+// wake_disturbed left at the step's end.
 TeamRun advance_team(System& s, int nt, std::int64_t steps, double lim2, const StepHook& hook) {
     TeamRun run;
 #pragma omp parallel num_threads(nt)
@@ -339,6 +352,8 @@ TeamRun advance_team(System& s, int nt, std::int64_t steps, double lim2, const S
         for (std::int64_t k = 0; k < steps; ++k) {
             PhaseTimer timer(clock);
             if (t == 0) run.started = begin_step(s);
+            team_barrier(nt);
+            timer.lap(&PhaseSeconds::finish);
             std::int64_t bad = -1;
             const AfterDrift a = drift_phase(s, t, nt, lim2, bad, timer, kick_pending);
             kick_pending = false;

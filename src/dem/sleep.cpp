@@ -181,9 +181,6 @@ void apply_wake_corrections(System& s, std::size_t lo, std::size_t hi) {
             if (i < lo || i >= hi || p.sleep_state[i] != kAsleep) continue;
             p.kept_force[i] += c.force;
             p.kept_torque[i] += c.torque;
-            // The initial load again rather than the correction added to it: the bits of a run
-            // that stopped between the steps and flushed the corrections (advance's contract).
-            initial_load(s, i, p.force[i], p.torque[i]);
         }
     }
 }

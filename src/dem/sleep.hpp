@@ -25,12 +25,12 @@
 //
 // Waking (wake_disturbed, every step, after the force sums): a sleeping grain whose net force
 // exceeds L m g, or whose net torque exceeds L m g r, or that the cone touches, wakes. It is
-// held at rest one more step (its partners' corrections are applied in that step's force pass,
+// held at rest one more step (its partners' corrections are applied at that step's drift,
 // while nothing it touches has moved), then starts from rest with the velocity-Verlet opening
 // half kick. A moving grain therefore wakes a sleeping one within a step of loading it beyond
 // L m g. With several threads, the corrections a waking grain makes to other blocks' sleepers
-// go through per-thread buffers, applied by each block's owner behind the next barrier, in
-// thread order: the runs stay bitwise reproducible for a given thread count.
+// go through per-thread buffers, applied by each drift range's owner behind the next barrier,
+// in thread order: the runs stay bitwise reproducible for a given thread count.
 //
 // Most sleepers of a bed have only sleeping partners: those, off the floor and out of the
 // cone's reach, are dormant (dem/dormant.hpp), and no pass of a step visits them at all.
@@ -72,9 +72,10 @@ bool pushed_awake(const System& s, std::size_t j, const Vec3& force, const Vec3&
 // grains of that range and moves the grains woken a step ago on to their first step.
 void wake_disturbed(System& s, int t, int nt);
 
-// The kept-load corrections the waking grains left for their sleeping partners, applied for
-// the grains [lo, hi) from every thread's buffer: to K, and the initial load written again
-// from it (the force pass, behind the barrier after the drift, before any pair is summed).
+// The kept-load corrections the waking grains left for their sleeping partners, applied to K
+// for the grains [lo, hi) from every thread's buffer (the drift, behind the barrier at the
+// step's start, before it writes the initial loads from K; each thread clears its own buffer
+// behind the barrier after the drift).
 void apply_wake_corrections(System& s, std::size_t lo, std::size_t hi);
 // All pending corrections at once, and the buffers cleared (between steps: to K only; after
 // the drift wrote the initial loads, the initial loads too).

@@ -73,11 +73,12 @@ struct TouchingPair {
 // --phases` prints them: the waits show the imbalance of the blocks, and what the phases of
 // all threads leave of the wall time is the part outside them (list builds, the serial loop).
 struct PhaseSeconds {
-    double drift = 0;        // half kick, drift and checks of the thread's block
+    double drift = 0;        // half kick, drift, checks, floor and cone of the thread's range
     double drift_wait = 0;   // at the barrier after the drift
-    double forces = 0;       // the block's own force sums (pairs, floor, cone)
+    double forces = 0;       // the block's own pair sums
     double forces_wait = 0;  // at the barrier after them
-    double finish = 0;       // other blocks' contributions, the closing half kick, the hook
+    double finish = 0;       // other blocks' contributions, the closing half kick, the hook,
+                             // and the wait at the next step's start for thread 0's hook
     std::int64_t steps = 0;
 };
 
