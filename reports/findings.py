@@ -221,7 +221,8 @@ def box_series(study):
     own size in coarser grains, in beds of several widths and heights): each setting, narrowest
     and shallowest first, with its grains, beds, mean D_MALT and beta by the half jump, and its
     offsets from the widest and deepest setting with the scatter each is judged against (None
-    for that setting itself); and the smallest width and height the series shows to be enough."""
+    for that setting itself); the smallest width and height the series shows to be enough; and
+    whether it varies the width and the height."""
     rows = []
     for key, e in sorted(((study.get("box_series") or {}).get("series") or {}).items()):
         settings = sorted((e.get("settings") or {}).values(),
@@ -232,6 +233,9 @@ def box_series(study):
         rows.append({
             "series": key, "command": e.get("command"), "r_over_d": e.get("r_over_d"),
             "smallest": e.get("smallest_within_scatter"),
+            # A height series at one width (or a width series at one height) varies only one.
+            "widths_varied": len({s["width_mm"] for s in settings}) > 1,
+            "heights_varied": len({s["height_mm"] for s in settings}) > 1,
             "settings": [{**s, "offset": None if (s["width_mm"], s["height_mm"]) == largest
                           else s.get("offset_from_largest")} for s in settings]})
     return rows

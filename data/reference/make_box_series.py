@@ -3,7 +3,7 @@
 
     /usr/bin/python3 data/reference/make_box_series.py [--build build] [--work out/box_series]
         [--cone cone75] [--grain-scale 2] [--widths 2.5,3,4] [--heights 50,70,90]
-        [--seeds 2] [--tiles-mm 75] [--summarise-only]
+        [--seeds 2] [--tiles-mm 75] [--series KEY] [--reuse-from KEY] [--summarise-only]
 
 The paper's cone at its own size (R = 42.9 mm for cone45-75, 28.6 mm for cone15-30) in Type B
 grains scaled by --grain-scale (2: d = 4 mm, R/d = 10.7 for R = 42.9 mm), pushed at 50 mm/s
@@ -16,14 +16,18 @@ and the spread between its beds, and each setting's offset from the widest and d
 beside that spread, with whether each offset lies within the scatter between beds (offset());
 and the narrowest width and shallowest height from which on that holds (smallest_within). Each
 run is stored as soon as it ends, and a killed study resumes from its checkpoint when the
-command is given again; --summarise-only summarises the runs stored so far. Run it alone on the
-machine.
+command is given again; --summarise-only summarises the runs stored so far. Each series is
+stored under its own key (--series, by default <cone>_grains<g>), so a height series at one width
+(--widths 3 --heights 90,110,130 --series cone60_grains2_depth) sits beside the cross it follows;
+--reuse-from KEY takes from series KEY the runs whose study is the same (same cone, grain scale,
+tiles, width, height and seed) instead of pushing them again. Run it alone on the machine.
 """
 
 import argparse
 import json
 import math
 import pathlib
+import shlex
 import subprocess
 import sys
 
@@ -60,6 +64,17 @@ frames_per_run = 3
 window_frames = 4
 seed = {seed}
 """
+
+
+def same_runs(a, command):
+    """Whether the series stored with `command` pushed the same runs as these arguments for the
+    same width, height and seed: same cone, grain scale and tile size (study_text's inputs)."""
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--cone")
+    ap.add_argument("--grain-scale", type=float)
+    ap.add_argument("--tiles-mm", type=float)
+    b, _ = ap.parse_known_args(shlex.split(command)[2:])
+    return (b.cone, b.grain_scale, b.tiles_mm) == (a.cone, a.grain_scale, a.tiles_mm)
 
 
 def run(cmd):
@@ -171,6 +186,10 @@ def main():
     ap.add_argument("--seeds", type=int, default=2)
     ap.add_argument("--tiles-mm", type=float, default=75.0)
     ap.add_argument("--out", default=str(HERE / "box_series" / "results.json"))
+    ap.add_argument("--series", help="the key this series is stored under (default "
+                    "<cone>_grains<g>)")
+    ap.add_argument("--reuse-from", help="a stored series whose runs of the same study are "
+                    "taken instead of pushed again")
     ap.add_argument("--summarise-only", action="store_true",
                     help="run nothing: summarise the runs already stored (a series stopped "
                          "part-way; the settings without runs are left out)")
@@ -186,13 +205,23 @@ def main():
     # file's command says so (a study copies the file and asks for one).
     result["command"] = ("/usr/bin/python3 data/reference/make_box_series.py, once per series: "
                          "each series' own command is under series.<key>.command")
-    key = f"{a.cone}_grains{a.grain_scale:g}"
+    key = a.series or f"{a.cone}_grains{a.grain_scale:g}"
     entry = result.setdefault("series", {}).setdefault(key, {})
     entry["command"] = (f"/usr/bin/python3 data/reference/make_box_series.py --cone {a.cone} "
                         f"--grain-scale {a.grain_scale:g} --widths {a.widths} "
-                        f"--heights {a.heights} --seeds {a.seeds} --tiles-mm {a.tiles_mm:g}")
+                        f"--heights {a.heights} --seeds {a.seeds} --tiles-mm {a.tiles_mm:g}"
+                        + (f" --series {a.series}" if a.series else "")
+                        + (f" --reuse-from {a.reuse_from}" if a.reuse_from else ""))
     entry["r_over_d"] = RADIUS_MM[a.cone] / (2.0 * a.grain_scale)
     runs = entry.setdefault("runs", {})
+    if a.reuse_from:
+        donor = result["series"].get(a.reuse_from)
+        if donor is None or not same_runs(a, donor["command"]):
+            sys.exit(f"--reuse-from {a.reuse_from}: no stored series of the same cone, grain "
+                     f"scale and tiles in {target}")
+        wanted = {f"w{w:g}_h{h:g}_s{s}" for w, h in settings for s in range(1, a.seeds + 1)}
+        for name in wanted & donor["runs"].keys():
+            runs.setdefault(name, {**donor["runs"][name], "reused_from": a.reuse_from})
     work = pathlib.Path(a.work) / key
     for width, height in settings:
         for seed in range(1, a.seeds + 1):

@@ -175,6 +175,12 @@ class HtmlReport(ReportFixture):
                          "reference")
         self.assertIn("W ≥ 214.5 mm is enough; H ≥ 70 mm is enough", section.text)
         self.assertIn("make_box_series.py --cone cone60", section.text)
+        # A series at one width says so, instead of that no narrower box was enough.
+        depth = "cone60_grains2_depth: W × H [mm]"
+        self.assertEqual(section.row(depth, "257.4 × 110")["Within"], "yes")
+        self.assertEqual(section.row(depth, "257.4 × 130")["Fz offset (scatter) [%]"],
+                         "reference")
+        self.assertIn("the width is not varied; H ≥ 110 mm is enough", section.text)
 
     def test_study_runs_against_the_paper_scale(self):
         # B-75 (D_MALT 5.5, slope 2.917, no D_TS) against the awake push only (D_MALT 3.338,

@@ -266,7 +266,19 @@ def box_series_entry():
             "w214.5_h90": setting(214.5, 90, 71721, 1.615, 23.6,
                                   offset(0.09, 0.17, -0.0212, 1.6, True)),
             "w343.2_h50": setting(343.2, 50, 102100, 1.480, 18.0,
-                                  offset(0.31, 0.12, -0.103, -4.0, False))}}}}
+                                  offset(0.31, 0.12, -0.103, -4.0, False))}},
+        # A height series at one width (--widths 3 --series cone60_grains2_depth): its width
+        # is not varied, and the 110 mm bed lies within the 130 mm one's scatter.
+        "cone60_grains2_depth": {
+            "command": "make_box_series.py --cone cone60 --widths 3 --heights 90,110,130",
+            "r_over_d": 10.725, "runs": {},
+            "smallest_within_scatter": {"width_mm": None, "height_mm": 110.0,
+                                        "judged_on": ["force", "D_MALT", "beta_half_jump_deg"]},
+            "settings": {
+                "w257.4_h130": {**setting(257.4, 130, 149000, 1.700, 17.0, None),
+                                "offset_from_largest": offset(0.0, 0.12, 0.0, 0.0, True)},
+                "w257.4_h110": setting(257.4, 110, 126000, 1.690, 16.0,
+                                       offset(0.08, 0.12, -0.006, -1.0, True))}}}}
 
 
 def piles_entry():
