@@ -26,28 +26,22 @@ void balance_blocks(System& s) {
     const int nt = worker_threads(s);
     const std::size_t n = s.particles.size();
     const NeighborList& nl = s.neighbors;
-    const Particles& p = s.particles;
     s.block_start.resize(static_cast<std::size_t>(nt) + 1);
     for (int t = 0; t <= nt; ++t)
         s.block_start[static_cast<std::size_t>(t)] = block_begin(n, t, nt);
     if (nt == 1 || nl.offset.size() != n + 1 || nl.maybe_active.size() != nl.partner.size())
         return;  // no list for these grains: equal counts
     // Work of grain i in units of one listed pair's screening, from a profile of the bench scene
-    // (one thread): drift, kick and the wall checks cost about 3; a pair that touches (gathered,
-    // evaluated in the SIMD lanes, scattered) about 4 more than screening it; a floor or cone
-    // contact (the scalar law) about 5. Without the contacts the bottom of a bed, which holds
-    // the floor contacts and the densest contact network, was 20 % slower than the top.
-    // The blocks no longer drift (drift_range splits that evenly); a per-grain weight of 1 or
-    // 0 for what is left (gravity, the wall checks) balanced the force sums no better in the
-    // bench scene's phase timers, so the weights, and the runs' bits, stay as they were.
-    constexpr std::int64_t kPerGrain = 3, kPerTouching = 4, kPerWallContact = 5;
+    // (one thread): a grain's own share of its chunk about 1; a pair that touches (gathered,
+    // evaluated in the SIMD lanes, scattered) about 4 more than screening it. The floor and the
+    // cone are the drift's (dem/wall_contacts.hpp), which drift_range splits evenly by count: the
+    // floor's grains lie at the bottom of every cell column, spread over the whole index range.
+    constexpr std::int64_t kPerGrain = 1, kPerTouching = 4;
     std::vector<std::int64_t> done(n + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
         std::int64_t w = kPerGrain + (nl.offset[i + 1] - nl.offset[i]);
         for (int k = nl.offset[i]; k < nl.offset[i + 1]; ++k)
             w += kPerTouching * nl.maybe_active[k];
-        w += kPerWallContact * (((p.wall_touching[i] & Particles::kFloorTouching) != 0) +
-                                ((p.wall_touching[i] & Particles::kConeTouching) != 0));
         done[i + 1] = done[i] + w;
     }
     int t = 1;
