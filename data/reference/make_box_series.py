@@ -104,12 +104,23 @@ def mean_sd(values):
     return float(np.mean(v)), (float(np.std(v, ddof=1)) if len(v) > 1 else None)
 
 
+def force_gap(a, b):
+    """How far apart two force curves in the same bins lie: sum |a - b| over sum (a + b) / 2.
+    Symmetric in a and b, and weighted by the force, so that the deep bins, which carry the
+    force, count for more than the shallow ones, where a few tenths of a newton differ by half
+    from bed to bed (a mean of |a / b - 1| over the bins was dominated by those, and was not
+    even symmetric)."""
+    return float(np.sum(np.abs(a - b)) / np.sum(0.5 * (a + b)))
+
+
 def setting_summary(runs):
+    runs = sorted(runs, key=lambda r: r["seed"])
     n = min(len(r["force_z_bins_N"]) for r in runs)
     f = np.array([r["force_z_bins_N"][1:n] for r in runs])
     out = {"force_z_mean_bins_N": f.mean(axis=0).tolist()}
     if len(runs) > 1:
-        out["force_between_beds_mean_abs_rel"] = float(np.mean(np.abs(f[1] / f[0] - 1.0)))
+        out["force_between_beds_rel"] = float(np.mean(
+            [force_gap(f[i], f[j]) for i in range(len(f)) for j in range(i + 1, len(f))]))
     for key in ("D_MALT", "D_TS", "loglog_slope", "beta_meas_deg", "beta_half_jump_deg",
                 "beta_ridge_deg"):
         m, sd = mean_sd([r[key] for r in runs])
@@ -119,18 +130,17 @@ def setting_summary(runs):
 
 def offset(setting, reference):
     """The setting's means less the reference setting's, and whether each lies within the scatter
-    between beds: F_z's mean |relative| offset of the mean bins against the larger of the two
-    settings' mean |relative| differences between their own beds; a scalar's offset against twice
+    between beds: F_z's offset of the mean bins (force_gap) against the larger of the two
+    settings' mean force_gap between their own beds; a scalar's offset against twice
     the standard error of a difference of two means, sqrt(sd_s^2 / n_s + sd_ref^2 / n_ref), from
     each setting's spread between its beds. None where a setting has one bed (no scatter to
     compare with)."""
     n = min(len(setting["force_z_mean_bins_N"]), len(reference["force_z_mean_bins_N"]))
     a = np.array(setting["force_z_mean_bins_N"][:n])
     b = np.array(reference["force_z_mean_bins_N"][:n])
-    force = float(np.mean(np.abs(a / b - 1.0)))
-    scatter = [x.get("force_between_beds_mean_abs_rel") for x in (setting, reference)]
-    out = {"force_mean_abs_rel": force,
-           "force_scatter_mean_abs_rel": None if None in scatter else max(scatter)}
+    force = force_gap(a, b)
+    scatter = [x.get("force_between_beds_rel") for x in (setting, reference)]
+    out = {"force_rel": force, "force_scatter_rel": None if None in scatter else max(scatter)}
     within = {"force": None if None in scatter else force <= max(scatter)}
     n_s, n_r = setting["beds"], reference["beds"]
     for key in ("D_MALT", "D_TS", "beta_meas_deg", "beta_half_jump_deg", "beta_ridge_deg"):

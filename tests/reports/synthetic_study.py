@@ -249,7 +249,7 @@ def box_series_entry():
                 "offset_from_largest": offset}
 
     def offset(force, scatter, d_malt, beta, within_force):
-        return {"force_mean_abs_rel": force, "force_scatter_mean_abs_rel": scatter,
+        return {"force_rel": force, "force_scatter_rel": scatter,
                 "D_MALT": d_malt, "D_MALT_se": 0.0125, "beta_half_jump_deg": beta,
                 "beta_half_jump_deg_se": 2.1,
                 "within_scatter": {"force": within_force, "D_MALT": abs(d_malt) <= 0.025,
