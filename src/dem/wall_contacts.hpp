@@ -22,6 +22,8 @@
 
 namespace conepen::dem {
 
+// Keeps in w the larger overlap ratio of w's and (ratio, a, b): the contact of grain a with
+// grain b (-1: the floor, -2: the cone).
 inline void keep_worst(OverlapRecord& w, double ratio, std::int32_t a, std::int32_t b) {
     if (ratio > w.ratio) w = {ratio, a, b};
 }
