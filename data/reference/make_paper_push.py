@@ -5,7 +5,7 @@ data/reference/paper_push/results.json.
     /usr/bin/python3 data/reference/make_paper_push.py [--build build] [--work out/paper_push]
         [--cone cone75] [--seed 1] [--width 300] [--height 80] [--tiles 4] [--axis X,Y]
         [--modes awake,sleep] [--cone-scale 1] [--checkpoint-every 600] [--leg-minutes M]
-        [--refresh]
+        [--refresh] [--summarise-only]
 
 Type B exactly as Table 1 (1.7/2.0/2.3 mm at 1:2:1, E = 1 GPa, dt = 0.55 T_R = 4 us), a cone of
 data/cones/ at its own size (--cone: cone45-75 at R = 42.9 mm, R/d = 21.5; cone15-30 at 28.6 mm)
@@ -27,7 +27,8 @@ D_MALT, D_TS, slope, beta by the half jump), and says whether every offset is wi
 the beta(R/d) series; its box is the caller's choice). A killed run resumes from its checkpoint
 when the command is given again (its push's wall time is then the run file's, which adds the
 sessions), and --refresh rebuilds the records of the finished pushes from their folders and
-logs (after a `conepen analyze` of their run files, say). The 75 deg awake push into 10^6
+logs (after a `conepen analyze` of their run files, say); --summarise-only derives every
+comparison again from the pushes stored in results.json, running nothing. The 75 deg awake push into 10^6
 grains takes about 100 minutes on 2 cores, a push of cone Theta about (steps to burial) x
 (grains) x 9.4e-8 s with dt = 4 us; run it alone. A push longer than one sitting runs in legs:
 --leg-minutes M stops the study with SIGTERM after M minutes (conepen then saves a checkpoint
@@ -54,7 +55,7 @@ import export_paper_scale  # noqa: E402  (the folder of this script)
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
-from make_box_series import RADIUS_MM  # noqa: E402  (each cone at its own size, mm)
+from make_box_series import RADIUS_MM, force_gap  # noqa: E402  (each cone at its own size, mm)
 
 
 def run_name(a):
@@ -195,7 +196,7 @@ def compare(awake, asleep):
     return {
         "speedup": awake["push_wall_s"] / asleep["push_wall_s"]
         if awake["push_wall_s"] and asleep["push_wall_s"] else None,
-        "force_mean_abs_rel": float(np.mean(np.abs(fs / fa - 1.0))),
+        "force_gap": force_gap(fs, fa),
         "force_bins_rel": (fs / fa - 1.0).tolist(),
         "D_MALT_rel": diff("D_MALT", True),
         "D_TS_rel": diff("D_TS", True),
@@ -206,9 +207,10 @@ def compare(awake, asleep):
     }
 
 
-# The observables of the sleeping test and how an offset is measured: relative for the force and
-# the D's, a difference for the slope and the angles.
-OBSERVABLES = (("force_mean_abs_rel", "F_z in 1 mm bins, mean |rel|"), ("D_MALT_rel", "D_MALT"),
+# The observables of the sleeping test and how an offset is measured: the force-weighted gap
+# between the two curves of F_z (make_box_series.force_gap), relative for the D's, a difference
+# for the slope and the angles.
+OBSERVABLES = (("force_gap", "F_z in 1 mm bins, sum |a - b| / sum (a + b) / 2"), ("D_MALT_rel", "D_MALT"),
                ("D_TS_rel", "D_TS"), ("slope_diff", "log-log slope"),
                ("beta_half_jump_diff_deg", "beta by the half jump [deg]"))
 
@@ -245,6 +247,27 @@ def between_positions(result, base):
             "harmless": bool(verdict) and all(v["within_scatter"] for v in verdict.values())}
 
 
+def summarise(result):
+    """Derives, from the stored pushes alone, every entry's sleep_against_awake and every bed's
+    sleep_test, replacing what was stored (in place, so that the file keeps its order)."""
+    entries = {k: v for k, v in result.items() if isinstance(v, dict) and "pushes" in v}
+    for entry in entries.values():
+        pushes = entry["pushes"]
+        if "awake" in pushes and "sleep" in pushes:
+            entry["sleep_against_awake"] = compare(pushes["awake"], pushes["sleep"])
+        else:
+            entry.pop("sleep_against_awake", None)
+    tests = {}
+    for base in sorted({k.split("_axis")[0] for k in entries}):
+        scatter = between_positions(result, base)
+        if scatter is not None:
+            tests[base] = scatter
+    if tests:
+        result["sleep_test"] = tests
+    else:
+        result.pop("sleep_test", None)
+
+
 def entry_base(cone, seed, width, height, tiles, grain_scale=1.0, cone_scale=1.0):
     """The key of a push's entry in results.json, before its axis part."""
     base = f"{cone}_seed{seed}_{width:g}x{height:g}mm_tiles{tiles}"
@@ -274,7 +297,17 @@ def main():
     ap.add_argument("--out", default=str(HERE / "paper_push" / "results.json"))
     ap.add_argument("--refresh", action="store_true",
                     help="rebuild the records of finished pushes from their folders and logs")
+    ap.add_argument("--summarise-only", action="store_true",
+                    help="derive every entry's comparisons again from the stored pushes; runs "
+                    "nothing")
     a = ap.parse_args()
+    if a.summarise_only:
+        target = pathlib.Path(a.out)
+        result = json.loads(target.read_text())
+        summarise(result)
+        target.write_text(json.dumps(result, indent=1) + "\n")
+        print(f"wrote {target}")
+        return
     a.axis = [float(v) for v in a.axis.split(",")] if a.axis else None
     at = f"_axis{a.axis[0]:g}x{a.axis[1]:g}" if a.axis else ""
     conepen = pathlib.Path(a.build) / "conepen"
@@ -331,11 +364,7 @@ def main():
                 extra={"cone_scale": a.cone_scale,
                        **{k: pushes[mode][k] for k in ("push_wall_s", "push_steps")}})
             pushes[mode]["paper_scale_folder"] = f"data/reference/paper_scale/{name}"
-        if "awake" in pushes and "sleep" in pushes:
-            entry["sleep_against_awake"] = compare(pushes["awake"], pushes["sleep"])
-        scatter = between_positions(result, base)
-        if scatter is not None:
-            result.setdefault("sleep_test", {})[base] = scatter
+        summarise(result)
         target.parent.mkdir(parents=True, exist_ok=True)
         target.write_text(json.dumps(result, indent=1) + "\n")
         print(json.dumps({k: v for k, v in pushes[mode].items() if k != "force_z_bins_N"},

@@ -24,6 +24,9 @@ import time
 import h5py
 import numpy as np
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from make_box_series import force_gap  # noqa: E402  (the folder of this script)
+
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
 CONES = ("cone60", "cone75")
@@ -81,12 +84,55 @@ def push(folder, name):
             "push_steps": push_steps, **{k: summary.get(k) for k in keep}}
 
 
+def rel(x, y):
+    return None if x is None or y is None else x / y - 1.0
+
+
+def per_cone_summary(pushes):
+    """Per cone, the sleeping pushes' offsets from the awake ones on the same bed, beside the
+    scatter between the awake pushes on beds 1 and 2. F_z by make_box_series.force_gap over the
+    1 mm bins after the first (which holds the first contacts), up to 30 mm."""
+    seeds = sum(1 for k in pushes if k.startswith("off_s") and k.endswith("/" + CONES[0]))
+    per_cone = {}
+    for cone in CONES:
+        off = [pushes[f"off_s{s}/{cone}"] for s in range(1, seeds + 1)]
+        on = [pushes[f"on_s{s}/{cone}"] for s in range(1, seeds + 1)]
+        n = min(min(len(p["force_z_bins_N"]) for p in off + on), 30)
+        f_off = np.array([p["force_z_bins_N"][1:n] for p in off])
+        f_on = np.array([p["force_z_bins_N"][1:n] for p in on])
+        per_cone[cone] = {
+            "asleep_share": [p["asleep_share"] for p in on],
+            "speedup": [o["push_wall_s"] / s["push_wall_s"] for o, s in zip(off, on)],
+            "force_same_bed_gap": [force_gap(b, a) for a, b in zip(f_off, f_on)],
+            "force_between_beds_gap": force_gap(f_off[1], f_off[0]) if len(f_off) > 1 else None,
+            "D_MALT_same_bed_rel": [rel(s["D_MALT"], o["D_MALT"]) for o, s in zip(off, on)],
+            "D_MALT_between_beds_rel": rel(off[1]["D_MALT"], off[0]["D_MALT"])
+            if len(off) > 1 else None,
+            "slope_same_bed": [None if s["loglog_slope"] is None else
+                               s["loglog_slope"] - o["loglog_slope"] for o, s in zip(off, on)],
+            "beta_same_bed_deg": [None if s["beta_meas_deg"] is None
+                                  or o["beta_meas_deg"] is None
+                                  else s["beta_meas_deg"] - o["beta_meas_deg"]
+                                  for o, s in zip(off, on)],
+        }
+    return per_cone
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--build", default=str(ROOT / "build"))
     ap.add_argument("--work", default=str(ROOT / "out" / "sleep"))
     ap.add_argument("--seeds", type=int, default=2)
+    ap.add_argument("--summarise-only", action="store_true",
+                    help="derive per_cone again from the stored pushes; runs nothing")
     a = ap.parse_args()
+    target = HERE / "sleep" / "results.json"
+    if a.summarise_only:
+        result = json.loads(target.read_text())
+        result["per_cone"] = per_cone_summary(result["pushes"])
+        target.write_text(json.dumps(result, indent=1) + "\n")
+        print(f"wrote {target}")
+        return
     conepen = pathlib.Path(a.build) / "conepen"
     work = pathlib.Path(a.work)
     beds = work / "beds"
@@ -105,43 +151,14 @@ def main():
             for cone in CONES:
                 pushes[f"{name}/{cone}"] = push(out, f"B_{cone}")
 
-    def rel(x, y):
-        return None if x is None or y is None else x / y - 1.0
-
-    per_cone = {}
-    for cone in CONES:
-        off = [pushes[f"off_s{s}/{cone}"] for s in range(1, a.seeds + 1)]
-        on = [pushes[f"on_s{s}/{cone}"] for s in range(1, a.seeds + 1)]
-        n = min(min(len(p["force_z_bins_N"]) for p in off + on), 30)
-        f_off = np.array([p["force_z_bins_N"][:n] for p in off])
-        f_on = np.array([p["force_z_bins_N"][:n] for p in on])
-        same_bed = np.mean(np.abs(f_on / f_off - 1.0), axis=1)
-        between = (float(np.mean(np.abs(f_off[1] / f_off[0] - 1.0)))
-                   if len(f_off) > 1 else None)
-        per_cone[cone] = {
-            "asleep_share": [p["asleep_share"] for p in on],
-            "speedup": [o["push_wall_s"] / s["push_wall_s"] for o, s in zip(off, on)],
-            "force_same_bed_mean_abs_rel": same_bed.tolist(),
-            "force_between_beds_mean_abs_rel": between,
-            "D_MALT_same_bed_rel": [rel(s["D_MALT"], o["D_MALT"]) for o, s in zip(off, on)],
-            "D_MALT_between_beds_rel": rel(off[1]["D_MALT"], off[0]["D_MALT"])
-            if len(off) > 1 else None,
-            "slope_same_bed": [None if s["loglog_slope"] is None else
-                               s["loglog_slope"] - o["loglog_slope"] for o, s in zip(off, on)],
-            "beta_same_bed_deg": [None if s["beta_meas_deg"] is None
-                                  or o["beta_meas_deg"] is None
-                                  else s["beta_meas_deg"] - o["beta_meas_deg"]
-                                  for o, s in zip(off, on)],
-        }
     result = {
         "command": f"/usr/bin/python3 data/reference/make_sleep.py --seeds {a.seeds}",
         "study": study_text(1, True),
-        "per_cone": per_cone,
+        "per_cone": per_cone_summary(pushes),
         "pushes": pushes,
     }
-    target = HERE / "sleep" / "results.json"
     target.write_text(json.dumps(result, indent=1) + "\n")
-    print(json.dumps(per_cone, indent=1))
+    print(json.dumps(result["per_cone"], indent=1))
     print(f"wrote {target}")
 
 
