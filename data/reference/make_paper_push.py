@@ -5,7 +5,7 @@ data/reference/paper_push/results.json.
     /usr/bin/python3 data/reference/make_paper_push.py [--build build] [--work out/paper_push]
         [--cone cone75] [--seed 1] [--width 300] [--height 80] [--tiles 4] [--axis X,Y]
         [--modes awake,sleep] [--cone-scale 1] [--checkpoint-every 600] [--leg-minutes M]
-        [--refresh] [--summarise-only]
+        [--refresh] [--summarise-only] [--dry-run]
 
 Type B exactly as Table 1 (1.7/2.0/2.3 mm at 1:2:1, E = 1 GPa, dt = 0.55 T_R = 4 us), a cone of
 data/cones/ at its own size (--cone: cone45-75 at R = 42.9 mm, R/d = 21.5; cone15-30 at 28.6 mm)
@@ -28,7 +28,9 @@ the beta(R/d) series; its box is the caller's choice). A killed run resumes from
 when the command is given again (its push's wall time is then the run file's, which adds the
 sessions), and --refresh rebuilds the records of the finished pushes from their folders and
 logs (after a `conepen analyze` of their run files, say); --summarise-only derives every
-comparison again from the pushes stored in results.json, running nothing. The 75 deg awake push into 10^6
+comparison again from the pushes stored in results.json, running nothing; --dry-run prints the
+bed's grains, the steps to burial and the push's estimated wall time and legs, running nothing.
+The 75 deg awake push into 10^6
 grains takes about 100 minutes on 2 cores, a push of cone Theta about (steps to burial) x
 (grains) x 9.4e-8 s with dt = 4 us; run it alone. A push longer than one sitting runs in legs:
 --leg-minutes M stops the study with SIGTERM after M minutes (conepen then saves a checkpoint
@@ -38,10 +40,12 @@ leg from that checkpoint, and the push's wall time adds its legs.
 
 import argparse
 import json
+import math
 import os
 import pathlib
 import platform
 import signal
+import statistics
 import subprocess
 import sys
 import threading
@@ -247,6 +251,29 @@ def between_positions(result, base):
             "harmless": bool(verdict) and all(v["within_scatter"] for v in verdict.values())}
 
 
+# Type B (Table 1): 1.7 / 2.0 / 2.3 mm at 1 : 2 : 1, so <d^3> = (1.7^3 + 2 * 2^3 + 2.3^3) / 4.
+MEAN_D3_MM3 = (1.7 ** 3 + 2 * 2.0 ** 3 + 2.3 ** 3) / 4.0
+PSI, SPEED_M_S, DT_S = 0.60, 0.05, 4.002e-6  # the beds' packing, the push, dt = 0.55 T_R
+APPROACH_MM = 3.5  # the tip starts about this far above z_s (1.8 to 3.4 mm in the stored pushes)
+
+
+def estimate(a, result):
+    """(grains, steps, minutes) of one push of `a`: the grains psi W^2 H / <V> of the bed, the
+    steps from the approach to burial (R / tan Theta), and the minutes at the median cost per
+    particle-step of the stored awake pushes of Table 1's grains and cones at their own size
+    (None without one)."""
+    g = a.grain_scale
+    grains = PSI * a.width ** 2 * a.height / (math.pi / 6.0 * MEAN_D3_MM3 * g ** 3)
+    radius = a.cone_scale * RADIUS_MM[a.cone]
+    burial = radius / math.tan(math.radians(float(a.cone.removeprefix("cone"))))
+    steps = (burial + APPROACH_MM * g) * 1e-3 / (SPEED_M_S * DT_S * g)
+    costs = [p["awake"]["push_s_per_particle_step"] for k, e in result.items()
+             if isinstance(e, dict) and "_grains" not in k
+             and "push_s_per_particle_step" in (p := e.get("pushes", {})).get("awake", {})]
+    minutes = grains * steps * statistics.median(costs) / 60.0 if costs else None
+    return grains, steps, minutes
+
+
 def summarise(result):
     """Derives, from the stored pushes alone, every entry's sleep_against_awake and every bed's
     sleep_test, replacing what was stored (in place, so that the file keeps its order)."""
@@ -297,6 +324,8 @@ def main():
     ap.add_argument("--out", default=str(HERE / "paper_push" / "results.json"))
     ap.add_argument("--refresh", action="store_true",
                     help="rebuild the records of finished pushes from their folders and logs")
+    ap.add_argument("--dry-run", action="store_true",
+                    help="print the push's grains, steps and estimated time; runs nothing")
     ap.add_argument("--summarise-only", action="store_true",
                     help="derive every entry's comparisons again from the stored pushes; runs "
                     "nothing")
@@ -310,6 +339,16 @@ def main():
         return
     a.axis = [float(v) for v in a.axis.split(",")] if a.axis else None
     at = f"_axis{a.axis[0]:g}x{a.axis[1]:g}" if a.axis else ""
+    if a.dry_run:
+        stored = json.loads(pathlib.Path(a.out).read_text()) if pathlib.Path(a.out).exists() else {}
+        grains, steps, minutes = estimate(a, stored)
+        legs = (f", {math.ceil(minutes / a.leg_minutes)} leg(s) of {a.leg_minutes:g} min"
+                if minutes and a.leg_minutes else "")
+        cost = f"about {minutes:.0f} min a push on this machine{legs}" if minutes else (
+            "no stored push to take a cost per particle-step from")
+        print(f"# {a.cone} in {a.width:g} x {a.width:g} x {a.height:g} mm: about {grains:.3g} "
+              f"grains, {steps:.3g} steps to burial; {cost}", flush=True)
+        return
     conepen = pathlib.Path(a.build) / "conepen"
     beds = pathlib.Path(a.work) / f"s{a.seed}" / "beds"
     # The 75 deg cone's first pushes live in s<k>/ itself; every other cone, scale and position
