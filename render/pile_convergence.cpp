@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,14 +39,17 @@ std::vector<std::pair<double, json>> sizes_of(const json& material) {
     return out;
 }
 
-// The pours of one mode ("sleep" or "awake") as a series with 95 % intervals.
-IntervalSeries series_of(const std::vector<std::pair<double, json>>& sizes, const char* mode,
-                         const std::string& label, const std::string& material) {
+// The pours at `where` in each size's entry ("/sleep", "/awake", "/softened/30") as a series
+// with 95 % intervals.
+IntervalSeries series_of(const std::vector<std::pair<double, json>>& sizes,
+                         const json::json_pointer& where, const std::string& label,
+                         const std::string& material) {
     IntervalSeries s;
     s.label = label;
     s.material = material;
     for (const auto& [n, entry] : sizes) {
-        const json m = entry.value(mode, json());
+        if (!entry.contains(where)) continue;
+        const json& m = entry.at(where);
         if (!m.is_object()) continue;
         const double phi = number_or_nan(m, "phi_mean_deg"), se = number_or_nan(m, "phi_se_deg");
         if (!std::isfinite(phi)) continue;
@@ -55,6 +59,40 @@ IntervalSeries series_of(const std::vector<std::pair<double, json>>& sizes, cons
         s.hi.push_back(std::isfinite(se) ? phi + 1.96 * se : std::nan(""));
     }
     return s;
+}
+
+// The divisors of E that a material's sizes were also poured with ("30"), in ascending order.
+std::vector<std::string> softened_divisors(const std::vector<std::pair<double, json>>& sizes) {
+    std::vector<std::string> out;
+    for (const auto& [n, entry] : sizes) {
+        const json soft = entry.value("softened", json::object());
+        if (!soft.is_object()) continue;
+        for (const auto& [key, value] : soft.items())
+            if (std::find(out.begin(), out.end(), key) == out.end()) out.push_back(key);
+    }
+    std::sort(out.begin(), out.end(), [](const std::string& a, const std::string& b) {
+        return std::strtod(a.c_str(), nullptr) < std::strtod(b.c_str(), nullptr);
+    });
+    return out;
+}
+
+// A fit of phi(N) drawn from the smallest pile to 4 times the largest, evenly in log N; none
+// where the fit has no phi_inf.
+void add_fit_curve(IntervalPlot& plot, const json& fit, double smallest, double largest,
+                   const std::string& label, const std::string& material) {
+    if (!fit.is_object() || !std::isfinite(number_or_nan(fit, "phi_inf_deg"))) return;
+    CurveLine c;
+    c.material = material;
+    c.label = fmt::format("{}: phi(N) = {:.1f} - {:.0f} N^(-1/3) deg", label,
+                          number_or_nan(fit, "phi_inf_deg"), number_or_nan(fit, "a_deg"));
+    const double lo = smallest, hi = 4.0 * largest;
+    constexpr int kPoints = 24;
+    for (int k = 0; k < kPoints; ++k) {
+        const double n = lo * std::pow(hi / lo, k / double(kPoints - 1));
+        c.x.push_back(n);
+        c.y.push_back(converged_phi_at(fit, n));
+    }
+    plot.curves.push_back(std::move(c));
 }
 
 }  // namespace
@@ -78,25 +116,25 @@ IntervalPlot pile_convergence_plot(const json& piles) {
         const auto sizes = sizes_of(m);
         const std::string type = type_label(name);
         for (auto [mode, words] :
-             {std::pair{"sleep", "sleeping grains"}, std::pair{"awake", "every grain awake"}}) {
-            IntervalSeries s = series_of(sizes, mode, type + ", " + words, name);
+             {std::pair{"/sleep", "sleeping grains"}, std::pair{"/awake", "every grain awake"}}) {
+            IntervalSeries s =
+                series_of(sizes, json::json_pointer(mode), type + ", " + words, name);
             if (!s.x.empty()) plot.series.push_back(std::move(s));
         }
-        const json fit = m.value("convergence", json());
-        if (fit.is_object() && std::isfinite(number_or_nan(fit, "phi_inf_deg")) && !sizes.empty()) {
-            CurveLine c;
-            c.material = name;
-            c.label = fmt::format("{}: phi(N) = {:.1f} - {:.0f} N^(-1/3) deg", type,
-                                  number_or_nan(fit, "phi_inf_deg"), number_or_nan(fit, "a_deg"));
-            // From the smallest pile to 4 times the largest, evenly in log N.
-            const double lo = sizes.front().first, hi = 4.0 * sizes.back().first;
-            constexpr int kPoints = 24;
-            for (int k = 0; k < kPoints; ++k) {
-                const double n = lo * std::pow(hi / lo, k / double(kPoints - 1));
-                c.x.push_back(n);
-                c.y.push_back(converged_phi_at(fit, n));
-            }
-            plot.curves.push_back(std::move(c));
+        const std::vector<std::string> divisors = softened_divisors(sizes);
+        for (const std::string& f : divisors) {
+            IntervalSeries s = series_of(sizes, json::json_pointer("/softened/" + f),
+                                         fmt::format("{}, E / {}", type, f), name);
+            if (!s.x.empty()) plot.series.push_back(std::move(s));
+        }
+        if (!sizes.empty()) {
+            const double smallest = sizes.front().first, largest = sizes.back().first;
+            add_fit_curve(plot, m.value("convergence", json()), smallest, largest, type, name);
+            const json soft_fits = m.value("convergence_softened", json::object());
+            for (const std::string& f : divisors)
+                if (soft_fits.is_object() && soft_fits.contains(f))
+                    add_fit_curve(plot, soft_fits.at(f), smallest, largest,
+                                  fmt::format("{}, E / {}", type, f), name);
         }
         const double paper = number_or_nan(m, "paper_phi_deg");
         if (std::isfinite(paper))

@@ -179,8 +179,11 @@ def pile_convergence(study):
     mean phi of the largest pile (its awake pours, or its sleeping ones where none is awake:
     their number and standard error), phi at convergence (phi_inf of phi(N) = phi_inf -
     a N^(-1/3) over the awake pours, with its standard error) and beta_pred from it,
-    45 - phi_inf / 2 deg, beside the paper's; and the two shortcuts' largest offsets from the
-    awake pours of the same seeds: sleeping grains, and faster pours (with their rate)."""
+    45 - phi_inf / 2 deg, beside the paper's; the same fit to the pours of softer grains (E / F,
+    each divisor F: `softened`); and the shortcuts' largest offsets from the awake pours of the
+    same seeds: sleeping grains, faster pours (with their rate) and softer grains (with F).
+    beta_pred at convergence takes Table 1's stiffness where it has a fit, else the softest
+    fit's, and says which (beta_pred_source)."""
     piles = study.get("piles") or {}
     rows = []
     for name, m in sorted((piles.get("materials") or {}).items()):
@@ -200,6 +203,21 @@ def pile_convergence(study):
         rate_offsets = [{"grains": n, "rate": float(r), **o}
                         for n, e in by_size.items()
                         for r, o in (e.get("rate_against_8") or {}).items() if o]
+        soft_offsets = [{"grains": n, "divisor": float(f), **o}
+                        for n, e in by_size.items()
+                        for f, o in (e.get("softened_against_full") or {}).items() if o]
+        softened = [{"divisor": float(f), "phi_inf_deg": sf.get("phi_inf_deg"),
+                     "phi_inf_se_deg": sf.get("phi_inf_se_deg"),
+                     "reduced_chi2": sf.get("reduced_chi2"), "fitted_sizes": len(sf["sizes"]),
+                     "largest_grains": max(sf["sizes"])}
+                    for f, sf in sorted((m.get("convergence_softened") or {}).items(),
+                                        key=lambda kv: float(kv[0])) if sf]
+        for sf in softened:
+            sf["phi_inf_minus_paper_deg"] = (sf["phi_inf_deg"] - paper if paper is not None
+                                             and sf["phi_inf_deg"] is not None else None)
+        converged, source = ((phi_inf, "Table 1's stiffness") if phi_inf is not None else
+                             (softened[-1]["phi_inf_deg"], f"E / {softened[-1]['divisor']:g}")
+                             if softened else (None, None))
         rows.append({
             "material": name, "paper_phi_deg": paper,
             "largest_grains": largest[0] if largest else None,
@@ -210,7 +228,9 @@ def pile_convergence(study):
             "fitted_sizes": len(fit["sizes"]) if fit.get("sizes") else None,
             "phi_inf_minus_paper_deg": (phi_inf - paper if phi_inf is not None
                                         and paper is not None else None),
-            "beta_pred_converged_deg": 45.0 - phi_inf / 2.0 if phi_inf is not None else None,
+            "beta_pred_converged_deg": 45.0 - converged / 2.0 if converged is not None else None,
+            "beta_pred_source": source, "softened": softened,
+            "soft_offset": largest_offset(soft_offsets),
             "beta_pred_paper_deg": 45.0 - paper / 2.0 if paper is not None else None,
             "sleep_offset": largest_offset(offsets), "rate_offset": largest_offset(rate_offsets)})
     return rows

@@ -5,14 +5,16 @@ data/reference/piles/results.json.
     /usr/bin/python3 data/reference/make_piles.py [--build build] [--work out/piles]
         [--materials A,B,C,D] [--sizes 1000,4000,16000,32000] [--seeds 3] [--largest-seeds 3]
         [--sleep-sizes 1000,4000] [--sleep-seeds 3] [--rate-sizes 2000] [--rates 16,32]
-        [--rate-materials B,C] [--rate-seeds 3] [--threads 2] [--dry-run]
+        [--rate-materials B,C] [--rate-seeds 3] [--soft-divisors 30]
+        [--soft-sizes 1000,4000,16000,32000] [--soft-seeds 3] [--soft-materials A,B,C,D]
+        [--threads 2] [--dry-run]
 
 Each material of Table 1 is poured as data/scenes/sandpile_*.toml pours it (dem/sandpile.hpp:
 grains 2.5x the paper's size, 8 grains per sqrt(d/g) through an inlet kept 2 d above the pile,
 a rough base of fixed grains over the whole floor, the box 1.5 toe radii across), every grain
 awake, at each pile size of --sizes, --seeds times (--largest-seeds at the largest size).
 
-Two measured shortcuts, each against those pours on the same seeds (the same inlet draws):
+Three measured shortcuts, each against those pours on the same seeds (the same inlet draws):
 - sleeping grains (numerics.sleep) at --sleep-sizes, --sleep-seeds times: results.json's
   sleep_against_awake gives, per material and size, the mean of the sleeping pours' phi minus
   the awake pours', with its standard error from the two sets' seed scatter. A pile under a
@@ -20,6 +22,16 @@ Two measured shortcuts, each against those pours on the same seeds (the same inl
   of its grains stay asleep and the stored wall times show what that buys;
 - faster pours: --rates (grains per sqrt(d/g)) at --rate-sizes for --rate-materials,
   --rate-seeds times, awake; rate_against_8 gives each rate's mean phi minus the 8-grain pours'.
+- softer grains: Young's modulus divided by each F of --soft-divisors at --soft-sizes for
+  --soft-materials, --soft-seeds times (--largest-seeds at the largest), awake at 8 grains per
+  sqrt(d/g). dt = 0.55 T_R grows as F^(1/2), so a pour takes sqrt(F) times fewer steps (5.5x
+  for F = 30). softened_against_full gives, at every size poured both ways, the softened
+  pours' mean phi minus the full-stiffness pours'; convergence_softened.<F> fits phi(N) to the
+  softened pours alone, so that the large piles, which cost hours at Table 1's stiffness, can
+  be poured soft once the offset is shown to lie within the scatter. A static pile of 32 000
+  grains presses about 2 kPa on its base, which overlaps grains of E / 30 by about 0.3 % of d;
+  a grain dropped onto the pile strikes at about 0.4 m/s, for a peak overlap of about 3 % of
+  its radius at F = 30 (the run's guard stops at 5 %).
 phi of each pile is the flank fit of analysis/repose_fit.hpp (`conepen info --json`).
 
 phi(N) is fitted per material by weighted least squares to phi(N) = phi_inf - a N^(-1/3) (the
@@ -43,6 +55,7 @@ import shlex
 import subprocess
 import sys
 import time
+import tomllib
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
@@ -53,17 +66,33 @@ PAPER_PHI_DEG = {"A": 17.3, "B": 25.0, "C": 35.6, "D": 38.6}
 
 
 RATE = 8  # the protocol's pour rate [grains per sqrt(d/g)]
+PRESSURE_UNITS = {"Pa": 1.0, "kPa": 1e3, "MPa": 1e6, "GPa": 1e9}
 
 
-def pile_key(material, grains, seed, sleep, rate=RATE):
+def pile_key(material, grains, seed, sleep, rate=RATE, soft=1):
     return (f"{material}_{grains}_{'sleep' if sleep else 'awake'}_s{seed}"
-            + ("" if rate == RATE else f"_rate{rate:g}"))
+            + ("" if rate == RATE else f"_rate{rate:g}")
+            + ("" if soft == 1 else f"_soft{soft:g}"))
 
 
-def scene_text(material, grains, seed, sleep, rate=RATE):
-    return (f'name = "pile_{pile_key(material, grains, seed, sleep, rate)}"\n'
+def material_file(material):
+    return ROOT / "data" / "materials" / (material + ".toml")
+
+
+def youngs_modulus_pa(material):
+    """Young's modulus of data/materials/<material>.toml [Pa], from its "1.0 GPa" string."""
+    with open(material_file(material), "rb") as f:
+        text = tomllib.load(f)["youngs_modulus"]
+    value, unit = str(text).split()
+    return float(value) * PRESSURE_UNITS[unit]
+
+
+def scene_text(material, grains, seed, sleep, rate=RATE, soft=1):
+    stiffness = ("" if soft == 1 else
+                 f'youngs_modulus = "{youngs_modulus_pa(material) / soft:.6g} Pa"\n')
+    return (f'name = "pile_{pile_key(material, grains, seed, sleep, rate, soft)}"\n'
             f'kind = "sandpile"\n'
-            f'[material]\nfrom = "{ROOT / "data" / "materials" / (material + ".toml")}"\n'
+            f'[material]\nfrom = "{material_file(material)}"\n{stiffness}'
             f"[bed]\ngrain_scale = 2.5\n[sandpile]\ngrains = {grains}\npour_rate = {rate:g}\n"
             f"[numerics]\ndt_rayleigh = 0.55\nseed = {seed}\n"
             f"sleep = {'true' if sleep else 'false'}\n")
@@ -110,11 +139,12 @@ def fit_convergence(points):
             "sizes": [n for n, _, _ in pts], "model": "phi(N) = phi_inf - a N^(-1/3)"}
 
 
-def estimate_minutes(grains, rate=RATE):
+def estimate_minutes(grains, rate=RATE, soft=1):
     """The 1000-grain pour's 20 s on 2 cores, times N^1.7 (measured from 1000 to 4000 grains,
     with or without sleeping grains); the pour, three quarters of the steps at 8 grains per
-    sqrt(d/g), shortened by a faster rate."""
-    return 20.0 * (grains / 1000.0) ** 1.7 * (0.25 + 0.75 * RATE / rate) / 60.0
+    sqrt(d/g), shortened by a faster rate; all of it by sqrt(F) for grains F times softer."""
+    return (20.0 * (grains / 1000.0) ** 1.7 * (0.25 + 0.75 * RATE / rate) / math.sqrt(soft)
+            / 60.0)
 
 
 def main():
@@ -122,7 +152,7 @@ def main():
     ap.add_argument("--build", default=str(ROOT / "build"))
     ap.add_argument("--work", default=str(ROOT / "out" / "piles"))
     ap.add_argument("--materials", default="A,B,C,D")
-    ap.add_argument("--sizes", default="1000,4000,16000,32000")
+    ap.add_argument("--sizes", default="1000,4000")
     ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--largest-seeds", type=int, default=3)
     ap.add_argument("--sleep-sizes", default="1000,4000")
@@ -131,6 +161,10 @@ def main():
     ap.add_argument("--rates", default="16,32")
     ap.add_argument("--rate-materials", default="B,C")
     ap.add_argument("--rate-seeds", type=int, default=3)
+    ap.add_argument("--soft-divisors", default="30")
+    ap.add_argument("--soft-sizes", default="1000,4000,16000,32000")
+    ap.add_argument("--soft-seeds", type=int, default=3)
+    ap.add_argument("--soft-materials", default="A,B,C,D")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--out", default=str(HERE / "piles" / "results.json"))
     ap.add_argument("--dry-run", action="store_true")
@@ -140,50 +174,65 @@ def main():
     ints = lambda text: sorted(int(x) for x in text.split(",")) if text else []  # noqa: E731
     sizes, sleep_sizes, rate_sizes = ints(a.sizes), ints(a.sleep_sizes), ints(a.rate_sizes)
     rates = sorted(float(x) for x in a.rates.split(",")) if a.rates else []
+    softs = sorted(float(x) for x in a.soft_divisors.split(",")) if a.soft_divisors else []
+    soft_sizes = ints(a.soft_sizes)
+    if any(f < 1 for f in softs):
+        sys.exit(f"--soft-divisors {a.soft_divisors}: each divisor of E must be at least 1")
     target = pathlib.Path(a.out)
     result = json.loads(target.read_text()) if target.exists() else {}
+    # Every command that added pours, in order: the file holds the pours of all of them.
+    commands = result.setdefault("commands", [result["command"]] if "command" in result else [])
     result["command"] = ("/usr/bin/python3 data/reference/make_piles.py "
                          f"--materials {a.materials} --sizes {a.sizes} --seeds {a.seeds} "
                          f"--largest-seeds {a.largest_seeds} --sleep-sizes {a.sleep_sizes} "
                          f"--sleep-seeds {a.sleep_seeds} --rate-sizes {a.rate_sizes} "
                          f"--rates {a.rates} --rate-materials {a.rate_materials} "
-                         f"--rate-seeds {a.rate_seeds} --threads {a.threads}")
+                         f"--rate-seeds {a.rate_seeds} --soft-divisors {a.soft_divisors} "
+                         f"--soft-sizes {a.soft_sizes} --soft-seeds {a.soft_seeds} "
+                         f"--soft-materials {a.soft_materials} --threads {a.threads}")
+    if result["command"] not in commands:
+        commands.append(result["command"])
     result["protocol"] = {"grain_scale": 2.5, "pour_rate_per_sqrt_d_g": RATE,
                           "dt_rayleigh": 0.55, "threads": a.threads,
                           "paper_phi_deg": PAPER_PHI_DEG}
     piles = result.setdefault("piles", {})
-    plan = set()  # (material, grains, seed, sleep, rate)
+    plan = set()  # (material, grains, seed, sleep, rate, soft)
     for m in materials:
         for n in sizes:
             for seed in range(1, (a.largest_seeds if n == sizes[-1] else a.seeds) + 1):
-                plan.add((m, n, seed, False, RATE))
+                plan.add((m, n, seed, False, RATE, 1))
         for n in sleep_sizes:  # each sleeping pour beside the awake pour of its seed
             for seed in range(1, a.sleep_seeds + 1):
-                plan |= {(m, n, seed, True, RATE), (m, n, seed, False, RATE)}
+                plan |= {(m, n, seed, True, RATE, 1), (m, n, seed, False, RATE, 1)}
         if m in a.rate_materials.split(","):
             for n in rate_sizes:
                 for seed in range(1, a.rate_seeds + 1):
-                    plan |= {(m, n, seed, False, r) for r in rates + [RATE]}
+                    plan |= {(m, n, seed, False, r, 1) for r in rates + [RATE]}
+        if m in a.soft_materials.split(","):
+            for n in soft_sizes:
+                last = n == soft_sizes[-1]
+                for seed in range(1, (a.largest_seeds if last else a.soft_seeds) + 1):
+                    plan |= {(m, n, seed, False, RATE, f) for f in softs}
     # Cheapest first: every material's small piles are stored before a large one starts.
-    plan = sorted(plan, key=lambda p: (estimate_minutes(p[1], p[4]), p[3], p[0], p[2]))
-    for m, n, seed, sleep, rate in plan:
-        key = pile_key(m, n, seed, sleep, rate)
+    plan = sorted(plan, key=lambda p: (estimate_minutes(p[1], p[4], p[5]), p[3], p[0], p[2]))
+    for m, n, seed, sleep, rate, soft in plan:
+        key = pile_key(m, n, seed, sleep, rate, soft)
         if key in piles:
             continue
-        print(f"# {key}: about {estimate_minutes(n, rate):.1f} min", flush=True)
+        print(f"# {key}: about {estimate_minutes(n, rate, soft):.1f} min", flush=True)
         if a.dry_run:
             continue
         d = pathlib.Path(a.work) / key
         d.mkdir(parents=True, exist_ok=True)
         scene = d / "pile.toml"
-        scene.write_text(scene_text(m, n, seed, sleep, rate))
+        scene.write_text(scene_text(m, n, seed, sleep, rate, soft))
         t0 = time.monotonic()
         # A pour stopped part-way left its checkpoint (every 10 min): it goes on from there.
         resume = ["--resume"] if (d / "pile.h5.checkpoint").is_dir() else []
         run([conepen, "--threads", str(a.threads), "--checkpoint-every", "600", "-q",
              "simulate", scene, "-o", d / "pile.h5", *resume])
         piles[key] = {"material": m, "grains": n, "seed": seed, "sleep": sleep,
-                      "pour_rate_per_sqrt_d_g": rate,
+                      "pour_rate_per_sqrt_d_g": rate, "stiffness_divisor": soft,
                       **pile_of(conepen, d / "pile.h5"),
                       "command_wall_s": round(time.monotonic() - t0, 1)}
         print(json.dumps(piles[key]), flush=True)
@@ -220,8 +269,9 @@ def offset(a, b):
 
 def summarise(result, materials):
     """Per material and size the mean phi over seeds (sleeping and awake apart, at the
-    protocol's rate; awake at each other rate), the shortcuts' offsets from the awake pours,
-    and the fit of phi(N) to the awake pours."""
+    protocol's rate and Table 1's stiffness; awake at each other rate; awake and softened by
+    each divisor), the shortcuts' offsets from the awake pours, and the fits of phi(N) to the
+    awake pours and to each divisor's softened pours."""
     piles = result.get("piles", {})
     by_material = {}
     for m in materials:
@@ -229,28 +279,45 @@ def summarise(result, materials):
         sizes = {}
         for n in sorted({p["grains"] for p in rows}):
             at_n = [p for p in rows if p["grains"] == n]
+            full = [p for p in at_n if p.get("stiffness_divisor", 1) == 1]
             at_rate = lambda r, group: [p for p in group  # noqa: E731
                                         if p.get("pour_rate_per_sqrt_d_g", RATE) == r]
             entry = {}
             for mode, flag in (("sleep", True), ("awake", False)):
-                e = mode_mean(at_rate(RATE, [p for p in at_n if p["sleep"] == flag]))
+                e = mode_mean(at_rate(RATE, [p for p in full if p["sleep"] == flag]))
                 if e:
                     entry[mode] = e
             diff = offset(entry.get("sleep"), entry.get("awake"))
             if diff:
                 entry["sleep_against_awake"] = diff
-            awake = [p for p in at_n if not p["sleep"]]
+            awake = [p for p in full if not p["sleep"]]
             other = sorted({p.get("pour_rate_per_sqrt_d_g", RATE) for p in awake} - {RATE})
             if other:
                 entry["rates"] = {f"{r:g}": mode_mean(at_rate(r, awake)) for r in other}
                 entry["rate_against_8"] = {f"{r:g}": offset(entry["rates"][f"{r:g}"],
                                                             entry.get("awake"))
                                            for r in other}
+            softs = sorted({p.get("stiffness_divisor", 1) for p in at_n} - {1})
+            if softs:
+                soft_pours = lambda f: at_rate(RATE, [  # noqa: E731
+                    p for p in at_n if p.get("stiffness_divisor", 1) == f and not p["sleep"]])
+                entry["softened"] = {f"{f:g}": mode_mean(soft_pours(f)) for f in softs}
+                against = {f"{f:g}": offset(entry["softened"][f"{f:g}"], entry.get("awake"))
+                           for f in softs}
+                if any(against.values()):
+                    entry["softened_against_full"] = {k: v for k, v in against.items() if v}
             sizes[str(n)] = entry
         fit = fit_convergence([(int(n), e["awake"]["phi_mean_deg"], e["awake"]["phi_se_deg"])
                                for n, e in sizes.items() if "awake" in e])
+        soft_fits = {}
+        for f in sorted({k for e in sizes.values() for k in e.get("softened", {})}, key=float):
+            soft_fits[f] = fit_convergence([
+                (int(n), e["softened"][f]["phi_mean_deg"], e["softened"][f]["phi_se_deg"])
+                for n, e in sizes.items() if e.get("softened", {}).get(f)])
         by_material[m] = {"paper_phi_deg": PAPER_PHI_DEG.get(m), "sizes": sizes,
                           "convergence": fit}
+        if soft_fits:
+            by_material[m]["convergence_softened"] = soft_fits
     result["materials"] = by_material
 
 

@@ -63,6 +63,29 @@ TEST(PileConvergence, TheFitIsDrawnFromItsClosedFormAndThePapersPhiAsALine) {
     EXPECT_EQ(plot.references[0].material, "C");
 }
 
+// Softer grains: one series per divisor after the two modes, in ascending order of the divisor
+// whatever the keys' order, and each divisor's own fit beside the awake pours' fit.
+TEST(PileConvergence, SoftenedPoursAreASeriesAndAFitPerDivisor) {
+    json piles = three_sizes();
+    json& c = piles["materials"]["C"];
+    c["sizes"]["1000"]["softened"] = {{"30", pile_mean(30.1, 0.5, 3)},
+                                      {"10", pile_mean(29.8, 0.4, 3)}};
+    c["sizes"]["32000"]["softened"] = {{"30", pile_mean(34.0, 0.2, 3)}};
+    c["convergence_softened"] = {{"30", {{"phi_inf_deg", 35.5}, {"a_deg", 50.0}}}, {"10", nullptr}};
+    const IntervalPlot plot = pile_convergence_plot(piles);
+    ASSERT_EQ(plot.series.size(), 4u);
+    EXPECT_NE(plot.series[2].label.find("E / 10"), std::string::npos) << plot.series[2].label;
+    ASSERT_EQ(plot.series[3].x.size(), 2u);
+    EXPECT_EQ(plot.series[3].x[1], 32000.0);
+    EXPECT_DOUBLE_EQ(plot.series[3].hi[1], 34.0 + 1.96 * 0.2);
+    ASSERT_EQ(plot.curves.size(), 2u);  // the awake fit and E / 30's; E / 10 has none
+    const CurveLine& soft = plot.curves[1];
+    EXPECT_NE(soft.label.find("E / 30"), std::string::npos) << soft.label;
+    EXPECT_NEAR(soft.x.back(), 4 * 32000.0, 1e-6);
+    for (std::size_t k = 0; k < soft.x.size(); ++k)
+        EXPECT_NEAR(soft.y[k], 35.5 - 50.0 / std::cbrt(soft.x[k]), 1e-12) << k;
+}
+
 TEST(PileConvergence, NothingToDrawGivesAnEmptyPlot) {
     EXPECT_TRUE(pile_convergence_plot(json::object()).series.empty());
     EXPECT_TRUE(pile_convergence_plot({{"materials", json::array()}}).series.empty());

@@ -139,7 +139,10 @@ class HtmlReport(ReportFixture):
         # paper's 35.6: -0.98), beta_pred 45 - 34.62 / 2 = 27.69; its 16000-grain pour 33.0 +-
         # 0.3; sleeping - awake -0.6 +- 0.64 at 1000 and +0.5 +- 0.46 at 4000 (the larger
         # offset is given); the 32-grain pour 1.2 +- 0.57 above the 8-grain ones at 2000. Type B
-        # has sleeping pours only (the largest shown as such) and no fit.
+        # has sleeping pours to 4000 grains (the largest shown as such), no fit at Table 1's
+        # stiffness, and softer grains (E / 30) fitted to 27.2 +- 0.3 over three sizes to
+        # 32000, 0.3 +- 0.57 above its awake pours at 1000: beta_pred 45 - 27.2 / 2 = 31.4 from
+        # that fit, said so.
         section = self.sections["paper-scale"]
         c = section.row("Material", "C")
         self.assertEqual((c["φ∞ [deg]"], c["φ∞ − paper [deg]"], c["βpred, φ∞ [deg]"]),
@@ -154,7 +157,11 @@ class HtmlReport(ReportFixture):
         self.assertEqual((b["Largest pile [grains]"], b["φ there [deg]"]),
                          ("4 000", "25.5 ± 0.5 (3, sleeping)"))
         self.assertEqual(b["Sizes fitted [–]"], "—")
-        self.assertEqual(b["Shortcut − awake [deg]"], "—")
+        self.assertEqual(b["φ∞, softer grains [deg]"],
+                         "E / 30: 27.2 ± 0.3 (3 sizes to 32 000, χ²red 0.80)")
+        self.assertEqual(b["βpred, φ∞ [deg]"], "31.4 (E / 30)")
+        self.assertEqual(b["Shortcut − awake [deg]"], "E / 30: 0.3 ± 0.6 at 1 000")
+        self.assertEqual(c["φ∞, softer grains [deg]"], "—")
         self.assertIn("make_piles.py --materials B,C", section.text)
 
     def test_box_series_judges_each_setting_against_the_scatter_between_beds(self):

@@ -300,12 +300,22 @@ def piles_entry():
                "4000": {"sleep": mean(32.4, 0.3, 3), "awake": mean(31.9, 0.35, 3),
                         "sleep_against_awake": diff(0.5, 0.46)},
                "16000": {"awake": mean(33.0, 0.3, 1)}}
+    # Type B: sleeping pours to 4000 grains, awake ones at 1000 only, and softer grains (E / 30)
+    # at 1000, 16000 and 32000, with their own fit.
+    b_sizes = {"1000": {"sleep": mean(24.1, 0.5, 3), "awake": mean(24.0, 0.4, 3),
+                        "softened": {"30": mean(24.3, 0.4, 3)},
+                        "softened_against_full": {"30": diff(0.3, 0.57)}},
+               "4000": {"sleep": mean(25.5, 0.5, 3)},
+               "16000": {"softened": {"30": mean(26.0, 0.3, 3)}},
+               "32000": {"softened": {"30": mean(26.4, 0.2, 3)}}}
     return {"command": "make_piles.py --materials B,C", "protocol": {"grain_scale": 2.5},
             "figure": "figures/piles.json", "piles": {},
             "materials": {
-                "B": {"paper_phi_deg": 25.0, "sizes": {"1000": {"sleep": mean(24.1, 0.5, 3)},
-                                                       "4000": {"sleep": mean(25.5, 0.5, 3)}},
-                      "convergence": None},
+                "B": {"paper_phi_deg": 25.0, "sizes": b_sizes, "convergence": None,
+                      "convergence_softened": {"30": {
+                          "phi_inf_deg": 27.2, "phi_inf_se_deg": 0.3, "a_deg": 31.0,
+                          "a_se_deg": 3.0, "reduced_chi2": 0.8, "sizes": [1000, 16000, 32000],
+                          "model": "phi(N) = phi_inf - a N^(-1/3)"}}},
                 "C": {"paper_phi_deg": 35.6, "sizes": c_sizes,
                       "convergence": {"phi_inf_deg": 34.62, "phi_inf_se_deg": 0.41,
                                       "a_deg": 48.9, "a_se_deg": 4.1, "reduced_chi2": 0.71,
@@ -314,8 +324,8 @@ def piles_entry():
 
 
 def piles_chart(piles):
-    """phi against N as conepen render writes it: the sleeping and awake pours per material,
-    the fit and the paper's phi in the material's colour."""
+    """phi against N as conepen render writes it: the sleeping, awake and softened pours per
+    material, the fits and the paper's phi in the material's colour."""
     series, curves, references = [], [], []
     for name, m in piles["materials"].items():
         sizes = sorted(m["sizes"].items(), key=lambda kv: int(kv[0]))
@@ -327,10 +337,20 @@ def piles_chart(piles):
                                "y": [e["phi_mean_deg"] for _, e in rows],
                                "lo": [e["phi_mean_deg"] - 1.96 * e["phi_se_deg"] for _, e in rows],
                                "hi": [e["phi_mean_deg"] + 1.96 * e["phi_se_deg"] for _, e in rows]})
-        fit = m["convergence"]
-        if fit:
+        soft = sorted({f for _, e in sizes for f in e.get("softened", {})}, key=float)
+        for f in soft:
+            rows = [(int(n), e["softened"][f]) for n, e in sizes if f in e.get("softened", {})]
+            series.append({"label": f"Type {name}, E / {f}", "material": name,
+                           "x": [n for n, _ in rows], "y": [e["phi_mean_deg"] for _, e in rows],
+                           "lo": [e["phi_mean_deg"] - 1.96 * e["phi_se_deg"] for _, e in rows],
+                           "hi": [e["phi_mean_deg"] + 1.96 * e["phi_se_deg"] for _, e in rows]})
+        fits = [("fit", m["convergence"])] + [(f"E / {f}: fit", fit) for f, fit in
+                                              (m.get("convergence_softened") or {}).items()]
+        for label, fit in fits:
+            if not fit:
+                continue
             xs = [1000 * 64 ** (k / 9) for k in range(10)]
-            curves.append({"label": f"Type {name}: fit", "material": name, "x": xs,
+            curves.append({"label": f"Type {name}: {label}", "material": name, "x": xs,
                            "y": [fit["phi_inf_deg"] - fit["a_deg"] * x ** (-1 / 3) for x in xs]})
         references.append({"label": f"Type {name}: the paper's phi = {m['paper_phi_deg']} deg",
                            "y": m["paper_phi_deg"], "material": name})
