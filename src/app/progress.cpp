@@ -24,12 +24,17 @@ void Progress::print(double fraction, const std::string& detail, bool final) {
     const auto now = std::chrono::steady_clock::now();
     const double elapsed = std::chrono::duration<double>(now - start_).count();
     const double since = std::chrono::duration<double>(now - last_).count();
+    if (fraction >= 0 && first_fraction_ < 0) {
+        first_fraction_ = fraction;
+        first_ = now;
+    }
     // Terminal: redraw at most 5 times a second. Log: a line every 10 s.
     if (!final && since < (tty_ ? 0.2 : 10.0)) return;
     last_ = now;
     std::string line;
     if (fraction >= 0) {
-        const double eta = fraction > 1e-6 ? elapsed * (1 - fraction) / fraction : NAN;
+        const double eta = remaining_seconds(first_fraction_, fraction,
+                                             std::chrono::duration<double>(now - first_).count());
         if (tty_) {
             const int width = 30, fill = static_cast<int>(std::round(fraction * width));
             line =

@@ -26,6 +26,10 @@ class Progress final : public study::ProgressSink {
     std::string task_;
     bool quiet_, tty_, finished_ = false;
     std::chrono::steady_clock::time_point start_, last_;
+    // The first fraction reported and when: the ETA comes from the rate since then, so that work
+    // resumed from a checkpoint at 40 % is not credited with the 40 % it did not do.
+    double first_fraction_ = -1;
+    std::chrono::steady_clock::time_point first_;
 };
 
 }  // namespace conepen::app

@@ -16,4 +16,10 @@ std::string format_duration(double s) {
     return fmt::format("{} h {:02} min", minutes / 60, minutes % 60);
 }
 
+double remaining_seconds(double from, double now, double seconds) {
+    const double done = now - from;
+    if (!(done > 1e-9) || !std::isfinite(seconds)) return std::nan("");
+    return seconds * (1.0 - now) / done;
+}
+
 }  // namespace conepen

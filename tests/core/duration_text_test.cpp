@@ -1,4 +1,5 @@
-// format_duration rounds to the unit it shows before splitting: no "60 s" in any field.
+// format_duration rounds to the unit it shows before splitting: no "60 s" in any field;
+// remaining_seconds extrapolates the rate since the work (re)started.
 #include "core/duration_text.hpp"
 
 #include <gtest/gtest.h>
@@ -27,6 +28,16 @@ TEST(DurationText, NegativeAndNonFiniteSayNothing) {
     EXPECT_EQ(format_duration(-1), "--");
     EXPECT_EQ(format_duration(std::nan("")), "--");
     EXPECT_EQ(format_duration(std::numeric_limits<double>::infinity()), "--");
+}
+
+// The rate is that since the first fraction seen: a run resumed at 40 % that reached 50 % in
+// 100 s has 500 s left, not the 100 s that crediting the 50 % to those 100 s would give.
+TEST(DurationText, RemainingTimeComesFromTheRateSinceTheStart) {
+    EXPECT_DOUBLE_EQ(remaining_seconds(0.0, 0.25, 60.0), 180.0);
+    EXPECT_DOUBLE_EQ(remaining_seconds(0.4, 0.5, 100.0), 500.0);
+    EXPECT_DOUBLE_EQ(remaining_seconds(0.4, 1.0, 100.0), 0.0);
+    EXPECT_TRUE(std::isnan(remaining_seconds(0.4, 0.4, 100.0)));  // nothing done yet
+    EXPECT_EQ(format_duration(remaining_seconds(0.3, 0.3, 5.0)), "--");
 }
 
 }  // namespace
