@@ -33,6 +33,27 @@ inline double wall_inertia(const Particles& p, std::size_t i) {
     return epsd3_wall_inertia(p.radius[i] * p.radius[i] / p.inv_mass[i]);
 }
 
+// The geometry of grain i against a wall: the normal from the wall to the grain, the overlap.
+inline ContactGeometry wall_geometry(const Particles& p, std::size_t i, const Vec3& normal,
+                                     double overlap) {
+    const double r = p.radius[i];
+    return {normal, overlap, r, 0.0, r, std::sqrt(1.0 / p.inv_mass[i]), wall_inertia(p, i)};
+}
+
+// Adds a wall contact's result to grain i and to the tally: the force and torque on the grain,
+// the reaction on the wall (wall_force), the count, the worst overlap (wall: -1 the floor, -2 the
+// cone) and the grain's touching flag.
+inline void add_wall_result(Particles& p, std::size_t i, const ContactResult& c, double overlap,
+                            Vec3& wall_force, ForceTally& tally, std::int32_t wall,
+                            std::uint8_t flag) {
+    p.force[i] += c.force_i;
+    p.torque[i] += c.torque_i;
+    wall_force -= c.force_i;
+    ++tally.contacts;
+    keep_worst(tally.worst, overlap / p.radius[i], p.id[i], wall);
+    p.wall_touching[i] |= flag;
+}
+
 // Adds grain i's floor and cone contacts to its force and torque, advancing their springs by dt
 // (0: the present state's forces without the step's motion). A sleeping grain's floor contact
 // is evaluated at rest, on a copy of its spring. A frozen grain (held still) needs no floor
@@ -55,17 +76,12 @@ inline void add_wall_contacts(System& s, const ConeShapeCache& shape, std::size_
             const bool at_rest = p.sleeping_on() && p.sleep_state[i] == kAsleep;
             ContactHistory frozen;
             ContactHistory& h = at_rest ? (frozen = p.floor_history[i]) : p.floor_history[i];
-            const ContactGeometry g{
-                {0, 0, 1}, r - x.z, r, 0.0, r, std::sqrt(1.0 / p.inv_mass[i]), wall_inertia(p, i)};
+            const ContactGeometry g = wall_geometry(p, i, {0, 0, 1}, r - x.z);
             const ContactMotion mo{p.velocity[i], zero, p.omega[i], zero};
             const ContactResult c =
                 evaluate_contact(g, mo, s.materials.floor, h, at_rest ? 0.0 : dt);
-            p.force[i] += c.force_i;
-            p.torque[i] += c.torque_i;
-            tally.floor_force -= c.force_i;
-            ++tally.contacts;
-            keep_worst(tally.worst, g.overlap / r, p.id[i], -1);
-            touching |= Particles::kFloorTouching;
+            add_wall_result(p, i, c, g.overlap, tally.floor_force, tally, -1,
+                            Particles::kFloorTouching);
         } else if (touching & Particles::kFloorTouching) {
             p.floor_history[i].reset();
             touching &= ~Particles::kFloorTouching;
@@ -76,18 +92,12 @@ inline void add_wall_contacts(System& s, const ConeShapeCache& shape, std::size_
         if (cc.inside) {
             tally.inside_id = p.id[i];
         } else if (cc.touching) {
-            const ContactGeometry g{
-                cc.normal,         cc.overlap, r, 0.0, r, std::sqrt(1.0 / p.inv_mass[i]),
-                wall_inertia(p, i)};
+            const ContactGeometry g = wall_geometry(p, i, cc.normal, cc.overlap);
             const ContactMotion mo{p.velocity[i], s.cone.velocity, p.omega[i], zero};
             const ContactResult c =
                 evaluate_contact(g, mo, s.materials.cone, p.cone_history[i], dt);
-            p.force[i] += c.force_i;
-            p.torque[i] += c.torque_i;
-            tally.cone_force -= c.force_i;
-            ++tally.contacts;
-            keep_worst(tally.worst, g.overlap / r, p.id[i], -2);
-            touching |= Particles::kConeTouching;
+            add_wall_result(p, i, c, g.overlap, tally.cone_force, tally, -2,
+                            Particles::kConeTouching);
         } else if (touching & Particles::kConeTouching) {
             p.cone_history[i].reset();
             touching &= ~Particles::kConeTouching;
