@@ -214,8 +214,8 @@ def compare(awake, asleep):
 # The observables of the sleeping test and how an offset is measured: the force-weighted gap
 # between the two curves of F_z (make_box_series.force_gap), relative for the D's, a difference
 # for the slope and the angles.
-OBSERVABLES = (("force_gap", "F_z in 1 mm bins, sum |a - b| / sum (a + b) / 2"), ("D_MALT_rel", "D_MALT"),
-               ("D_TS_rel", "D_TS"), ("slope_diff", "log-log slope"),
+OBSERVABLES = (("force_gap", "F_z in 1 mm bins, sum |a - b| / sum (a + b) / 2"),
+               ("D_MALT_rel", "D_MALT"), ("D_TS_rel", "D_TS"), ("slope_diff", "log-log slope"),
                ("beta_half_jump_diff_deg", "beta by the half jump [deg]"))
 
 
