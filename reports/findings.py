@@ -182,8 +182,9 @@ def pile_convergence(study):
     45 - phi_inf / 2 deg, beside the paper's; the same fit to the pours of softer grains (E / F,
     each divisor F: `softened`); and the shortcuts' largest offsets from the awake pours of the
     same seeds: sleeping grains, faster pours (with their rate) and softer grains (with F).
-    beta_pred at convergence takes Table 1's stiffness where it has a fit, else the softest
-    fit's, and says which (beta_pred_source)."""
+    beta_pred at convergence takes the fit that reaches the largest piles (Table 1's stiffness,
+    or a softened fit whose offsets from Table 1's pours all lie within twice their standard
+    error) and says which (beta_pred_source)."""
     piles = study.get("piles") or {}
     rows = []
     for name, m in sorted((piles.get("materials") or {}).items()):
@@ -212,12 +213,23 @@ def pile_convergence(study):
                      "largest_grains": max(sf["sizes"])}
                     for f, sf in sorted((m.get("convergence_softened") or {}).items(),
                                         key=lambda kv: float(kv[0])) if sf]
+        # The fit that reaches the largest piles gives phi at convergence: Table 1's stiffness,
+        # or a softened one whose offsets at the sizes poured both ways all lie within twice
+        # their standard error (the least softened first); Table 1's on a tie.
+        candidates = ([(max(fit["sizes"]), phi_inf, "Table 1's stiffness")]
+                      if phi_inf is not None else [])
         for sf in softened:
             sf["phi_inf_minus_paper_deg"] = (sf["phi_inf_deg"] - paper if paper is not None
                                              and sf["phi_inf_deg"] is not None else None)
-        converged, source = ((phi_inf, "Table 1's stiffness") if phi_inf is not None else
-                             (softened[-1]["phi_inf_deg"], f"E / {softened[-1]['divisor']:g}")
-                             if softened else (None, None))
+            mine = [o for o in soft_offsets if o["divisor"] == sf["divisor"]]
+            sf["within_scatter"] = bool(mine) and all(
+                o["se_deg"] is not None and abs(o["phi_diff_deg"]) <= 2.0 * o["se_deg"]
+                for o in mine)
+            if sf["phi_inf_deg"] is not None and sf["within_scatter"]:
+                candidates.append((sf["largest_grains"], sf["phi_inf_deg"],
+                                   f"E / {sf['divisor']:g}"))
+        best = max(candidates, key=lambda c: c[0], default=None)  # the first of the largest
+        converged, source = (best[1], best[2]) if best else (None, None)
         rows.append({
             "material": name, "paper_phi_deg": paper,
             "largest_grains": largest[0] if largest else None,

@@ -3,7 +3,7 @@
 data/reference/piles/results.json.
 
     /usr/bin/python3 data/reference/make_piles.py [--build build] [--work out/piles]
-        [--materials A,B,C,D] [--sizes 1000,4000,16000,32000] [--seeds 3] [--largest-seeds 3]
+        [--materials A,B,C,D] [--sizes 1000,4000] [--seeds 3] [--largest-seeds 3]
         [--sleep-sizes 1000,4000] [--sleep-seeds 3] [--rate-sizes 2000] [--rates 16,32]
         [--rate-materials B,C] [--rate-seeds 3] [--soft-divisors 30]
         [--soft-sizes 1000,4000,16000,32000] [--soft-seeds 3] [--soft-materials A,B,C,D]
@@ -12,7 +12,9 @@ data/reference/piles/results.json.
 Each material of Table 1 is poured as data/scenes/sandpile_*.toml pours it (dem/sandpile.hpp:
 grains 2.5x the paper's size, 8 grains per sqrt(d/g) through an inlet kept 2 d above the pile,
 a rough base of fixed grains over the whole floor, the box 1.5 toe radii across), every grain
-awake, at each pile size of --sizes, --seeds times (--largest-seeds at the largest size).
+awake, at each pile size of --sizes, --seeds times (--largest-seeds at the largest size). The
+large piles (16 000 and 32 000 grains) are by default poured only with softer grains (below):
+at Table 1's stiffness each would take hours.
 
 Three measured shortcuts, each against those pours on the same seeds (the same inlet draws):
 - sleeping grains (numerics.sleep) at --sleep-sizes, --sleep-seeds times: results.json's
@@ -38,13 +40,15 @@ phi(N) is fitted per material by weighted least squares to phi(N) = phi_inf - a 
 grains across the pile grow as N^(1/3); the apex and toe, which the fit leaves out, take a
 share of the flank that falls as 1/(grains across)) over the awake pours at 8 grains per
 sqrt(d/g), each size weighted by the inverse square of its standard error (over its seeds, or
-the fit's own for one seed); phi_inf and its standard error are "phi at convergence", set
-beside the paper's 17.3 / 25.0 / 35.6 / 38.6 deg. Each pile is written into results.json as
+the fit's own for one seed), at Table 1's stiffness and, apart, for each divisor's softened
+pours; phi_inf and its standard error are "phi at convergence", set beside the paper's 17.3 /
+25.0 / 35.6 / 38.6 deg. Each pile is written into results.json as
 soon as it ends; a pour stopped part-way (SIGTERM, or a lost session) goes on from its last
 checkpoint, written every 10 minutes, when the command is given again. --dry-run prints the
 pours and their estimated cost without running them. The cost grows as N^2 (the pour's steps
 and its grains both grow as N; measured N^1.7 from 1000 to 4000): 1000 grains take about 20 s
-on 2 cores, 32 000 about 2 hours; run it alone.
+on 2 cores, 32 000 about 2 hours at Table 1's stiffness and about 20 minutes at E / 30; run it
+alone.
 """
 
 import argparse
@@ -181,7 +185,7 @@ def main():
     target = pathlib.Path(a.out)
     result = json.loads(target.read_text()) if target.exists() else {}
     # Every command that added pours, in order: the file holds the pours of all of them.
-    commands = result.setdefault("commands", [result["command"]] if "command" in result else [])
+    commands = result.get("commands", [result["command"]] if "command" in result else [])
     result["command"] = ("/usr/bin/python3 data/reference/make_piles.py "
                          f"--materials {a.materials} --sizes {a.sizes} --seeds {a.seeds} "
                          f"--largest-seeds {a.largest_seeds} --sleep-sizes {a.sleep_sizes} "
@@ -190,8 +194,6 @@ def main():
                          f"--rate-seeds {a.rate_seeds} --soft-divisors {a.soft_divisors} "
                          f"--soft-sizes {a.soft_sizes} --soft-seeds {a.soft_seeds} "
                          f"--soft-materials {a.soft_materials} --threads {a.threads}")
-    if result["command"] not in commands:
-        commands.append(result["command"])
     result["protocol"] = {"grain_scale": 2.5, "pour_rate_per_sqrt_d_g": RATE,
                           "dt_rayleigh": 0.55, "threads": a.threads,
                           "paper_phi_deg": PAPER_PHI_DEG}
@@ -236,6 +238,9 @@ def main():
                       **pile_of(conepen, d / "pile.h5"),
                       "command_wall_s": round(time.monotonic() - t0, 1)}
         print(json.dumps(piles[key]), flush=True)
+        if result["command"] not in commands:
+            commands.append(result["command"])
+        result["commands"] = commands
         summarise(result, materials)
         target.parent.mkdir(parents=True, exist_ok=True)
         target.write_text(json.dumps(result, indent=1) + "\n")
@@ -301,9 +306,11 @@ def summarise(result, materials):
             if softs:
                 soft_pours = lambda f: at_rate(RATE, [  # noqa: E731
                     p for p in at_n if p.get("stiffness_divisor", 1) == f and not p["sleep"]])
-                entry["softened"] = {f"{f:g}": mode_mean(soft_pours(f)) for f in softs}
-                against = {f"{f:g}": offset(entry["softened"][f"{f:g}"], entry.get("awake"))
-                           for f in softs}
+                means = {f"{f:g}": mode_mean(soft_pours(f)) for f in softs}
+                means = {k: v for k, v in means.items() if v}
+                if means:
+                    entry["softened"] = means
+                against = {k: offset(v, entry.get("awake")) for k, v in means.items()}
                 if any(against.values()):
                     entry["softened_against_full"] = {k: v for k, v in against.items() if v}
             sizes[str(n)] = entry
