@@ -105,7 +105,7 @@ def mean_sd(values):
 
 
 def force_gap(a, b):
-    """How far apart two force curves in the same bins lie: sum |a - b| over sum (a + b) / 2.
+    """How far apart two force curves in the same bins lie: sum |a - b| / (sum (a + b) / 2).
     Symmetric in a and b, and weighted by the force, so that the deep bins, which carry the
     force, count for more than the shallow ones, where a few tenths of a newton differ by half
     from bed to bed (a mean of |a / b - 1| over the bins was dominated by those, and was not

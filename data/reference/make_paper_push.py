@@ -30,9 +30,9 @@ sessions), and --refresh rebuilds the records of the finished pushes from their 
 logs (after a `conepen analyze` of their run files, say); --summarise-only derives every
 comparison again from the pushes stored in results.json, running nothing; --dry-run prints the
 bed's grains, the steps to burial and the push's estimated wall time and legs, running nothing.
-The 75 deg awake push into 10^6
-grains takes about 100 minutes on 2 cores, a push of cone Theta about (steps to burial) x
-(grains) x 9.4e-8 s with dt = 4 us; run it alone. A push longer than one sitting runs in legs:
+The 75 deg awake push into 10^6 grains takes about 100 minutes on 2 cores, a push of cone Theta
+about (steps to burial) x (grains) x 9.4e-8 s with dt = 4 us; run it alone. A push longer than
+one sitting runs in legs:
 --leg-minutes M stops the study with SIGTERM after M minutes (conepen then saves a checkpoint
 and exits 130), and the script exits 3 with the push unfinished; the same command runs the next
 leg from that checkpoint, and the push's wall time adds its legs.
@@ -214,7 +214,7 @@ def compare(awake, asleep):
 # The observables of the sleeping test and how an offset is measured: the force-weighted gap
 # between the two curves of F_z (make_box_series.force_gap), relative for the D's, a difference
 # for the slope and the angles.
-OBSERVABLES = (("force_gap", "F_z in 1 mm bins, sum |a - b| / sum (a + b) / 2"),
+OBSERVABLES = (("force_gap", "F_z in 1 mm bins, sum |a - b| / (sum (a + b) / 2)"),
                ("D_MALT_rel", "D_MALT"), ("D_TS_rel", "D_TS"), ("slope_diff", "log-log slope"),
                ("beta_half_jump_diff_deg", "beta by the half jump [deg]"))
 
@@ -254,7 +254,7 @@ def between_positions(result, base):
 # Type B (Table 1): 1.7 / 2.0 / 2.3 mm at 1 : 2 : 1, so <d^3> = (1.7^3 + 2 * 2^3 + 2.3^3) / 4.
 MEAN_D3_MM3 = (1.7 ** 3 + 2 * 2.0 ** 3 + 2.3 ** 3) / 4.0
 PSI, SPEED_M_S, DT_S = 0.60, 0.05, 4.002e-6  # the beds' packing, the push, dt = 0.55 T_R
-APPROACH_MM = 3.5  # the tip starts about this far above z_s (1.8 to 3.4 mm in the stored pushes)
+APPROACH_MM = 2.5  # the tip starts about this far above z_s (1.8 and 3.4 mm in the stored pushes)
 
 
 def estimate(a, result):

@@ -17,6 +17,7 @@ std::string format_duration(double s) {
 }
 
 double remaining_seconds(double from, double now, double seconds) {
+    if (now >= 1.0) return 0.0;  // finished, whatever the rate
     const double done = now - from;
     if (!(done > 1e-9) || !std::isfinite(seconds)) return std::nan("");
     return seconds * (1.0 - now) / done;

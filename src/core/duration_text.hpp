@@ -10,8 +10,8 @@ std::string format_duration(double seconds);  // "--" for negative or non-finite
 
 // The time left to finish work that went from fraction `from` to fraction `now` (both in
 // [0, 1]) in `seconds`, at that rate: (1 - now) seconds / (now - from). NaN until the work has
-// moved. A run resumed from a checkpoint at 40 % starts with from = 0.4, so it is not credited
-// with the 40 % done before it started.
+// moved; 0 once it is done. A run resumed from a checkpoint at 40 % starts with from = 0.4, so it
+// is not credited with the 40 % done before it started.
 double remaining_seconds(double from, double now, double seconds);
 
 }  // namespace conepen

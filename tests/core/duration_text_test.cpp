@@ -36,6 +36,7 @@ TEST(DurationText, RemainingTimeComesFromTheRateSinceTheStart) {
     EXPECT_DOUBLE_EQ(remaining_seconds(0.0, 0.25, 60.0), 180.0);
     EXPECT_DOUBLE_EQ(remaining_seconds(0.4, 0.5, 100.0), 500.0);
     EXPECT_DOUBLE_EQ(remaining_seconds(0.4, 1.0, 100.0), 0.0);
+    EXPECT_DOUBLE_EQ(remaining_seconds(1.0, 1.0, 0.0), 0.0);      // resumed at its end: done
     EXPECT_TRUE(std::isnan(remaining_seconds(0.4, 0.4, 100.0)));  // nothing done yet
     EXPECT_EQ(format_duration(remaining_seconds(0.3, 0.3, 5.0)), "--");
 }
