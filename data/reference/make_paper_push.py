@@ -25,9 +25,10 @@ from the awake ones against the scatter between the two awake pushes, per observ
 D_MALT, D_TS, slope, beta by the half jump), and says whether every offset is within it
 (harmless). --cone-scale below 1 pushes a smaller cone into the same grains (R/d below 21.5:
 the beta(R/d) series; its box is the caller's choice). A killed run resumes from its checkpoint
-when the command is given again (its push's wall time is then the run file's, which adds the
-sessions), and --refresh rebuilds the records of the finished pushes from their folders and
-logs (after a `conepen analyze` of their run files, say); --summarise-only derives every
+when the command is given again (its push's wall time then adds the push's time in each
+session, read from the study's log), and --refresh rebuilds the records of the finished
+pushes from their folders and logs (after a `conepen analyze` of their run files, say);
+--summarise-only derives every
 comparison again from the pushes stored in results.json, running nothing; --dry-run prints the
 bed's grains, the steps to burial and the push's estimated wall time and legs, running nothing.
 The 75 deg awake push into 10^6 grains takes about 100 minutes on 2 cores, a push of cone Theta
@@ -152,6 +153,38 @@ def stamps_from_log(log_path):
     return stamps
 
 
+def push_legs(log_path):
+    """The push's seconds in each session of the study's log (a push in legs): from the bed's
+    done line, or the resume line of a session that took the push up from its checkpoint, to the
+    run file's line or the line of the signal that ended the leg. None where a session's start
+    or end cannot be told (a session lost without its signal line)."""
+    legs, start, end = [], None, None
+
+    def close():
+        if start is None or end is None:
+            return False
+        legs.append(end - start)
+        return True
+
+    sessions = 0
+    for raw in pathlib.Path(log_path).read_text().splitlines():
+        t_text, _, line = raw.strip().partition(" ")
+        t = float(t_text)
+        if "conepen study: run 1/1" in line:
+            if sessions and not close():
+                return None
+            sessions += 1
+            start = end = None
+        elif line.startswith("bed:") and "psi_bulk" in line:
+            start = t
+        elif "resuming from the checkpoint" in line and "(penetration" in line:
+            start = t
+        elif (line.startswith("conepen: wrote") and "run.h5" in line) or (
+                "interrupted by signal" in line):
+            end = t
+    return legs if sessions and close() else None
+
+
 def push_record(folder, run, stamps):
     summary = json.loads((folder / run / "summary.json").read_text())
     with h5py.File(folder / run / "run.h5", "r") as h:
@@ -166,7 +199,11 @@ def push_record(folder, run, stamps):
     # One session: from the bed's done line to the run file's. A run resumed from a checkpoint
     # spans sessions: its run file's wall time adds them (a bed from the cache costs seconds).
     bed_done, run_done = stamps["bed_done"], stamps["run_done"]
-    if stamps["resumed"] or bed_done is None or run_done is None:
+    legs = stamps.get("legs_s")
+    if stamps["resumed"] and legs:
+        push_wall = sum(legs)
+        how = f"the push's time in each of its {len(legs)} legs (the study's log), added"
+    elif stamps["resumed"] or bed_done is None or run_done is None:
         push_wall, how = summary["wall_s"], "the run file's wall time over all its sessions"
     else:
         push_wall, how = run_done - bed_done, "from the bed's done line to the run file's"
@@ -178,7 +215,8 @@ def push_record(folder, run, stamps):
     return {
         "grains": int(n), "psi_bulk": psi, "surface_z_m": z_s, "threads": threads,
         "bed_wall_s": None if stamps["resumed"] else bed_done, "push_wall_s": push_wall,
-        "push_wall_measured": how, "push_steps": push_steps,
+        "push_wall_measured": how, "push_legs_s": legs if stamps["resumed"] else None,
+        "push_steps": push_steps,
         "push_particle_steps_per_s": n * push_steps / push_wall,
         "push_s_per_particle_step": push_wall / (n * push_steps),
         "asleep_share": asleep, "final_depth_m": float(z.max()),
@@ -394,6 +432,7 @@ def main():
             stamps = timed_study([conepen, "--checkpoint-every", str(a.checkpoint_every),
                                   "study", study, "-o", out], work / f"{mode}.log",
                                  60.0 * a.leg_minutes if a.leg_minutes else None)
+        stamps["legs_s"] = push_legs(work / f"{mode}.log")
         pushes[mode] = push_record(out, run_name(a), stamps)
         if a.grain_scale == 1.0:  # Table 1's grains: kept whole
             name = (f"B_{a.cone}_{a.width:g}x{a.height:g}mm_{mode}_s{a.seed}"
