@@ -5,7 +5,7 @@ data/reference/piles/results.json.
     /usr/bin/python3 data/reference/make_piles.py [--build build] [--work out/piles]
         [--materials A,B,C,D] [--sizes 1000,4000] [--seeds 3] [--largest-seeds 3]
         [--sleep-sizes 1000,4000] [--sleep-seeds 3] [--rate-sizes 2000] [--rates 16,32]
-        [--rate-materials B,C] [--rate-seeds 3] [--soft-divisors 30]
+        [--rate-materials B,C] [--rate-seeds 3] [--soft-divisors 10]
         [--soft-sizes 1000,4000,16000,32000] [--soft-seeds 3] [--soft-materials A,B,C,D]
         [--threads 2] [--dry-run]
 
@@ -26,14 +26,15 @@ Three measured shortcuts, each against those pours on the same seeds (the same i
   --rate-seeds times, awake; rate_against_8 gives each rate's mean phi minus the 8-grain pours'.
 - softer grains: Young's modulus divided by each F of --soft-divisors at --soft-sizes for
   --soft-materials, --soft-seeds times (--largest-seeds at the largest), awake at 8 grains per
-  sqrt(d/g). dt = 0.55 T_R grows as F^(1/2), so a pour takes sqrt(F) times fewer steps (5.5x
-  for F = 30). softened_against_full gives, at every size poured both ways, the softened
+  sqrt(d/g). dt = 0.55 T_R grows as F^(1/2), so a pour takes sqrt(F) times fewer steps (3.2x
+  for F = 10). softened_against_full gives, at every size poured both ways, the softened
   pours' mean phi minus the full-stiffness pours'; convergence_softened.<F> fits phi(N) to the
   softened pours alone, so that the large piles, which cost hours at Table 1's stiffness, can
   be poured soft once the offset is shown to lie within the scatter. A static pile of 32 000
-  grains presses about 2 kPa on its base, which overlaps grains of E / 30 by about 0.3 % of d;
-  a grain dropped onto the pile strikes at about 0.4 m/s, for a peak overlap of about 3 % of
-  its radius at F = 30 (the run's guard stops at 5 %).
+  grains presses about 2 kPa on its base, which overlaps grains of E / 10 by about 0.15 % of d.
+  The impacts set the limit: at F = 30 a grain of the first 1000-grain pour struck the base
+  with an overlap of 5.06 % of its radius and the run's guard (5 %) stopped it; Hertz's peak
+  overlap falls as F^(-2/5), to about 3.3 % at F = 10, the default.
 phi of each pile is the flank fit of analysis/repose_fit.hpp (`conepen info --json`).
 
 phi(N) is fitted per material by weighted least squares to phi(N) = phi_inf - a N^(-1/3) (the
@@ -47,7 +48,7 @@ soon as it ends; a pour stopped part-way (SIGTERM, or a lost session) goes on fr
 checkpoint, written every 10 minutes, when the command is given again. --dry-run prints the
 pours and their estimated cost without running them. The cost grows as N^2 (the pour's steps
 and its grains both grow as N; measured N^1.7 from 1000 to 4000): 1000 grains take about 20 s
-on 2 cores, 32 000 about 2 hours at Table 1's stiffness and about 20 minutes at E / 30; run it
+on 2 cores, 32 000 about 2 hours at Table 1's stiffness and about 40 minutes at E / 10; run it
 alone.
 """
 
@@ -165,7 +166,7 @@ def main():
     ap.add_argument("--rates", default="16,32")
     ap.add_argument("--rate-materials", default="B,C")
     ap.add_argument("--rate-seeds", type=int, default=3)
-    ap.add_argument("--soft-divisors", default="30")
+    ap.add_argument("--soft-divisors", default="10")
     ap.add_argument("--soft-sizes", default="1000,4000,16000,32000")
     ap.add_argument("--soft-seeds", type=int, default=3)
     ap.add_argument("--soft-materials", default="A,B,C,D")
@@ -186,14 +187,15 @@ def main():
     result = json.loads(target.read_text()) if target.exists() else {}
     # Every command that added pours, in order: the file holds the pours of all of them.
     commands = result.get("commands", [result["command"]] if "command" in result else [])
-    result["command"] = ("/usr/bin/python3 data/reference/make_piles.py "
-                         f"--materials {a.materials} --sizes {a.sizes} --seeds {a.seeds} "
-                         f"--largest-seeds {a.largest_seeds} --sleep-sizes {a.sleep_sizes} "
-                         f"--sleep-seeds {a.sleep_seeds} --rate-sizes {a.rate_sizes} "
-                         f"--rates {a.rates} --rate-materials {a.rate_materials} "
-                         f"--rate-seeds {a.rate_seeds} --soft-divisors {a.soft_divisors} "
-                         f"--soft-sizes {a.soft_sizes} --soft-seeds {a.soft_seeds} "
-                         f"--soft-materials {a.soft_materials} --threads {a.threads}")
+    options = {"materials": a.materials, "sizes": a.sizes, "seeds": a.seeds,
+               "largest-seeds": a.largest_seeds, "sleep-sizes": a.sleep_sizes,
+               "sleep-seeds": a.sleep_seeds, "rate-sizes": a.rate_sizes, "rates": a.rates,
+               "rate-materials": a.rate_materials, "rate-seeds": a.rate_seeds,
+               "soft-divisors": a.soft_divisors, "soft-sizes": a.soft_sizes,
+               "soft-seeds": a.soft_seeds, "soft-materials": a.soft_materials,
+               "threads": a.threads}
+    result["command"] = "/usr/bin/python3 data/reference/make_piles.py " + " ".join(
+        f"--{k} {shlex.quote(str(v))}" for k, v in options.items())
     result["protocol"] = {"grain_scale": 2.5, "pour_rate_per_sqrt_d_g": RATE,
                           "dt_rayleigh": 0.55, "threads": a.threads,
                           "paper_phi_deg": PAPER_PHI_DEG}
