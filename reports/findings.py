@@ -222,6 +222,7 @@ def pile_convergence(study):
             sf["phi_inf_minus_paper_deg"] = (sf["phi_inf_deg"] - paper if paper is not None
                                              and sf["phi_inf_deg"] is not None else None)
             mine = [o for o in soft_offsets if o["divisor"] == sf["divisor"]]
+            sf["offset"] = largest_offset(mine)
             sf["within_scatter"] = bool(mine) and all(
                 o["se_deg"] is not None and abs(o["phi_diff_deg"]) <= 2.0 * o["se_deg"]
                 for o in mine)

@@ -157,11 +157,16 @@ class HtmlReport(ReportFixture):
         self.assertEqual((b["Largest pile [grains]"], b["φ there [deg]"]),
                          ("4 000", "25.5 ± 0.5 (3, sleeping)"))
         self.assertEqual(b["Sizes fitted [–]"], "—")
-        self.assertEqual(b["φ∞, softer grains [deg]"],
-                         "E / 30: 27.2 ± 0.3 (3 sizes to 32 000, χ²red 0.80)")
-        self.assertEqual(b["βpred, φ∞ [deg]"], "31.4 (E / 30)")
-        self.assertEqual(b["Shortcut − awake [deg]"], "E / 30: 0.3 ± 0.6 at 1 000")
-        self.assertEqual(c["φ∞, softer grains [deg]"], "—")
+        self.assertEqual(b["βpred, φ∞ [deg]"], "31.4(E / 30)")  # the source below a <br>
+        self.assertEqual(b["Shortcut − awake [deg]"], "—")
+        soft = section.row("Material, softer grains", "B")
+        self.assertEqual((soft["E / F [–]"], soft["φ∞ [deg]"], soft["Sizes fitted [–]"],
+                          soft["Largest pile [grains]"], soft["χ²red [–]"],
+                          soft["Largest offset [deg]"], soft["Within 2 SE"]),
+                         ("30", "27.2 ± 0.3", "3", "32 000", "0.80", "0.3 ± 0.6 at 1 000",
+                          "yes"))
+        with self.assertRaises(AssertionError):  # Type C has no softened pours
+            section.row("Material, softer grains", "C")
         self.assertIn("make_piles.py --materials B,C", section.text)
 
     def test_box_series_judges_each_setting_against_the_scatter_between_beds(self):
