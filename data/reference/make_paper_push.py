@@ -28,15 +28,14 @@ the beta(R/d) series; its box is the caller's choice). A killed run resumes from
 when the command is given again (its push's wall time then adds the push's time in each
 session, read from the study's log), and --refresh rebuilds the records of the finished
 pushes from their folders and logs (after a `conepen analyze` of their run files, say);
---summarise-only derives every
-comparison again from the pushes stored in results.json, running nothing; --dry-run prints the
-bed's grains, the steps to burial and the push's estimated wall time and legs, running nothing.
-The 75 deg awake push into 10^6 grains takes about 100 minutes on 2 cores, a push of cone Theta
-about (steps to burial) x (grains) x 9.4e-8 s with dt = 4 us; run it alone. A push longer than
-one sitting runs in legs:
---leg-minutes M stops the study with SIGTERM after M minutes (conepen then saves a checkpoint
-and exits 130), and the script exits 3 with the push unfinished; the same command runs the next
-leg from that checkpoint, and the push's wall time adds its legs.
+--summarise-only derives every comparison again from the pushes stored in results.json, running
+nothing; --dry-run prints the bed's grains, the steps to burial and the push's estimated wall
+time and legs, running nothing. The 75 deg awake push into 10^6 grains takes about 100 minutes
+on 2 cores, a push of cone Theta about (steps to burial) x (grains) x 9.4e-8 s with dt = 4 us;
+run it alone. A push longer than one sitting runs in legs: --leg-minutes M stops the study
+with SIGTERM after M minutes (conepen then saves a checkpoint and exits 130), and the script
+exits 3 with the push unfinished; the same command runs the next leg from that checkpoint, and
+the push's wall time adds its legs.
 """
 
 import argparse
@@ -197,7 +196,8 @@ def push_record(folder, run, stamps):
     bins = export_paper_scale.force_bins(z, fz)
     push_steps = int(step[-1] - step[0])
     # One session: from the bed's done line to the run file's. A run resumed from a checkpoint
-    # spans sessions: its run file's wall time adds them (a bed from the cache costs seconds).
+    # spans sessions: the push's time in each (push_legs), or failing that the run file's wall
+    # time, which also holds the bed's preparation.
     bed_done, run_done = stamps["bed_done"], stamps["run_done"]
     legs = stamps.get("legs_s")
     if stamps["resumed"] and legs:
