@@ -98,7 +98,7 @@ add_test(NAME Build.ContactLoopsAreVectorised
          COMMAND ${PYTHON_FOR_CHECKS} ${CMAKE_CURRENT_SOURCE_DIR}/dem/contact_lanes_vectorised.py
                  ${CMAKE_BINARY_DIR})
 
-foreach(extra reports fuzz)
+foreach(extra reports fuzz reference)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra}/CMakeLists.txt)
     add_subdirectory(${extra})
   endif()

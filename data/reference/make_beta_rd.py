@@ -23,7 +23,6 @@ running them.
 
 import argparse
 import json
-import math
 import pathlib
 import statistics
 import subprocess
@@ -35,8 +34,6 @@ sys.path.insert(0, str(HERE))
 import make_paper_push  # noqa: E402  (the folder of this script)
 PAPER_R_MM = 42.9       # cone45-75 at their own size
 MEAN_D_MM = 2.0         # Type B: 1.7 / 2.0 / 2.3 mm at 1 : 2 : 1
-PSI = 0.60              # bulk packing of the beds
-DT_S, SPEED = 4.0e-6, 0.05
 S_PER_PARTICLE_STEP = 9.4e-8  # the paper-scale awake push on 2 cores (paper_push/results.json)
 RESULTS = HERE / "paper_push" / "results.json"
 
@@ -62,12 +59,9 @@ def stored_cost(results):
 
 
 def estimate(cone, r_over_d, s_per_particle_step=S_PER_PARTICLE_STEP):
-    """(grains, steps, minutes) of one awake push, from the bed's volume and the burial depth."""
+    """(grains, steps, minutes) of one awake push (make_paper_push.push_size)."""
     s, width, height, _ = bed_of(r_over_d)
-    grains = width * width * height * PSI / (math.pi / 6.0 * MEAN_D_MM ** 3 * 1.05)
-    theta = math.radians(float(cone.removeprefix("cone")))
-    burial_mm = s * PAPER_R_MM / math.tan(theta)
-    steps = (burial_mm + 2.0) * 1e-3 / (SPEED * DT_S)  # 2 mm of approach
+    grains, steps = make_paper_push.push_size(cone, width, height, cone_scale=s)
     return grains, steps, grains * steps * s_per_particle_step / 60.0
 
 

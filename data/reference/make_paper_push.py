@@ -138,26 +138,14 @@ def timed_study(cmd, log_path, leg_s=None):
     return stamps
 
 
-def stamps_from_log(log_path):
-    """The stamps of timed_study read back from its log (a --refresh of the records)."""
-    stamps = {"bed_done": None, "run_done": None, "resumed": False, "command_wall_s": None}
-    sessions = 0
-    for raw in pathlib.Path(log_path).read_text().splitlines():
-        t_text, _, line = raw.strip().partition(" ")
-        t = float(t_text)
-        sessions += "conepen study: run 1/1" in line
-        note_line(stamps, t, line)
-        stamps["command_wall_s"] = t
-    stamps["resumed"] = stamps["resumed"] or sessions > 1
-    return stamps
-
-
-def push_legs(log_path):
-    """The push's seconds in each session of the study's log (a push in legs): from the bed's
+def read_study_log(log_path):
+    """The study's log read back in one pass: the stamps of timed_study (for a --refresh of the
+    records) and `legs_s`, the push's seconds in each session (a push in legs): from the bed's
     done line, or the resume line of a session that took the push up from its checkpoint, to the
-    run file's line or the line of the signal that ended the leg. None where a session's start
-    or end cannot be told (a session lost without its signal line)."""
-    legs, start, end = [], None, None
+    run file's line or the line of the signal that ended the leg. legs_s is None where a
+    session's start or end cannot be told (a session lost without its signal line)."""
+    stamps = {"bed_done": None, "run_done": None, "resumed": False, "command_wall_s": None}
+    legs, start, end, sessions, lost = [], None, None, 0, False
 
     def close():
         if start is None or end is None:
@@ -165,13 +153,13 @@ def push_legs(log_path):
         legs.append(end - start)
         return True
 
-    sessions = 0
     for raw in pathlib.Path(log_path).read_text().splitlines():
         t_text, _, line = raw.strip().partition(" ")
         t = float(t_text)
+        note_line(stamps, t, line)
+        stamps["command_wall_s"] = t
         if "conepen study: run 1/1" in line:
-            if sessions and not close():
-                return None
+            lost = lost or (sessions > 0 and not close())
             sessions += 1
             start = end = None
         elif line.startswith("bed:") and "psi_bulk" in line:
@@ -181,7 +169,9 @@ def push_legs(log_path):
         elif (line.startswith("conepen: wrote") and "run.h5" in line) or (
                 "interrupted by signal" in line):
             end = t
-    return legs if sessions and close() else None
+    stamps["resumed"] = stamps["resumed"] or sessions > 1
+    stamps["legs_s"] = legs if sessions and not lost and close() else None
+    return stamps
 
 
 def push_record(folder, run, stamps):
@@ -196,7 +186,7 @@ def push_record(folder, run, stamps):
     bins = export_paper_scale.force_bins(z, fz)
     push_steps = int(step[-1] - step[0])
     # One session: from the bed's done line to the run file's. A run resumed from a checkpoint
-    # spans sessions: the push's time in each (push_legs), or failing that the run file's wall
+    # spans sessions: the push's time in each (read_study_log), or failing that the run file's wall
     # time, which also holds the bed's preparation.
     bed_done, run_done = stamps["bed_done"], stamps["run_done"]
     legs = stamps.get("legs_s")
@@ -295,16 +285,22 @@ PSI, SPEED_M_S, DT_S = 0.60, 0.05, 4.002e-6  # the beds' packing, the push, dt =
 APPROACH_MM = 2.5  # the tip starts about this far above z_s (1.8 and 3.4 mm in the stored pushes)
 
 
-def estimate(a, result):
-    """(grains, steps, minutes) of one push of `a`: the grains psi W^2 H / <V> of the bed, the
-    steps from the approach to burial (R / tan Theta), and the minutes at the median cost per
-    particle-step of the stored awake pushes of Table 1's grains and cones at their own size
-    (None without one)."""
-    g = a.grain_scale
-    grains = PSI * a.width ** 2 * a.height / (math.pi / 6.0 * MEAN_D3_MM3 * g ** 3)
-    radius = a.cone_scale * RADIUS_MM[a.cone]
-    burial = radius / math.tan(math.radians(float(a.cone.removeprefix("cone"))))
+def push_size(cone, width, height, grain_scale=1.0, cone_scale=1.0):
+    """(grains, steps) of one push: the grains psi W^2 H / <V> of a W x W x H mm bed of Table 1's
+    grains (times grain_scale), and the steps from the approach to burial (R / tan Theta)."""
+    g = grain_scale
+    grains = PSI * width ** 2 * height / (math.pi / 6.0 * MEAN_D3_MM3 * g ** 3)
+    radius = cone_scale * RADIUS_MM[cone]
+    burial = radius / math.tan(math.radians(float(cone.removeprefix("cone"))))
     steps = (burial + APPROACH_MM * g) * 1e-3 / (SPEED_M_S * DT_S * g)
+    return grains, steps
+
+
+def estimate(a, result):
+    """(grains, steps, minutes) of one push of `a` (push_size), the minutes at the median cost
+    per particle-step of the stored awake pushes of Table 1's grains and cones at their own size
+    (None without one)."""
+    grains, steps = push_size(a.cone, a.width, a.height, a.grain_scale, a.cone_scale)
     costs = [p["awake"]["push_s_per_particle_step"] for k, e in result.items()
              if isinstance(e, dict) and "_grains" not in k
              and "push_s_per_particle_step" in (p := e.get("pushes", {})).get("awake", {})]
@@ -427,12 +423,12 @@ def main():
         if a.refresh:
             if not (out / run_name(a) / "summary.json").exists():
                 continue
-            stamps = stamps_from_log(work / f"{mode}.log")
+            stamps = read_study_log(work / f"{mode}.log")
         else:
             stamps = timed_study([conepen, "--checkpoint-every", str(a.checkpoint_every),
                                   "study", study, "-o", out], work / f"{mode}.log",
                                  60.0 * a.leg_minutes if a.leg_minutes else None)
-        stamps["legs_s"] = push_legs(work / f"{mode}.log")
+            stamps["legs_s"] = read_study_log(work / f"{mode}.log")["legs_s"]
         pushes[mode] = push_record(out, run_name(a), stamps)
         if a.grain_scale == 1.0:  # Table 1's grains: kept whole
             name = (f"B_{a.cone}_{a.width:g}x{a.height:g}mm_{mode}_s{a.seed}"
