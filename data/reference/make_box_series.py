@@ -4,6 +4,7 @@
     /usr/bin/python3 data/reference/make_box_series.py [--build build] [--work out/box_series]
         [--cone cone75] [--grain-scale 2] [--widths 2.5,3,4] [--heights 50,70,90]
         [--seeds 2] [--tiles-mm 75] [--series KEY] [--reuse-from KEY] [--summarise-only]
+        [--dry-run]
 
 The paper's cone at its own size (R = 42.9 mm for cone45-75, 28.6 mm for cone15-30) in Type B
 grains scaled by --grain-scale (2: d = 4 mm, R/d = 10.7 for R = 42.9 mm), pushed at 50 mm/s
@@ -66,15 +67,47 @@ seed = {seed}
 """
 
 
-def same_runs(a, command):
-    """Whether the series stored with `command` pushed the same runs as these arguments for the
-    same width, height and seed: same cone, grain scale and tile size (study_text's inputs)."""
+def series_args(command):
+    """The cone, grain scale and tile size of a series from its stored command."""
     ap = argparse.ArgumentParser()
     ap.add_argument("--cone")
     ap.add_argument("--grain-scale", type=float)
     ap.add_argument("--tiles-mm", type=float)
     b, _ = ap.parse_known_args(shlex.split(command)[2:])
+    return b
+
+
+def same_runs(a, command):
+    """Whether the series stored with `command` pushed the same runs as these arguments for the
+    same width, height and seed: same cone, grain scale and tile size (study_text's inputs)."""
+    b = series_args(command)
     return (b.cone, b.grain_scale, b.tiles_mm) == (a.cone, a.grain_scale, a.tiles_mm)
+
+
+def dry_run(a, pending, result):
+    """Prints each run still to push with its grains, push steps and minutes, and the total: the
+    minutes at the median wall time per grain and push step of every stored run (its bed's
+    preparation included), the push steps from the approach to burial (make_paper_push)."""
+    import make_paper_push  # it imports this module: here, not at the top
+    costs = []
+    for series in result.get("series", {}).values():
+        b = series_args(series["command"])
+        for r in series["runs"].values():
+            _, steps = make_paper_push.push_size(b.cone, r["width_mm"], r["height_mm"],
+                                                 b.grain_scale)
+            costs.append(r["wall_s"] / (r["n_particles"] * steps))
+    cost = float(np.median(costs)) if costs else None
+    total = 0.0
+    for name, width, height in pending:
+        grains, steps = make_paper_push.push_size(a.cone, width, height, a.grain_scale)
+        minutes = cost * grains * steps / 60.0 if cost else None
+        total += minutes or 0.0
+        print(f"# {name}: about {grains:.3g} grains, {steps:.3g} push steps"
+              + (f", about {minutes:.0f} min" if minutes else ""))
+    print(f"# {len(pending)} run(s) to push" + (
+        f", about {total:.0f} min in all at {cost:.3g} s per grain and push step "
+        f"(the median of {len(costs)} stored runs)" if cost else
+        ", no stored run to take a cost from"))
 
 
 def run(cmd):
@@ -200,6 +233,8 @@ def main():
                     "<cone>_grains<g>)")
     ap.add_argument("--reuse-from", help="a stored series whose runs of the same study are "
                     "taken instead of pushed again")
+    ap.add_argument("--dry-run", action="store_true",
+                    help="run nothing: list the runs still to push and their estimated time")
     ap.add_argument("--summarise-only", action="store_true",
                     help="run nothing: summarise the runs already stored (a series stopped "
                          "part-way; the settings without runs are left out)")
@@ -233,6 +268,10 @@ def main():
         for name in wanted & donor["runs"].keys():
             runs.setdefault(name, {**donor["runs"][name], "reused_from": a.reuse_from})
     work = pathlib.Path(a.work) / key
+    if a.dry_run:
+        dry_run(a, [(f"w{w:g}_h{h:g}_s{s}", w, h) for w, h in settings
+                    for s in range(1, a.seeds + 1) if f"w{w:g}_h{h:g}_s{s}" not in runs], result)
+        return 0
     for width, height in settings:
         for seed in range(1, a.seeds + 1):
             name = f"w{width:g}_h{height:g}_s{seed}"
