@@ -188,10 +188,14 @@ int bench_scaling(const std::string& scene_path, int steps, const std::vector<do
         if (points[c].size() < 2) continue;
         std::vector<double> n, t;
         for (const auto& p : points[c]) n.push_back(p.grains), t.push_back(p.wall_s);
+        // Per-thread cost (wall time x threads per particle-step) at the largest N over that at
+        // the smallest: 1.0 when a grain costs the same in any bed.
+        const ScalingPoint &small = points[c].front(), &large = points[c].back();
+        const double ratio = (large.wall_s / large.grains) / (small.wall_s / small.grains);
         fmt::print(
             "  {} thread(s): wall time ~ N^{:.3f} (least squares over {} sizes; 1.0 = "
-            "linear)\n",
-            counts[c], loglog_slope(n, t), points[c].size());
+            "linear); per-thread cost per particle-step at N = {} over N = {}: {:.2f}x\n",
+            counts[c], loglog_slope(n, t), points[c].size(), large.grains, small.grains, ratio);
     }
     return 0;
 }
