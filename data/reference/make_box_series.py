@@ -188,21 +188,31 @@ def offset(setting, reference):
         out[key + "_se"] = se
         within[key] = abs(out[key]) <= 2.0 * se
     out["within_scatter"] = within
+    out["within"] = verdict(within)
     return out
+
+
+JUDGED_ON = ("force", "D_MALT", "beta_half_jump_deg")
+
+
+def verdict(within):
+    """One setting's verdict from its within_scatter: False where an observable judged on lies
+    outside its scatter, True where none does and at least one was judged, None where none could
+    be (one bed: no scatter)."""
+    judged = [within.get(k) for k in JUDGED_ON]
+    if False in judged:
+        return False
+    return True if True in judged else None
 
 
 def smallest_within(summaries, widths, heights):
     """The narrowest width (at the largest height) and the shallowest height (at the largest
     width) below the largest from which on every larger setting's F_z, D_MALT and beta by the
-    half jump lie within the scatter between beds of the largest: what the series shows to be
-    enough; None for a dimension where no smaller setting does (the series is then too short
-    in it to show convergence)."""
-    keys = ("force", "D_MALT", "beta_half_jump_deg")
-
+    half jump lie within the scatter between beds of the largest (verdict()): what the series
+    shows to be enough; None for a dimension where no smaller setting does (the series is then
+    too short in it to show convergence)."""
     def ok(name):
-        w = summaries.get(name, {}).get("offset_from_largest", {}).get("within_scatter", {})
-        return bool(w) and all(w.get(k) is not False for k in keys) and \
-            any(w.get(k) is not None for k in keys)
+        return summaries.get(name, {}).get("offset_from_largest", {}).get("within") is True
 
     def first_from(values, name_of):
         # None where only the largest passes: the series then shows no smaller setting to be
@@ -215,7 +225,7 @@ def smallest_within(summaries, widths, heights):
 
     return {"width_mm": first_from(widths, lambda w: f"w{w:g}_h{max(heights):g}"),
             "height_mm": first_from(heights, lambda h: f"w{max(widths):g}_h{h:g}"),
-            "judged_on": list(keys)}
+            "judged_on": list(JUDGED_ON)}
 
 
 def main():

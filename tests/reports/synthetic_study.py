@@ -253,7 +253,9 @@ def box_series_entry():
                 "D_MALT": d_malt, "D_MALT_se": 0.0125, "beta_half_jump_deg": beta,
                 "beta_half_jump_deg_se": 2.1,
                 "within_scatter": {"force": within_force, "D_MALT": abs(d_malt) <= 0.025,
-                                   "beta_half_jump_deg": abs(beta) <= 4.2}}
+                                   "beta_half_jump_deg": abs(beta) <= 4.2},
+                # make_box_series.verdict(): no observable outside, one at least inside.
+                "within": within_force and abs(d_malt) <= 0.025 and abs(beta) <= 4.2}
 
     reference = setting(343.2, 90, 183800, 1.650, 22.0, None)
     reference["offset_from_largest"] = offset(0.0, 0.12, 0.0, 0.0, True)
