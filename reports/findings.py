@@ -249,6 +249,18 @@ def pile_convergence(study):
     return rows
 
 
+def with_verdict(offset):
+    """A box setting's offset with its verdict `within` (make_box_series.verdict). A study.json
+    written before the box series stored it gets it by the same rule from within_scatter: False
+    where F_z, D_MALT or beta by the half jump lies outside its scatter, True where none does and
+    one at least was judged, None otherwise."""
+    if offset is None or "within" in offset:
+        return offset
+    w = offset.get("within_scatter") or {}
+    judged = [w.get(k) for k in ("force", "D_MALT", "beta_half_jump_deg")]
+    return {**offset, "within": False if False in judged else (True if True in judged else None)}
+
+
 def box_series(study):
     """Per series of study['box_series'] (data/reference/box_series/results.json: one cone at its
     own size in coarser grains, in beds of several widths and heights): each setting, narrowest
@@ -270,7 +282,7 @@ def box_series(study):
             "widths_varied": len({s["width_mm"] for s in settings}) > 1,
             "heights_varied": len({s["height_mm"] for s in settings}) > 1,
             "settings": [{**s, "offset": None if (s["width_mm"], s["height_mm"]) == largest
-                          else s.get("offset_from_largest")} for s in settings]})
+                          else with_verdict(s.get("offset_from_largest"))} for s in settings]})
     return rows
 
 

@@ -41,6 +41,8 @@ import export_paper_scale  # noqa: E402  (the folder of this script)
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
 RADIUS_MM = {"cone15": 28.6, "cone30": 28.6, "cone45": 42.9, "cone60": 42.9, "cone75": 42.9}
+# The options' defaults: main()'s, and a stored command's where it leaves one out.
+DEFAULTS = {"cone": "cone75", "grain_scale": 2.0, "tiles_mm": 75.0}
 
 
 def study_text(a, width_mm, height_mm, seed):
@@ -70,9 +72,9 @@ seed = {seed}
 def series_args(command):
     """The cone, grain scale and tile size of a series from its stored command."""
     ap = argparse.ArgumentParser()
-    ap.add_argument("--cone")
-    ap.add_argument("--grain-scale", type=float)
-    ap.add_argument("--tiles-mm", type=float)
+    ap.add_argument("--cone", default=DEFAULTS["cone"])
+    ap.add_argument("--grain-scale", type=float, default=DEFAULTS["grain_scale"])
+    ap.add_argument("--tiles-mm", type=float, default=DEFAULTS["tiles_mm"])
     b, _ = ap.parse_known_args(shlex.split(command)[2:])
     return b
 
@@ -87,12 +89,15 @@ def same_runs(a, command):
 def dry_run(a, pending, result):
     """Prints each run still to push with its grains, push steps and minutes, and the total: the
     minutes at the median wall time per grain and push step of every stored run (its bed's
-    preparation included), the push steps from the approach to burial (make_paper_push)."""
+    preparation included; each run once, not again where another series reuses it), the push
+    steps from the approach to burial (make_paper_push)."""
     import make_paper_push  # it imports this module: here, not at the top
     costs = []
     for series in result.get("series", {}).values():
         b = series_args(series["command"])
-        for r in series["runs"].values():
+        for r in series.get("runs", {}).values():
+            if "reused_from" in r or not r.get("wall_s") or not r.get("n_particles"):
+                continue
             _, steps = make_paper_push.push_size(b.cone, r["width_mm"], r["height_mm"],
                                                  b.grain_scale)
             costs.append(r["wall_s"] / (r["n_particles"] * steps))
@@ -232,12 +237,12 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--build", default=str(ROOT / "build"))
     ap.add_argument("--work", default=str(ROOT / "out" / "box_series"))
-    ap.add_argument("--cone", default="cone75", choices=sorted(RADIUS_MM))
-    ap.add_argument("--grain-scale", type=float, default=2.0)
+    ap.add_argument("--cone", default=DEFAULTS["cone"], choices=sorted(RADIUS_MM))
+    ap.add_argument("--grain-scale", type=float, default=DEFAULTS["grain_scale"])
     ap.add_argument("--widths", default="2.5,3,4", help="box widths in units of 2R")
     ap.add_argument("--heights", default="50,70,90", help="bed heights, mm")
     ap.add_argument("--seeds", type=int, default=2)
-    ap.add_argument("--tiles-mm", type=float, default=75.0)
+    ap.add_argument("--tiles-mm", type=float, default=DEFAULTS["tiles_mm"])
     ap.add_argument("--out", default=str(HERE / "box_series" / "results.json"))
     ap.add_argument("--series", help="the key this series is stored under (default "
                     "<cone>_grains<g>)")

@@ -2,8 +2,9 @@
 // bench_reference.toml): particle-steps per second of the penetration phase for 1 and 2
 // threads, from one settled bed, plus the memory per grain, and the 2-thread speed-up of one
 // more push run in alternating 1- and 2-thread segments (paired_speedup). `--scaling`: wall
-// time per particle-step at about 1e4, 1e5 and 1e6 grains on 1 and 2 threads and the fitted
-// exponent of wall time against N. A benchmark prints figures; it asserts nothing.
+// time per particle-step at about 1e4, 1e5 and 1e6 grains on 1 and 2 threads, the fitted
+// exponent of wall time against N, and the per-thread cost at the largest bed over the
+// smallest. A benchmark prints figures; it asserts nothing.
 //
 // The large beds are the settled reference bed tiled kx x ky times in x and y: the tile is
 // periodic, so the copies join without a seam and every grain has the contacts of a settled
@@ -190,7 +191,12 @@ int bench_scaling(const std::string& scene_path, int steps, const std::vector<do
         for (const auto& p : points[c]) n.push_back(p.grains), t.push_back(p.wall_s);
         // Per-thread cost (wall time x threads per particle-step) at the largest N over that at
         // the smallest: 1.0 when a grain costs the same in any bed.
-        const ScalingPoint &small = points[c].front(), &large = points[c].back();
+        const auto by_grains = [](const ScalingPoint& a, const ScalingPoint& b) {
+            return a.grains < b.grains;
+        };
+        const auto [smallest, largest] =
+            std::minmax_element(points[c].begin(), points[c].end(), by_grains);
+        const ScalingPoint &small = *smallest, &large = *largest;
         const double ratio = (large.wall_s / large.grains) / (small.wall_s / small.grains);
         fmt::print(
             "  {} thread(s): wall time ~ N^{:.3f} (least squares over {} sizes; 1.0 = "

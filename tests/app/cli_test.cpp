@@ -184,10 +184,11 @@ TEST(Cli, BenchAlternatesThreadCountsOverTheWholePush) {
 }
 
 // bench --scaling ends with the per-thread cost per particle-step at its largest bed over that at
-// its smallest, which the throughput goal reads: the ratio of the two costs it printed above.
+// its smallest, which the throughput goal reads: the ratio of the two costs it printed above,
+// whatever the order of --sizes (here the largest first).
 TEST(Cli, BenchScalingStatesTheCostOfTheLargestBedOverTheSmallest) {
     const Result r = run("--threads 1 bench --scaling --scene " + kTests +
-                         "tiny_scene.toml --sizes 1 1000 --steps 40");
+                         "tiny_scene.toml --sizes 1000 1 --steps 40");
     ASSERT_EQ(r.status, 0) << r.output;
     const std::regex point(
         R"(N = +(\d+) .*?1 thread\(s\): [0-9.]+ s, ([0-9.e+-]+) s per particle)");
@@ -196,19 +197,20 @@ TEST(Cli, BenchScalingStatesTheCostOfTheLargestBedOverTheSmallest) {
          it != std::sregex_iterator(); ++it)
         points.emplace_back(std::stol((*it)[1]), std::stod((*it)[2]));
     ASSERT_EQ(points.size(), 2u) << r.output;
-    // 1 tile of about 280 grains, then 2 x 2 tiles for 1000.
-    EXPECT_EQ(points[1].first, 4 * points[0].first);
+    // 2 x 2 tiles of about 280 grains for 1000, then 1 tile.
+    const auto [large, small] = std::pair{points[0], points[1]};
+    EXPECT_EQ(large.first, 4 * small.first);
     std::smatch m;
     ASSERT_TRUE(std::regex_search(
         r.output, m,
         std::regex(R"(per-thread cost per particle-step at N = (\d+) over N = (\d+): ([0-9.]+)x)")))
         << r.output;
-    EXPECT_EQ(std::stol(m[1]), points[1].first);
-    EXPECT_EQ(std::stol(m[2]), points[0].first);
-    // The costs are printed to four significant digits (each within 5e-4 of itself), the ratio
-    // to two decimals.
-    const double ratio = points[1].second / points[0].second;
-    EXPECT_NEAR(std::stod(m[3]), ratio, 0.005 + 1e-3 * ratio) << r.output;
+    EXPECT_EQ(std::stol(m[1]), large.first);
+    EXPECT_EQ(std::stol(m[2]), small.first);
+    // The costs are printed to four significant digits (each within 5e-4 of itself, so their
+    // ratio within about 1e-3 of itself), the ratio to two decimals (0.005): with some slack.
+    const double ratio = large.second / small.second;
+    EXPECT_NEAR(std::stod(m[3]), ratio, 0.006 + 2e-3 * ratio) << r.output;
 }
 
 }  // namespace

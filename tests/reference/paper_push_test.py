@@ -3,7 +3,8 @@
 (one session, a push in legs, a leg lost without its signal line) and the size of a push
 (grains and steps) against figures worked out by hand in the comments.
 
-Run: python3 paper_push_test.py; CONEPEN_SOURCE_DIR names the source tree.
+Run: /usr/bin/python3 paper_push_test.py (Debian's, with h5py); CONEPEN_SOURCE_DIR names the
+source tree.
 """
 
 import math
@@ -90,12 +91,13 @@ class StudyLog(unittest.TestCase):
         self.assertTrue(s["resumed"])
 
     def test_a_resume_of_the_bed_does_not_start_the_push(self):
-        # A checkpoint of the bed's preparation resumes without "(penetration": the push starts
-        # at the bed's done line of that session, 400 s, and ends at 5400 s.
+        # A checkpoint of the bed's preparation resumes without "(penetration": a session that
+        # resumed the bed and was stopped before the bed was done never pushed, so its time is
+        # no leg of the push (were the resume line taken for the push's start: 299 s).
         bed_resume = "conepen: resuming from the checkpoint in out/bed.checkpoint at step 900 (bed)"
-        s = self.read([(0.2, START), (300.0, SIGNAL)],
-                      [(0.2, START), (1.0, bed_resume), (400.0, BED), (5400.0, WROTE)])
-        self.assertIsNone(s["legs_s"])  # the first session never reached the push
+        s = self.read([(0.2, START), (1.0, bed_resume), (300.0, SIGNAL)])
+        self.assertIsNone(s["legs_s"])
+        # Once the bed is done, its line starts the push: 400 s to 5400 s.
         s = self.read([(0.2, START), (1.0, bed_resume), (400.0, BED), (5400.0, WROTE)])
         self.assertEqual(s["legs_s"], [5000.0])
 

@@ -190,6 +190,8 @@ class HtmlReport(ReportFixture):
         # A series at one width says so, instead of that no narrower box was enough.
         depth = "cone60_grains2_depth: W × H [mm]"
         self.assertEqual(section.row(depth, "257.4 × 110")["Within"], "yes")
+        # One bed: no scatter to judge against, so no verdict either way.
+        self.assertEqual(section.row(depth, "257.4 × 90")["Within"], "—")
         self.assertEqual(section.row(depth, "257.4 × 130")["Fz offset (scatter) [%]"],
                          "reference")
         self.assertIn("the width is not varied; H ≥ 110 mm is enough", section.text)

@@ -70,6 +70,20 @@ class Findings(unittest.TestCase):
         self.assertEqual((rise.direction, rise.monotonic), ("rises", False))
         self.assertEqual((fall.direction, fall.monotonic), ("falls", True))
 
+    def test_box_setting_verdict_of_an_older_study_json(self):
+        # A copy of the box series without `within` gets it from within_scatter; a stored one
+        # is kept as it is, even where within_scatter would say otherwise.
+        def legacy(**w):
+            return {"within_scatter": {"force": None, "D_MALT": None,
+                                       "beta_half_jump_deg": None, "beta_ridge_deg": False, **w}}
+        self.assertIs(findings.with_verdict(legacy(force=True, D_MALT=False))["within"], False)
+        self.assertIs(findings.with_verdict(legacy(force=True))["within"], True)
+        # Only the ridge judged (and false): it is not one of the three, so nothing is.
+        self.assertIsNone(findings.with_verdict(legacy())["within"])
+        stored = {**legacy(force=False), "within": True}
+        self.assertIs(findings.with_verdict(stored)["within"], True)
+        self.assertIsNone(findings.with_verdict(None))
+
     def test_common_trend_only_when_every_material_agrees(self):
         a = findings.trend("A", [run(15, 1.0), run(45, 1.5), run(75, 2.0)], "D_MALT")
         b = findings.trend("B", [run(15, 1.0), run(45, 1.3), run(75, 3.0)], "D_MALT")

@@ -249,13 +249,22 @@ def box_series_entry():
                 "offset_from_largest": offset}
 
     def offset(force, scatter, d_malt, beta, within_force):
+        within = {"force": within_force, "D_MALT": abs(d_malt) <= 0.025,
+                  "beta_half_jump_deg": abs(beta) <= 4.2}
+        judged = list(within.values())
         return {"force_rel": force, "force_scatter_rel": scatter,
                 "D_MALT": d_malt, "D_MALT_se": 0.0125, "beta_half_jump_deg": beta,
-                "beta_half_jump_deg_se": 2.1,
-                "within_scatter": {"force": within_force, "D_MALT": abs(d_malt) <= 0.025,
-                                   "beta_half_jump_deg": abs(beta) <= 4.2},
-                # make_box_series.verdict(): no observable outside, one at least inside.
-                "within": within_force and abs(d_malt) <= 0.025 and abs(beta) <= 4.2}
+                "beta_half_jump_deg_se": 2.1, "within_scatter": within,
+                # make_box_series.verdict(): False where one lies outside, True where none does
+                # and one at least was judged, else None.
+                "within": False if False in judged else (True if True in judged else None)}
+
+    def one_bed(force):
+        # A setting of one bed: no scatter, so nothing is judged and there is no verdict.
+        return {"force_rel": force, "force_scatter_rel": None, "D_MALT": -0.01, "D_MALT_se": None,
+                "beta_half_jump_deg": 1.0, "beta_half_jump_deg_se": None,
+                "within_scatter": {"force": None, "D_MALT": None, "beta_half_jump_deg": None},
+                "within": None}
 
     reference = setting(343.2, 90, 183800, 1.650, 22.0, None)
     reference["offset_from_largest"] = offset(0.0, 0.12, 0.0, 0.0, True)
@@ -280,7 +289,9 @@ def box_series_entry():
                 "w257.4_h130": {**setting(257.4, 130, 149000, 1.700, 17.0, None),
                                 "offset_from_largest": offset(0.0, 0.12, 0.0, 0.0, True)},
                 "w257.4_h110": setting(257.4, 110, 126000, 1.690, 16.0,
-                                       offset(0.08, 0.12, -0.006, -1.0, True))}}}}
+                                       offset(0.08, 0.12, -0.006, -1.0, True)),
+                "w257.4_h90": {**setting(257.4, 90, 103000, 1.673, 18.0, one_bed(0.1)),
+                               "beds": 1}}}}}
 
 
 def piles_entry():
