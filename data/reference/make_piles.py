@@ -34,7 +34,8 @@ Three measured shortcuts, each against those pours on the same seeds (the same i
   grains presses about 2 kPa on its base, which overlaps grains of E / 10 by about 0.15 % of d.
   The impacts set the limit: at F = 30 a grain of the first 1000-grain pour struck the base
   with an overlap of 5.06 % of its radius and the run's guard (5 %) stopped it; Hertz's peak
-  overlap falls as F^(-2/5), to about 3.3 % at F = 10, the default.
+  overlap grows as F^(2/5), so F = 10, the default, should peak at about 3.3 % (an estimate
+  from that scaling, not a measured overlap).
 phi of each pile is the flank fit of analysis/repose_fit.hpp (`conepen info --json`).
 
 phi(N) is fitted per material by weighted least squares to phi(N) = phi_inf - a N^(-1/3) (the
