@@ -92,7 +92,13 @@ def per_cone_summary(pushes):
     """Per cone, the sleeping pushes' offsets from the awake ones on the same bed, beside the
     scatter between the awake pushes on beds 1 and 2. F_z by make_box_series.force_gap over the
     1 mm bins after the first (which holds the first contacts), up to 30 mm."""
-    seeds = sum(1 for k in pushes if k.startswith("off_s") and k.endswith("/" + CONES[0]))
+    # Keys are <off|on>_s<seed>/<cone>: the largest seed stored says how many there should be.
+    seeds = max(int(k.split("/")[0].split("_s")[1]) for k in pushes)
+    missing = [f"{mode}_s{s}/{cone}" for cone in CONES for s in range(1, seeds + 1)
+               for mode in ("off", "on") if f"{mode}_s{s}/{cone}" not in pushes]
+    if missing:
+        sys.exit(f"make_sleep: no stored push {', '.join(missing)}: run them first (a study "
+                 f"stopped part-way resumes from its checkpoint when the command is given again)")
     per_cone = {}
     for cone in CONES:
         off = [pushes[f"off_s{s}/{cone}"] for s in range(1, seeds + 1)]
