@@ -34,7 +34,7 @@ BIN_W = 1e-3
 
 
 def study_text(seed, sleep):
-    return f"""name = "sleep_{'on' if sleep else 'off'}_s{seed}"
+    return f"""name = "sleep_{study_name(sleep, seed)}"
 description = "sleeping grains {'on' if sleep else 'off'}: Type B x2, 240 mm box, 3 x 3 tiles"
 materials = ["B"]
 cones = {json.dumps(list(CONES))}
@@ -88,21 +88,35 @@ def rel(x, y):
     return None if x is None or y is None else x / y - 1.0
 
 
+def study_name(sleep, seed):
+    """The study of one bed with sleeping off or on: its name, folder and key prefix."""
+    return f"{'on' if sleep else 'off'}_s{seed}"
+
+
+def push_key(sleep, seed, cone):
+    """A stored push's key in results.json's `pushes`; seed_of() reads it back."""
+    return f"{study_name(sleep, seed)}/{cone}"
+
+
+def seed_of(key):
+    return int(key.split("/")[0].rsplit("_s", 1)[1])
+
+
 def per_cone_summary(pushes):
     """Per cone, the sleeping pushes' offsets from the awake ones on the same bed, beside the
     scatter between the awake pushes on beds 1 and 2. F_z by make_box_series.force_gap over the
     1 mm bins after the first (which holds the first contacts), up to 30 mm."""
-    # Keys are <off|on>_s<seed>/<cone>: the largest seed stored says how many there should be.
-    seeds = max(int(k.split("/")[0].split("_s")[1]) for k in pushes)
-    missing = [f"{mode}_s{s}/{cone}" for cone in CONES for s in range(1, seeds + 1)
-               for mode in ("off", "on") if f"{mode}_s{s}/{cone}" not in pushes]
+    # The largest seed stored says how many there should be.
+    seeds = max(seed_of(k) for k in pushes)
+    missing = [push_key(sleep, s, cone) for cone in CONES for s in range(1, seeds + 1)
+               for sleep in (False, True) if push_key(sleep, s, cone) not in pushes]
     if missing:
         sys.exit(f"make_sleep: no stored push {', '.join(missing)}: run them first (a study "
                  f"stopped part-way resumes from its checkpoint when the command is given again)")
     per_cone = {}
     for cone in CONES:
-        off = [pushes[f"off_s{s}/{cone}"] for s in range(1, seeds + 1)]
-        on = [pushes[f"on_s{s}/{cone}"] for s in range(1, seeds + 1)]
+        off = [pushes[push_key(False, s, cone)] for s in range(1, seeds + 1)]
+        on = [pushes[push_key(True, s, cone)] for s in range(1, seeds + 1)]
         n = min(min(len(p["force_z_bins_N"]) for p in off + on), 30)
         f_off = np.array([p["force_z_bins_N"][1:n] for p in off])
         f_on = np.array([p["force_z_bins_N"][1:n] for p in on])
@@ -146,7 +160,7 @@ def main():
     pushes = {}
     for seed in range(1, a.seeds + 1):
         for sleep in (False, True):
-            name = f"{'on' if sleep else 'off'}_s{seed}"
+            name = study_name(sleep, seed)
             study = work / f"{name}.toml"
             study.write_text(study_text(seed, sleep))
             out = work / name
@@ -155,7 +169,7 @@ def main():
                 (out / "beds").symlink_to(beds.resolve(), target_is_directory=True)
             run([conepen, "--quiet", "study", study, "-o", out])
             for cone in CONES:
-                pushes[f"{name}/{cone}"] = push(out, f"B_{cone}")
+                pushes[push_key(sleep, seed, cone)] = push(out, f"B_{cone}")
 
     result = {
         "command": f"/usr/bin/python3 data/reference/make_sleep.py --seeds {a.seeds}",
