@@ -245,7 +245,9 @@ def pile_convergence(study):
             "beta_pred_source": source, "softened": softened,
             "soft_offset": largest_offset(soft_offsets),
             "beta_pred_paper_deg": 45.0 - paper / 2.0 if paper is not None else None,
-            "sleep_offset": largest_offset(offsets), "rate_offset": largest_offset(rate_offsets)})
+            "sleep_offset": largest_offset(offsets), "rate_offset": largest_offset(rate_offsets),
+            # The same three, as the rows the report lists: sleeping, each faster rate, softer.
+            "shortcuts": shortcut_rows(offsets, rate_offsets, soft_offsets)})
     return rows
 
 
@@ -261,28 +263,80 @@ def with_verdict(offset):
     return {**offset, "within": False if False in judged else (True if True in judged else None)}
 
 
+# The observables a box setting's verdict is judged on (make_box_series.verdict), in order.
+BOX_OBSERVABLES = ("force", "D_MALT", "beta_half_jump_deg")
+
+
 def box_series(study):
     """Per series of study['box_series'] (data/reference/box_series/results.json: one cone at its
     own size in coarser grains, in beds of several widths and heights): each setting, narrowest
-    and shallowest first, with its grains, beds, mean D_MALT and beta by the half jump, and its
-    offsets from the widest and deepest setting with the scatter each is judged against (None
-    for that setting itself); the smallest width and height the series shows to be enough; and
-    whether it varies the width and the height."""
+    and shallowest first, with its grains, beds, mean D_MALT and beta by the half jump (with the
+    number of its stored beds that had one, `beta_beds`; None where its beds are not stored),
+    and its offsets from the widest and deepest setting with the scatter each is judged against
+    (None for that setting itself); the
+    smallest width and height the series shows to be enough; whether it varies the width and
+    the height; and which observables any setting was judged on (`judged`) and which none was
+    (`unjudged`: no scatter to judge against). A series with runs but no settings yet (stopped
+    part-way before its first summary) has `settings` None and the number of its `runs`."""
     rows = []
     for key, e in sorted(((study.get("box_series") or {}).get("series") or {}).items()):
         settings = sorted((e.get("settings") or {}).values(),
                           key=lambda s: (s["width_mm"], s["height_mm"]))
         if not settings:
+            if e.get("runs"):
+                rows.append({"series": key, "command": e.get("command"),
+                             "r_over_d": e.get("r_over_d"), "settings": None,
+                             "runs": len(e["runs"])})
             continue
+        runs = list((e.get("runs") or {}).values())
         largest = (max(s["width_mm"] for s in settings), max(s["height_mm"] for s in settings))
+        shown = []
+        for s in settings:
+            size = (s["width_mm"], s["height_mm"])
+            mine = [r for r in runs if (r.get("width_mm"), r.get("height_mm")) == size]
+            beta_beds = sum(1 for r in mine if r.get("beta_half_jump_deg") is not None)
+            shown.append({**s, "beta_beds": beta_beds if mine else None,
+                          "offset": None if size == largest
+                          else with_verdict(s.get("offset_from_largest"))})
+        judged = {k for s in shown if s["offset"]
+                  for k, v in (s["offset"].get("within_scatter") or {}).items() if v is not None}
         rows.append({
             "series": key, "command": e.get("command"), "r_over_d": e.get("r_over_d"),
             "smallest": e.get("smallest_within_scatter"),
             # A height series at one width (or a width series at one height) varies only one.
             "widths_varied": len({s["width_mm"] for s in settings}) > 1,
             "heights_varied": len({s["height_mm"] for s in settings}) > 1,
-            "settings": [{**s, "offset": None if (s["width_mm"], s["height_mm"]) == largest
-                          else with_verdict(s.get("offset_from_largest"))} for s in settings]})
+            "judged": [k for k in BOX_OBSERVABLES if k in judged],
+            "unjudged": [k for k in BOX_OBSERVABLES if k not in judged],
+            "settings": shown})
+    return rows
+
+
+def paper_scale_sizes(study):
+    """The R / d of the stored paper-scale pushes: the cones at their own size (cone_scale 1)
+    and the cones scaled down, each sorted and without repeats (to 4 significant digits)."""
+    runs = (study.get("paper_scale") or {}).get("runs") or []
+
+    def sizes(own):
+        return sorted({float(f"{r['r_over_d']:.4g}") for r in runs
+                       if r.get("r_over_d") is not None
+                       and ((r.get("cone_scale") or 1.0) == 1.0) == own})
+
+    return {"own": sizes(True), "scaled": sizes(False)}
+
+
+def shortcut_rows(sleep, rates, soft):
+    """One row per shortcut of a material's piles, its largest offset from the awake pours:
+    sleeping grains (kind "sleep"), each faster rate ("rate", with `rate`), each softening
+    ("soft", with `divisor`)."""
+    rows = []
+    if sleep:
+        rows.append({"kind": "sleep", **largest_offset(sleep)})
+    for rate in sorted({o["rate"] for o in rates}):
+        rows.append({"kind": "rate", **largest_offset([o for o in rates if o["rate"] == rate])})
+    for divisor in sorted({o["divisor"] for o in soft}):
+        rows.append({"kind": "soft",
+                     **largest_offset([o for o in soft if o["divisor"] == divisor])})
     return rows
 
 
@@ -318,6 +372,7 @@ def findings(study):
         "paper_scale_comparison": paper_scale_comparison(study),
         "pile_convergence": pile_convergence(study),
         "box_series": box_series(study),
+        "paper_scale_sizes": paper_scale_sizes(study),
         # Materials whose K_phi is labelled a calibration rather than an evaluation of Eq. (1).
         "calibrated": [m["name"] for m in study["materials"]
                        if "calibrat" in m["K_phi_label"].lower()],

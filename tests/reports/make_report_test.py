@@ -126,6 +126,10 @@ class HtmlReport(ReportFixture):
             "\u221212.8 (\u221230.5 – \u22120.9), no zone")
         self.assertEqual(zone["β, shear ridge [deg]"], "56.4 (49.5 – 61.1)")
         self.assertIn("export_paper_scale.py --index", section.text)
+        # The sizes in the lead are the stored pushes' own.
+        self.assertIn("at their own size (stored so far: R / d̄ = 21.45)", section.text)
+        self.assertEqual(awake["R / d̄ [–]"], "21.45")
+        self.assertEqual(awake["Box [mm]"], "300")
         self.assertEqual(section.images, ["report_files/figures/paper_scale.svg",
                                           "report_files/figures/paper_scale_deviation.svg",
                                           "report_files/figures/paper_scale_beta.svg",
@@ -149,8 +153,13 @@ class HtmlReport(ReportFixture):
                          ("34.6 ± 0.4", "−1.0", "27.7"))
         self.assertEqual((c["Largest pile [grains]"], c["φ there [deg]"]),
                          ("16 000", "33.0 ± 0.3 (1)"))
-        self.assertEqual(c["Shortcut − awake [deg]"],
-                         "sleeping: −0.6 ± 0.6 at 1 000 32/√(d/g): 1.2 ± 0.6 at 2 000")
+        # One row per shortcut, each its largest offset (Type C's sleeping pours: -0.6 at 1000,
+        # not +0.5 at 4000); Type B's softer grains are a shortcut too.
+        self.assertEqual(section.table_with("Material, shortcut")[1:],
+                         [["B", "E / 30", "0.3 ± 0.6", "1 000"],
+                          ["C", "sleeping grains", "−0.6 ± 0.6", "1 000"],
+                          ["C", "16 grains per √(d/g)", "0.3 ± 0.6", "2 000"],
+                          ["C", "32 grains per √(d/g)", "1.2 ± 0.6", "2 000"]])
         self.assertEqual(c["βpred, paper φ [deg]"], "27.2")
         b = section.row("Material", "B")
         self.assertEqual(b["φ∞ [deg]"], "— (fewer than three sizes)")
@@ -158,7 +167,6 @@ class HtmlReport(ReportFixture):
                          ("4 000", "25.5 ± 0.5 (3, sleeping)"))
         self.assertEqual(b["Sizes fitted [–]"], "—")
         self.assertEqual(b["βpred, φ∞ [deg]"], "31.4(E / 30)")  # the source below a <br>
-        self.assertEqual(b["Shortcut − awake [deg]"], "—")
         soft = section.row("Material, softer grains", "B")
         self.assertEqual((soft["E / F [–]"], soft["φ∞ [deg]"], soft["Sizes fitted [–]"],
                           soft["Largest pile [grains]"], soft["χ²red [–]"],
@@ -168,6 +176,8 @@ class HtmlReport(ReportFixture):
         with self.assertRaises(AssertionError):  # Type C has no softened pours
             section.row("Material, softer grains", "C")
         self.assertIn("make_piles.py --materials B,C", section.text)
+        # Type C has phi at convergence, so the paper-scale beta is read against it.
+        self.assertIn("βmeas above is to be read against the second", section.text)
 
     def test_box_series_judges_each_setting_against_the_scatter_between_beds(self):
         # synthetic_study.box_series_entry: the narrow box within its scatter, the shallow bed
@@ -194,7 +204,12 @@ class HtmlReport(ReportFixture):
         self.assertEqual(section.row(depth, "257.4 × 90")["Within"], "—")
         self.assertEqual(section.row(depth, "257.4 × 130")["Fz offset (scatter) [%]"],
                          "reference")
-        self.assertIn("the width is not varied; H ≥ 110 mm is enough", section.text)
+        self.assertIn("the width is not varied; H ≥ 110 mm is enough, judged on Fz, DMALT, "
+                      "β by the half jump.", section.text)
+        # Of the 110 mm setting's two beds, one found no zone by the half jump.
+        self.assertEqual(section.row(depth, "257.4 × 110")["β, half jump [deg]"], "16.0 (1 bed)")
+        # A series stopped before its first summary is named with its runs, not left out.
+        self.assertIn("cone45_grains2_depth: 2 runs stored, not yet summarised", section.text)
 
     def test_study_runs_against_the_paper_scale(self):
         # B-75 (D_MALT 5.5, slope 2.917, no D_TS) against the awake push only (D_MALT 3.338,

@@ -84,6 +84,34 @@ class Findings(unittest.TestCase):
         self.assertIs(findings.with_verdict(stored)["within"], True)
         self.assertIsNone(findings.with_verdict(None))
 
+    def test_box_series_names_what_its_verdicts_were_judged_on(self):
+        # The reference bed found no zone by the half jump in one of its two beds, so no setting
+        # has a scatter for beta: the verdicts rest on F_z and D_MALT, and the report says so.
+        def setting(w, within):
+            return {"width_mm": w, "height_mm": 90.0, "beds": 2,
+                    "offset_from_largest": {"within_scatter": within}}
+        series = {"series": {"s": {"command": "c", "r_over_d": 10.7, "runs": {
+            "a": {"width_mm": 343.2, "height_mm": 90.0, "beta_half_jump_deg": 14.8},
+            "b": {"width_mm": 343.2, "height_mm": 90.0, "beta_half_jump_deg": None}},
+            "settings": {"w343.2_h90": setting(343.2, {}),
+                         "w257.4_h90": setting(257.4, {"force": True, "D_MALT": True,
+                                                       "beta_half_jump_deg": None})}}}}
+        (row,) = findings.box_series({"box_series": series})
+        self.assertEqual((row["judged"], row["unjudged"]),
+                         (["force", "D_MALT"], ["beta_half_jump_deg"]))
+        widest = row["settings"][-1]
+        self.assertEqual((widest["width_mm"], widest["beta_beds"], widest["offset"]),
+                         (343.2, 1, None))
+        self.assertIsNone(row["settings"][0]["beta_beds"])  # its beds are not stored
+
+    def test_paper_scale_sizes_split_own_and_scaled_cones(self):
+        runs = [{"r_over_d": 21.45, "cone_scale": 1.0}, {"r_over_d": 21.45},
+                {"r_over_d": 14.300715, "cone_scale": 0.6667}, {"r_over_d": 9.99999,
+                                                                "cone_scale": 0.4662}]
+        self.assertEqual(findings.paper_scale_sizes({"paper_scale": {"runs": runs}}),
+                         {"own": [21.45], "scaled": [10.0, 14.3]})
+        self.assertEqual(findings.paper_scale_sizes({}), {"own": [], "scaled": []})
+
     def test_common_trend_only_when_every_material_agrees(self):
         a = findings.trend("A", [run(15, 1.0), run(45, 1.5), run(75, 2.0)], "D_MALT")
         b = findings.trend("B", [run(15, 1.0), run(45, 1.3), run(75, 3.0)], "D_MALT")

@@ -282,7 +282,12 @@ def box_series_entry():
         # is not varied, and the 110 mm bed lies within the 130 mm one's scatter.
         "cone60_grains2_depth": {
             "command": "make_box_series.py --cone cone60 --widths 3 --heights 90,110,130",
-            "r_over_d": 10.725, "runs": {},
+            "r_over_d": 10.725,
+            # The 110 mm setting's second bed found no zone by the half jump.
+            "runs": {"w257.4_h110_s1": {"width_mm": 257.4, "height_mm": 110.0, "seed": 1,
+                                        "beta_half_jump_deg": 16.0},
+                     "w257.4_h110_s2": {"width_mm": 257.4, "height_mm": 110.0, "seed": 2,
+                                        "beta_half_jump_deg": None}},
             "smallest_within_scatter": {"width_mm": None, "height_mm": 110.0,
                                         "judged_on": ["force", "D_MALT", "beta_half_jump_deg"]},
             "settings": {
@@ -291,7 +296,13 @@ def box_series_entry():
                 "w257.4_h110": setting(257.4, 110, 126000, 1.690, 16.0,
                                        offset(0.08, 0.12, -0.006, -1.0, True)),
                 "w257.4_h90": {**setting(257.4, 90, 103000, 1.673, 18.0, one_bed(0.1)),
-                               "beds": 1}}}}}
+                               "beds": 1}}},
+        # A series stopped before its first summary: runs, no settings yet.
+        "cone45_grains2_depth": {
+            "command": "make_box_series.py --cone cone45 --widths 3 --heights 110,130",
+            "r_over_d": 10.725,
+            "runs": {"w257.4_h110_s1": {"width_mm": 257.4, "height_mm": 110.0, "seed": 1},
+                     "w257.4_h110_s2": {"width_mm": 257.4, "height_mm": 110.0, "seed": 2}}}}}
 
 
 def piles_entry():
