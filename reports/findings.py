@@ -142,6 +142,11 @@ def _mean_spread(values):
     return sum(v) / len(v), (max(v) - min(v) if len(v) > 1 else None)
 
 
+def at_own_size(push):
+    """Whether a paper-scale push has the paper's cone at its own size (cone_scale 1, or none)."""
+    return (push.get("cone_scale") or 1.0) == 1.0
+
+
 def paper_scale_comparison(study):
     """The study's runs against the pushes at the paper's scale (study['paper_scale']), per cone
     that both have in the same material: the study run's D_MALT, D_TS and slope beside the
@@ -149,7 +154,7 @@ def paper_scale_comparison(study):
     difference). The reference is the pushes with every grain awake where there are any, else
     all of them (with sleeping grains); only cones at their own size (cone_scale 1) count."""
     ps = study.get("paper_scale") or {}
-    pushes = [r for r in ps.get("runs", []) if (r.get("cone_scale") or 1.0) == 1.0]
+    pushes = [r for r in ps.get("runs", []) if at_own_size(r)]
     rows = []
     for run in study["runs"]:
         mine = [r for r in pushes
@@ -243,12 +248,15 @@ def pile_convergence(study):
                                         and paper is not None else None),
             "beta_pred_converged_deg": 45.0 - converged / 2.0 if converged is not None else None,
             "beta_pred_source": source, "softened": softened,
-            "soft_offset": largest_offset(soft_offsets),
             "beta_pred_paper_deg": 45.0 - paper / 2.0 if paper is not None else None,
-            "sleep_offset": largest_offset(offsets), "rate_offset": largest_offset(rate_offsets),
-            # The same three, as the rows the report lists: sleeping, each faster rate, softer.
+            # The shortcuts' largest offsets, as the rows the report lists: sleeping, each faster
+            # rate, each softening.
             "shortcuts": shortcut_rows(offsets, rate_offsets, soft_offsets)})
     return rows
+
+
+# The observables a box setting's verdict is judged on (make_box_series.verdict), in order.
+BOX_OBSERVABLES = ("force", "D_MALT", "beta_half_jump_deg")
 
 
 def with_verdict(offset):
@@ -259,12 +267,8 @@ def with_verdict(offset):
     if offset is None or "within" in offset:
         return offset
     w = offset.get("within_scatter") or {}
-    judged = [w.get(k) for k in ("force", "D_MALT", "beta_half_jump_deg")]
+    judged = [w.get(k) for k in BOX_OBSERVABLES]
     return {**offset, "within": False if False in judged else (True if True in judged else None)}
-
-
-# The observables a box setting's verdict is judged on (make_box_series.verdict), in order.
-BOX_OBSERVABLES = ("force", "D_MALT", "beta_half_jump_deg")
 
 
 def box_series(study):
@@ -320,7 +324,7 @@ def paper_scale_sizes(study):
     def sizes(own):
         return sorted({float(f"{r['r_over_d']:.4g}") for r in runs
                        if r.get("r_over_d") is not None
-                       and ((r.get("cone_scale") or 1.0) == 1.0) == own})
+                       and at_own_size(r) == own})
 
     return {"own": sizes(True), "scaled": sizes(False)}
 
